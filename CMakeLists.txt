@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmbox VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWARMBOX_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
+option(SWARMBOX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SWARMBOX_BUILD_BENCH "Build the benchmarks" ON)
+
+# Every dependency is a Debian 12 package (scripts/install-deps.sh); nothing is downloaded.
+find_package(box2d CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(swarmbox_warnings INTERFACE)
+target_compile_options(swarmbox_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${SWARMBOX_WERROR}>:-Werror>)
+
+# Where shipped scenarios live, so `swarmbox run paper/fig3` works from any folder.
+set(SWARMBOX_SCENARIO_DIR "${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+add_subdirectory(controllers)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(SWARMBOX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(SWARMBOX_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

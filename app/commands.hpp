@@ -1,0 +1,15 @@
+// One file per subcommand (cmd_*.cpp): an options struct, a setup function that binds it to
+// CLI11, and a run function that takes the struct and never sees CLI11. main() alone turns
+// InputError into exit code 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace swarmbox::app {
+
+/// Each setup_* adds its subcommand to `app` and arranges for its run function to be called.
+void setup_run(CLI::App& app);
+void setup_check(CLI::App& app);
+void setup_list(CLI::App& app);
+
+}  // namespace swarmbox::app

@@ -1,0 +1,1 @@
+# Benchmarks: `swarmbox_bench` (performance is measured here, never asserted in tests).

@@ -1,0 +1,108 @@
+#include "controllers/laws.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace swarmbox {
+
+namespace {
+
+Eigen::Vector2d heading_vector(double theta) { return {std::cos(theta), std::sin(theta)}; }
+
+}  // namespace
+
+double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Bearing bearing) {
+  const double dx = r_j.x() - r_i.x();
+  const double dy = r_j.y() - r_i.y();
+  if (bearing == Bearing::atan2) return std::atan2(dy, dx);  // atan2(0, 0) = 0
+  // As printed: arctan of the slope, a line direction in [-pi/2, pi/2].
+  if (dx == 0.0) {
+    if (dy == 0.0) return 0.0;  // arctan(0/0) := 0, the paper's convention from [3]
+    return dy > 0.0 ? std::numbers::pi / 2 : -std::numbers::pi / 2;
+  }
+  return std::atan(dy / dx);
+}
+
+double attractive_potential_eq5(const Eigen::Vector2d& d) { return 0.5 * d.squaredNorm(); }
+
+double repulsive_potential_eq8(const Eigen::Vector2d& d, double c) {
+  return 0.5 * std::exp(c - d.squaredNorm());
+}
+
+double k_d_eq10(double squared_distance, double c, std::optional<double> gain_limit) {
+  const double k_d = 1.0 - std::exp(c - squared_distance);
+  if (!gain_limit) return k_d;
+  return std::clamp(k_d, -*gain_limit, *gain_limit);
+}
+
+UnicycleCommand rendezvous_eq6(const RobotObservation& robot, const LawParameters& params) {
+  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  UnicycleCommand command;
+  for (const NeighbourObservation& neighbour : robot.neighbours) {
+    const Eigen::Vector2d d_i = robot.position - neighbour.position;
+    command.u -= d_i.dot(t_i);  // -grad(g_a)^T t_i
+    command.omega -= robot.theta - bearing_eq4(robot.position, neighbour.position, params.bearing);
+  }
+  return command;
+}
+
+UnicycleCommand formation_eq9(const RobotObservation& robot, const LawParameters& params) {
+  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  UnicycleCommand command;
+  for (const NeighbourObservation& neighbour : robot.neighbours) {
+    const Eigen::Vector2d d_i = robot.position - neighbour.position;
+    const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
+    const double phi_ij = bearing_eq4(robot.position, neighbour.position, params.bearing);
+    command.u -= d_i.dot(t_i) * k_d;
+    command.omega -= robot.theta - k_d * phi_ij;
+  }
+  return command;
+}
+
+UnicycleCommand formation_travel_eq11(const RobotObservation& robot, const LawParameters& params) {
+  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  const double sign = params.theta_d_sign == ThetaDSign::corrected ? 1.0 : -1.0;
+  UnicycleCommand command;
+  command.u = params.u_d;
+  for (const NeighbourObservation& neighbour : robot.neighbours) {
+    const Eigen::Vector2d d_i = robot.position - neighbour.position;
+    const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
+    const double phi_ij = bearing_eq4(robot.position, neighbour.position, params.bearing);
+    command.u -= d_i.dot(t_i) * k_d;
+    command.omega += -(robot.theta - k_d * phi_ij) + sign * (1.0 - k_d) * params.theta_d;
+  }
+  return command;
+}
+
+UnicycleCommand invariant_eq13(std::span<const LocalNeighbourObservation> neighbours,
+                               const LawParameters& params) {
+  UnicycleCommand command;
+  for (const LocalNeighbourObservation& neighbour : neighbours) {
+    const double distance = neighbour.relative.norm();
+    if (distance == 0.0) continue;  // no direction to a coincident neighbour
+    // In the robot's frame t_i = (1, 0) and n_i = (0, 1): e . t_i and e . n_i are e's components.
+    const Eigen::Vector2d e = neighbour.relative / distance;
+    const double k_d = k_d_eq10(distance * distance, neighbour.c, params.gain_limit);
+    command.u += k_d * e.x();
+    command.omega += e.y();
+  }
+  return command;
+}
+
+UnicycleCommand avoidance_eq14(double alpha_o, double k_u) {
+  return {k_u * std::sin(alpha_o), std::cos(alpha_o)};
+}
+
+double alpha_o_of(const Eigen::Vector2d& d_o, double theta) {
+  return wrap_angle(std::atan2(d_o.y(), d_o.x()) - theta);
+}
+
+double wrap_angle(double angle) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  double wrapped = std::remainder(angle, two_pi);  // in [-pi, pi]
+  if (wrapped <= -std::numbers::pi) wrapped += two_pi;
+  return wrapped;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,114 @@
+// The paper's control laws, one function per equation, named after it. Each takes a plain
+// observation built by the caller (sim/ or a test) and returns the unicycle command (u, omega).
+// Eigen only: no Box2D, no GL, no I/O, so the same functions could drive a real robot.
+//
+// Notation follows the paper: robot i at r_i = (x_i, y_i) with heading theta_i (UNWRAPPED, as
+// integrated: the laws use theta_i - phi_ij on the raw angle, REPRODUCTION.md #8), unit heading
+// t_i = (cos theta_i, sin theta_i), normal n_i = (-sin theta_i, cos theta_i), and for each heard
+// neighbour j the difference d_i = r_i - r_j.
+#pragma once
+
+#include <optional>
+#include <span>
+
+#include <Eigen/Core>
+
+namespace swarmbox {
+
+/// The paper's control laws, named after their equations.
+enum class Law {
+  rendezvous,        ///< eq. (6)
+  formation,         ///< eq. (9)
+  formation_travel,  ///< eq. (11)
+  invariant,         ///< eq. (13)
+};
+
+/// Bearing phi_ij of eq. (4). REPRODUCTION.md #1.
+enum class Bearing {
+  atan2,   ///< two-argument bearing atan2(y_j - y_i, x_j - x_i): points at the neighbour
+  arctan,  ///< eq. (4) as printed: arctan((y_j - y_i)/(x_j - x_i)), a line direction
+};
+
+/// Sign of the theta_d term of eq. (11). REPRODUCTION.md #3.
+enum class ThetaDSign {
+  corrected,  ///< +(1 - k_d) theta_d: headings converge to +theta_d (default)
+  printed,    ///< +(k_d - 1) theta_d as printed: pulls headings towards -theta_d
+};
+
+struct UnicycleCommand {
+  double u = 0.0;      ///< forward speed, m/s
+  double omega = 0.0;  ///< turn rate, rad/s
+};
+
+/// One heard neighbour, in inertial coordinates (laws 6, 9, 11 use inertial information).
+struct NeighbourObservation {
+  Eigen::Vector2d position{0.0, 0.0};  ///< r_j, m
+  double c = 0.0;  ///< equilibrium squared distance of this edge, m^2 (eqs. 8, 10)
+};
+
+/// What robot i knows at the instant the law is evaluated.
+struct RobotObservation {
+  Eigen::Vector2d position{0.0, 0.0};  ///< r_i, m
+  double theta = 0.0;                  ///< theta_i, rad, unwrapped
+  std::span<const NeighbourObservation> neighbours;
+};
+
+/// One sensed neighbour for the invariant law (13): position relative to robot i, expressed in
+/// robot i's own frame [t_i, n_i] (x forward, y to the left). No inertial information.
+struct LocalNeighbourObservation {
+  Eigen::Vector2d relative{0.0, 0.0};  ///< m
+  double c = 0.0;                      ///< m^2
+};
+
+struct LawParameters {
+  Bearing bearing = Bearing::atan2;
+  ThetaDSign theta_d_sign = ThetaDSign::corrected;
+  double u_d = 0.0;      ///< eq. (11) offset speed, m/s
+  double theta_d = 0.0;  ///< eq. (11) desired heading, rad
+  /// Clamp |k_d| to this (REPRODUCTION.md #7); absent = the law as printed.
+  std::optional<double> gain_limit;
+};
+
+/// Eq. (4): bearing of neighbour j seen from robot i. arctan(0/0) := 0 as in the paper's [3];
+/// for Bearing::arctan a vertical line (x_j = x_i, y_j != y_i) gives +-pi/2.
+double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Bearing bearing);
+
+/// Eq. (5): attractive potential g_a = 1/2 ||d||^2.
+double attractive_potential_eq5(const Eigen::Vector2d& d);
+
+/// Eq. (8): repulsive potential g_r = 1/2 exp(c - ||d||^2).
+double repulsive_potential_eq8(const Eigen::Vector2d& d, double c);
+
+/// Eq. (10): k_d = 1 - exp(c - ||d||^2); zero at ||d||^2 = c, -> 1 far away, very negative when
+/// two robots are close. Clamped to [-gain_limit, gain_limit] when a limit is given.
+double k_d_eq10(double squared_distance, double c, std::optional<double> gain_limit = {});
+
+/// Eq. (6), rendezvous: u_i = -sum_j d_i . t_i,  omega_i = -sum_j (theta_i - phi_ij).
+UnicycleCommand rendezvous_eq6(const RobotObservation& robot, const LawParameters& params);
+
+/// Eq. (9), formation: u_i = -sum_j (d_i . t_i) k_d,  omega_i = -sum_j (theta_i - k_d phi_ij).
+UnicycleCommand formation_eq9(const RobotObservation& robot, const LawParameters& params);
+
+/// Eq. (11), formation travel: eq. (9) + u_d on u and, per heard neighbour, the theta_d term
+/// (1 - k_d) theta_d (corrected) or (k_d - 1) theta_d (printed). The paper writes (11) for the
+/// ring, where each robot hears one neighbour; with several neighbours the term is summed with the
+/// rest of omega's sum so that theta_i -> theta_d at the formation.
+UnicycleCommand formation_travel_eq11(const RobotObservation& robot, const LawParameters& params);
+
+/// Eq. (13), invariant local law, with phi_i made concrete (REPRODUCTION.md #5): for each sensed
+/// neighbour e = unit vector from i to j in i's frame, u_i += k_d (e . t_i), omega_i += e . n_i.
+/// Drives towards the neighbour when farther than sqrt(c), away when closer, turning towards it.
+UnicycleCommand invariant_eq13(std::span<const LocalNeighbourObservation> neighbours,
+                               const LawParameters& params);
+
+/// Eq. (14), obstacle avoidance: u_i = k_u sin alpha_o, omega_i = cos alpha_o, where alpha_o is
+/// the signed angle from the heading t_i to d_o (robot -> nearest obstacle point), rad.
+UnicycleCommand avoidance_eq14(double alpha_o, double k_u);
+
+/// Signed angle from heading theta to the vector d_o, wrapped to (-pi, pi].
+double alpha_o_of(const Eigen::Vector2d& d_o, double theta);
+
+/// Wraps an angle to (-pi, pi]. Used only for reporting errors; the laws see raw angles.
+double wrap_angle(double angle);
+
+}  // namespace swarmbox

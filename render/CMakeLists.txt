@@ -1,0 +1,1 @@
+# Recording -> PNG. OSMesa + stb only; never links the physics (swarmbox_sim).

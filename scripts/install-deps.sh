@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages swarmbox needs to build, test and render (DESIGN.md), when
+# missing. Idempotent; needs root (or sudo). Set SWARMBOX_WITH_SLURM=1 to also install the
+# one-node Slurm cluster the sweep-shard test uses.
+set -euo pipefail
+packages=(build-essential cmake ninja-build pkg-config
+  libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libstb-dev libyaml-cpp-dev
+  libgtest-dev libbenchmark-dev fonts-dejavu-core)
+if [ "${SWARMBOX_WITH_SLURM:-0}" = 1 ]; then packages+=(slurm-wlm munge); fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then echo "install-deps: all packages present"; exit 0; fi
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+echo "install-deps: installing ${missing[*]}"
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,15 @@
+# Recording is plain data + CSV, linked by render/ without the physics.
+add_library(swarmbox_recording STATIC recording.cpp)
+target_include_directories(swarmbox_recording PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
+
+# The simulator: scenario model and loading, graph, backends, sensors, metrics, outputs.
+# Only this library includes <box2d/...>.
+add_library(swarmbox_sim STATIC
+  scenario.cpp
+  metrics.cpp
+)
+target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarmbox_sim
+  PUBLIC swarmbox_controllers swarmbox_recording Eigen3::Eigen
+  PRIVATE box2d::box2d yaml-cpp Threads::Threads swarmbox_warnings)

@@ -1,0 +1,186 @@
+// The scenario: everything a run needs to know, loaded once and never changed during the run
+// (the "model" of MuJoCo's model/data split). Defaults live here and only here; each field
+// carries its unit. The YAML loader (scenario_yaml.hpp) fills it, `scenarios/README.md` documents
+// every key, and `write_scenario_yaml` writes it back fully resolved.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "controllers/laws.hpp"
+
+namespace swarmbox {
+
+enum class Physics { box2d, kinematic };
+
+/// Whom the invariant law (13) senses. REPRODUCTION.md #5.
+enum class Sensing {
+  graph,    ///< the robots of the communication graph (ring = cyclic sensing)
+  nearest,  ///< the single nearest robot, as the paper's text says
+};
+
+enum class GraphKind { complete, ring, edges, k_nearest, disk };
+
+enum class Layout { random_disk, grid, circle };
+
+struct Pose {
+  double x = 0.0;      ///< m
+  double y = 0.0;      ///< m
+  double theta = 0.0;  ///< rad, counter-clockwise from the x axis
+};
+
+/// Robot i hears robot j (information flows from j to i), the paper's g_ij = 1.
+struct Edge {
+  int i = 0;
+  int j = 0;
+  /// Desired distance of this edge, m; NaN = use the controller's sqrt(c).
+  double spacing = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct RobotModel {
+  double radius = 0.2;             ///< circular footprint radius, m
+  double wheel_base = 0.3;         ///< distance between the two drive wheels, m
+  double mass = 4.0;               ///< kg
+  double max_wheel_speed = 2.0;    ///< wheel rim speed limit, m/s (box2d; kinematic if saturate)
+  double max_wheel_force = 20.0;   ///< traction force limit per wheel, N (box2d)
+  double lateral_friction = 0.8;   ///< sideways grip coefficient (x weight share), 1 (box2d)
+  /// Optional convex footprint polygon in the body frame (x forward), m; empty = circle.
+  std::vector<Eigen::Vector2d> footprint;
+};
+
+/// robots.generate: seeded placement of many robots.
+struct GenerateSpec {
+  int count = 0;                 ///< number of robots
+  Layout layout = Layout::random_disk;
+  double radius = 10.0;          ///< disk/circle radius; grid: half-width of the square, m
+  double min_spacing = 1.0;      ///< minimum centre distance between robots, m
+  Eigen::Vector2d center{0.0, 0.0};  ///< m
+  std::optional<double> heading;     ///< rad; absent = random (random_disk) or outward (circle)
+};
+
+struct GraphSpec {
+  GraphKind kind = GraphKind::complete;
+  std::vector<Edge> edges;  ///< kind == edges
+  bool undirected = false;  ///< kind == edges: also add the reverse of every edge
+  int k = 4;                ///< kind == k_nearest: neighbours per robot
+  double radius = 2.0;      ///< kind == disk: communication radius, m
+};
+
+struct ControllerSpec {
+  Law law = Law::formation_travel;
+  /// Equilibrium SQUARED distance of eqs. (8)/(10), m^2; the spacing is sqrt(c).
+  double c = 8.0;
+  double u_d = 0.0;      ///< eq. (11) desired speed, m/s
+  double theta_d = 0.0;  ///< eq. (11) desired heading, rad
+  Bearing bearing = Bearing::atan2;
+  ThetaDSign theta_d_sign = ThetaDSign::corrected;
+  Sensing sensing = Sensing::graph;  ///< invariant law only
+  /// |k_d| is clamped to this, 1; absent = no clamp (the laws as printed). REPRODUCTION.md #7.
+  std::optional<double> gain_limit;
+};
+
+enum class AlphaConvention {
+  heading_to_obstacle,  ///< alpha_o = angle(d_o) - theta_i: from t_i to d_o (default)
+  obstacle_to_heading,  ///< alpha_o = theta_i - angle(d_o)
+};
+
+/// Section V, eq. (14). Absent in the file = disabled.
+struct AvoidanceSpec {
+  bool enabled = false;
+  double r_detection = 2.0;  ///< enter avoidance when ||d_o|| <= r_detection (and u cos a_o > 0), m
+  double k_u = 0.5;          ///< eq. (14) speed, m/s
+  /// Leave avoidance only once ||d_o|| > r_exit or the predicate's heading part fails for
+  /// min_dwell; r_exit defaults to r_detection (no distance hysteresis). m
+  std::optional<double> r_exit;
+  double min_dwell = 0.5;  ///< minimum time in avoidance before switching back, s
+  /// Sign convention of alpha_o (REPRODUCTION.md #6 fixes heading_to_obstacle).
+  AlphaConvention alpha = AlphaConvention::heading_to_obstacle;
+};
+
+struct SensorSpec {
+  int rays = 36;               ///< beams, evenly spread over fov
+  double range = 3.0;          ///< m
+  double fov = 6.283185307179586;  ///< field of view centred on the heading, rad (2 pi = 360 deg)
+  double noise_std = 0.0;      ///< Gaussian range noise, m
+  bool detect_robots = false;  ///< rays also hit other robots
+  double period = 0.0;         ///< update period, s; 0 = every control step
+};
+
+enum class ObstacleShape { circle, box, polygon };
+
+struct Obstacle {
+  ObstacleShape shape = ObstacleShape::circle;
+  Eigen::Vector2d center{0.0, 0.0};  ///< circle, box: m
+  double radius = 0.0;               ///< circle: m
+  Eigen::Vector2d size{0.0, 0.0};    ///< box: full width and height, m
+  double angle = 0.0;                ///< box: rad
+  std::vector<Eigen::Vector2d> vertices;  ///< polygon: world coordinates, m
+};
+
+/// Optional rectangular arena: four static walls around [min, max].
+struct ArenaSpec {
+  bool enabled = false;
+  Eigen::Vector2d min{-50.0, -50.0};  ///< m
+  Eigen::Vector2d max{50.0, 50.0};    ///< m
+  double wall_thickness = 0.5;        ///< m
+};
+
+struct RecordSpec {
+  double every = 0.05;  ///< trajectory sample period, s (rounded to a whole number of steps)
+};
+
+struct MetricsSpec {
+  /// formation_error tolerance for `converged`, m; absent = the documented default.
+  std::optional<double> tolerance;
+};
+
+struct KinematicSpec {
+  /// Local error tolerance of the adaptive integrator (absolute, m and rad).
+  double tolerance = 1e-9;
+  /// Wheel-speed saturation as in box2d (off = the paper's unbounded model).
+  bool saturate = false;
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  std::string source;       ///< file the scenario came from ("" when built in code)
+  double duration = 10.0;   ///< simulated time, s
+  double dt = 0.01;         ///< control period, s
+  std::uint64_t seed = 1;
+  Physics physics = Physics::box2d;
+  RobotModel model;
+  std::vector<Pose> poses;             ///< explicit poses; filled from `generate` when given
+  std::optional<GenerateSpec> generate;
+  GraphSpec graph;
+  ControllerSpec controller;
+  AvoidanceSpec avoidance;
+  SensorSpec sensor;
+  std::vector<Obstacle> obstacles;
+  ArenaSpec arena;
+  RecordSpec record;
+  MetricsSpec metrics;
+  KinematicSpec kinematic;
+
+  int robot_count() const { return static_cast<int>(poses.size()); }
+  /// Number of control steps, rounded to the nearest whole step.
+  std::int64_t step_count() const;
+  /// Control steps between two trajectory samples (>= 1).
+  std::int64_t record_stride() const;
+};
+
+const char* to_string(Physics);
+const char* to_string(Law);
+const char* to_string(Bearing);
+const char* to_string(ThetaDSign);
+const char* to_string(Sensing);
+const char* to_string(GraphKind);
+const char* to_string(Layout);
+const char* to_string(ObstacleShape);
+const char* to_string(AlphaConvention);
+
+}  // namespace swarmbox

@@ -1,0 +1,1 @@
+swarmbox_add_test(test_layering SOURCES test_layering.cpp)

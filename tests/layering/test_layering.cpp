@@ -1,0 +1,53 @@
+// DESIGN.md's dependency direction: app -> sim -> controllers, app -> render -> recording.
+// Only sim/ may include Box2D; controllers/ and render/ never do.
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> files_including(const std::string& folder, const std::regex& pattern) {
+  std::vector<std::string> hits;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(SWARMBOX_SOURCE_DIR) / folder)) {
+    if (!entry.is_regular_file()) continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    while (std::getline(in, line))
+      if (std::regex_search(line, pattern)) hits.push_back(entry.path().string() + ": " + line);
+  }
+  return hits;
+}
+
+const std::regex kBox2dInclude(R"(#\s*include\s*[<"]box2d)");
+
+}  // namespace
+
+TEST(Layering, ControllersNeverIncludeBox2d) {
+  EXPECT_EQ(files_including("controllers", kBox2dInclude), std::vector<std::string>{});
+}
+
+TEST(Layering, RenderNeverIncludesBox2d) {
+  EXPECT_EQ(files_including("render", kBox2dInclude), std::vector<std::string>{});
+}
+
+TEST(Layering, ControllersNeverIncludeSimOrRender) {
+  const std::regex upward(R"(#\s*include\s*"(sim|render|app)/)");
+  EXPECT_EQ(files_including("controllers", upward), std::vector<std::string>{});
+}
+
+TEST(Layering, RenderNeverIncludesThePhysicsSide) {
+  // render/ may read sim/recording.hpp (plain data) and nothing else of sim/.
+  const std::regex sim_include(R"(#\s*include\s*"sim/(?!recording\.hpp"))");
+  EXPECT_EQ(files_including("render", sim_include), std::vector<std::string>{});
+}
+
+TEST(Layering, TheCheckSeesAnInclude) {
+  // Guards the guard: the pattern must match what sim/ really writes.
+  EXPECT_TRUE(std::regex_search(std::string("#include <box2d/box2d.h>"), kBox2dInclude));
+}
