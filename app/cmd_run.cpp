@@ -2,6 +2,8 @@
 
 namespace swarmbox::app {
 
-void setup_run(CLI::App& app) { app.add_subcommand("run", "(not implemented yet)"); }
+void setup_run(CLI::App& app) {
+  app.add_subcommand("run", "(not implemented yet)");
+}
 
 }  // namespace swarmbox::app

@@ -8,7 +8,9 @@ namespace swarmbox {
 
 namespace {
 
-Eigen::Vector2d heading_vector(double theta) { return {std::cos(theta), std::sin(theta)}; }
+Eigen::Vector2d heading_vector(double theta) {
+  return {std::cos(theta), std::sin(theta)};
+}
 
 }  // namespace
 
@@ -24,7 +26,9 @@ double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Beari
   return std::atan(dy / dx);
 }
 
-double attractive_potential_eq5(const Eigen::Vector2d& d) { return 0.5 * d.squaredNorm(); }
+double attractive_potential_eq5(const Eigen::Vector2d& d) {
+  return 0.5 * d.squaredNorm();
+}
 
 double repulsive_potential_eq8(const Eigen::Vector2d& d, double c) {
   return 0.5 * std::exp(c - d.squaredNorm());

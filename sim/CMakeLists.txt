@@ -8,6 +8,14 @@ target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
 add_library(swarmbox_sim STATIC
   scenario.cpp
   metrics.cpp
+  json.cpp
+  spatial_grid.cpp
+  graph.cpp
+  formation_metrics.cpp
+  kinematic_backend.cpp
+  simulation.cpp
+  output.cpp
+  pending.cpp
 )
 target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarmbox_sim

@@ -12,7 +12,9 @@ namespace swarmbox {
 
 const char* const kTrajectoryCsvHeader = "t,robot,x,y,theta,u,omega,mode,u_cmd,omega_cmd,slip";
 
-const char* to_string(Mode mode) { return mode == Mode::avoid ? "avoid" : "formation"; }
+const char* to_string(Mode mode) {
+  return mode == Mode::avoid ? "avoid" : "formation";
+}
 
 namespace {
 
@@ -125,8 +127,8 @@ Recording read_trajectory_csv(const std::string& path) {
       robots_in_sample = 0;
     }
     if (robot != robots_in_sample)
-      throw InputError(where + ": expected robot " + std::to_string(robots_in_sample) +
-                       ", got " + std::to_string(robot));
+      throw InputError(where + ": expected robot " + std::to_string(robots_in_sample) + ", got " +
+                       std::to_string(robot));
     ++robots_in_sample;
     RobotSample s;
     s.x = parse_number(fields[2], where);
@@ -134,10 +136,13 @@ Recording read_trajectory_csv(const std::string& path) {
     s.theta = parse_number(fields[4], where);
     s.u = parse_number(fields[5], where);
     s.omega = parse_number(fields[6], where);
-    if (fields[7] == "avoid") s.mode = Mode::avoid;
-    else if (fields[7] == "formation") s.mode = Mode::formation;
-    else throw InputError(where + ": mode must be formation or avoid, got \"" +
-                          std::string(fields[7]) + "\"");
+    if (fields[7] == "avoid")
+      s.mode = Mode::avoid;
+    else if (fields[7] == "formation")
+      s.mode = Mode::formation;
+    else
+      throw InputError(where + ": mode must be formation or avoid, got \"" +
+                       std::string(fields[7]) + "\"");
     if (has_extras && fields.size() >= expected.size()) {
       s.u_cmd = parse_number(fields[8], where);
       s.omega_cmd = parse_number(fields[9], where);

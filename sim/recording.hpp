@@ -13,11 +13,11 @@ enum class Mode : std::uint8_t { formation = 0, avoid = 1 };
 const char* to_string(Mode);
 
 struct RobotSample {
-  double x = 0.0;          ///< m
-  double y = 0.0;          ///< m
-  double theta = 0.0;      ///< rad, unwrapped as integrated
-  double u = 0.0;          ///< achieved forward speed, m/s
-  double omega = 0.0;      ///< achieved turn rate, rad/s
+  double x = 0.0;      ///< m
+  double y = 0.0;      ///< m
+  double theta = 0.0;  ///< rad, unwrapped as integrated
+  double u = 0.0;      ///< achieved forward speed, m/s
+  double omega = 0.0;  ///< achieved turn rate, rad/s
   Mode mode = Mode::formation;
   double u_cmd = 0.0;      ///< commanded forward speed (law output), m/s
   double omega_cmd = 0.0;  ///< commanded turn rate (law output), rad/s

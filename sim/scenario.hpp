@@ -43,22 +43,22 @@ struct Edge {
 };
 
 struct RobotModel {
-  double radius = 0.2;             ///< circular footprint radius, m
-  double wheel_base = 0.3;         ///< distance between the two drive wheels, m
-  double mass = 4.0;               ///< kg
-  double max_wheel_speed = 2.0;    ///< wheel rim speed limit, m/s (box2d; kinematic if saturate)
-  double max_wheel_force = 20.0;   ///< traction force limit per wheel, N (box2d)
-  double lateral_friction = 0.8;   ///< sideways grip coefficient (x weight share), 1 (box2d)
+  double radius = 0.2;            ///< circular footprint radius, m
+  double wheel_base = 0.3;        ///< distance between the two drive wheels, m
+  double mass = 4.0;              ///< kg
+  double max_wheel_speed = 2.0;   ///< wheel rim speed limit, m/s (box2d; kinematic if saturate)
+  double max_wheel_force = 20.0;  ///< traction force limit per wheel, N (box2d)
+  double lateral_friction = 0.8;  ///< sideways grip coefficient (x weight share), 1 (box2d)
   /// Optional convex footprint polygon in the body frame (x forward), m; empty = circle.
   std::vector<Eigen::Vector2d> footprint;
 };
 
 /// robots.generate: seeded placement of many robots.
 struct GenerateSpec {
-  int count = 0;                 ///< number of robots
+  int count = 0;  ///< number of robots
   Layout layout = Layout::random_disk;
-  double radius = 10.0;          ///< disk/circle radius; grid: half-width of the square, m
-  double min_spacing = 1.0;      ///< minimum centre distance between robots, m
+  double radius = 10.0;              ///< disk/circle radius; grid: half-width of the square, m
+  double min_spacing = 1.0;          ///< minimum centre distance between robots, m
   Eigen::Vector2d center{0.0, 0.0};  ///< m
   std::optional<double> heading;     ///< rad; absent = random (random_disk) or outward (circle)
 };
@@ -103,22 +103,22 @@ struct AvoidanceSpec {
 };
 
 struct SensorSpec {
-  int rays = 36;               ///< beams, evenly spread over fov
-  double range = 3.0;          ///< m
+  int rays = 36;                   ///< beams, evenly spread over fov
+  double range = 3.0;              ///< m
   double fov = 6.283185307179586;  ///< field of view centred on the heading, rad (2 pi = 360 deg)
-  double noise_std = 0.0;      ///< Gaussian range noise, m
-  bool detect_robots = false;  ///< rays also hit other robots
-  double period = 0.0;         ///< update period, s; 0 = every control step
+  double noise_std = 0.0;          ///< Gaussian range noise, m
+  bool detect_robots = false;      ///< rays also hit other robots
+  double period = 0.0;             ///< update period, s; 0 = every control step
 };
 
 enum class ObstacleShape { circle, box, polygon };
 
 struct Obstacle {
   ObstacleShape shape = ObstacleShape::circle;
-  Eigen::Vector2d center{0.0, 0.0};  ///< circle, box: m
-  double radius = 0.0;               ///< circle: m
-  Eigen::Vector2d size{0.0, 0.0};    ///< box: full width and height, m
-  double angle = 0.0;                ///< box: rad
+  Eigen::Vector2d center{0.0, 0.0};       ///< circle, box: m
+  double radius = 0.0;                    ///< circle: m
+  Eigen::Vector2d size{0.0, 0.0};         ///< box: full width and height, m
+  double angle = 0.0;                     ///< box: rad
   std::vector<Eigen::Vector2d> vertices;  ///< polygon: world coordinates, m
 };
 
@@ -148,13 +148,13 @@ struct KinematicSpec {
 
 struct Scenario {
   std::string name = "unnamed";
-  std::string source;       ///< file the scenario came from ("" when built in code)
-  double duration = 10.0;   ///< simulated time, s
-  double dt = 0.01;         ///< control period, s
+  std::string source;      ///< file the scenario came from ("" when built in code)
+  double duration = 10.0;  ///< simulated time, s
+  double dt = 0.01;        ///< control period, s
   std::uint64_t seed = 1;
   Physics physics = Physics::box2d;
   RobotModel model;
-  std::vector<Pose> poses;             ///< explicit poses; filled from `generate` when given
+  std::vector<Pose> poses;  ///< explicit poses; filled from `generate` when given
   std::optional<GenerateSpec> generate;
   GraphSpec graph;
   ControllerSpec controller;

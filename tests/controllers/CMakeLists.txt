@@ -1,1 +1,1 @@
-# tests of controllers/
+swarmbox_add_test(test_controllers SOURCES test_laws.cpp test_supervisor.cpp LIBS swarmbox_controllers)

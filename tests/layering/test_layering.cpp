@@ -14,7 +14,8 @@ namespace {
 
 std::vector<std::string> files_including(const std::string& folder, const std::regex& pattern) {
   std::vector<std::string> hits;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(SWARMBOX_SOURCE_DIR) / folder)) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(SWARMBOX_SOURCE_DIR) / folder)) {
     if (!entry.is_regular_file()) continue;
     std::ifstream in(entry.path());
     std::string line;

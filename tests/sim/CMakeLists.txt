@@ -1,1 +1,3 @@
-# tests of sim/
+swarmbox_add_test(test_sim_core
+  SOURCES test_kinematic_paper.cpp test_graph.cpp test_formation_metrics.cpp test_recording.cpp
+  LIBS swarmbox_sim)

@@ -1,0 +1,138 @@
+// The laws on hand-built observations: no simulator, no Box2D.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "controllers/laws.hpp"
+
+namespace swarmbox {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+RobotObservation observe(Eigen::Vector2d position, double theta,
+                         const std::vector<NeighbourObservation>& neighbours) {
+  return {position, theta, neighbours};
+}
+
+TEST(BearingEq4, Atan2PointsAtTheNeighbourAndArctanIsALineDirection) {
+  const Eigen::Vector2d origin(0, 0);
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, {-1, 0}, Bearing::atan2), pi);
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, {-1, 0}, Bearing::arctan), 0.0);  // behind = ahead
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, {-1, -1}, Bearing::atan2), -3 * pi / 4);
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, {-1, -1}, Bearing::arctan), pi / 4);
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, {0, 2}, Bearing::arctan), pi / 2);
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, {0, -2}, Bearing::arctan), -pi / 2);
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, origin, Bearing::arctan), 0.0);  // arctan(0/0) := 0
+  EXPECT_DOUBLE_EQ(bearing_eq4(origin, origin, Bearing::atan2), 0.0);
+}
+
+TEST(KdEq10, ZeroAtTheSquaredSpacingOneFarAwayVeryNegativeClose) {
+  EXPECT_DOUBLE_EQ(k_d_eq10(8.0, 8.0), 0.0);
+  EXPECT_NEAR(k_d_eq10(100.0, 8.0), 1.0, 1e-30);
+  EXPECT_NEAR(k_d_eq10(0.0, 8.0), 1.0 - std::exp(8.0), 1e-9);  // about -2980 (REPRODUCTION #7)
+  EXPECT_DOUBLE_EQ(k_d_eq10(0.0, 8.0, 50.0), -50.0);
+  EXPECT_DOUBLE_EQ(k_d_eq10(100.0, 8.0, 0.5), 0.5);
+}
+
+TEST(PotentialsEq5Eq8, BalanceWhereTheSquaredDistanceIsC) {
+  const double c = 4.0;
+  const Eigen::Vector2d at_spacing(2.0, 0.0);  // ||d||^2 = c
+  EXPECT_DOUBLE_EQ(attractive_potential_eq5(at_spacing), 2.0);
+  EXPECT_DOUBLE_EQ(repulsive_potential_eq8(at_spacing, c), 0.5);
+  EXPECT_GT(repulsive_potential_eq8({0.5, 0.0}, c), repulsive_potential_eq8({1.5, 0.0}, c));
+}
+
+TEST(RendezvousEq6, DrivesTowardsANeighbourAheadAndTurnsTowardsItsBearing) {
+  const std::vector<NeighbourObservation> ahead{{{3.0, 0.0}, 0.0}};
+  const UnicycleCommand towards = rendezvous_eq6(observe({0, 0}, 0.0, ahead), {});
+  EXPECT_DOUBLE_EQ(towards.u, 3.0);  // -d . t = 3
+  EXPECT_DOUBLE_EQ(towards.omega, 0.0);
+  const std::vector<NeighbourObservation> left{{{0.0, 2.0}, 0.0}};
+  const UnicycleCommand turn = rendezvous_eq6(observe({0, 0}, 0.0, left), {});
+  EXPECT_DOUBLE_EQ(turn.u, 0.0);
+  EXPECT_DOUBLE_EQ(turn.omega, pi / 2);  // -(0 - pi/2)
+  // Two neighbours: the sums of eq. (6).
+  const std::vector<NeighbourObservation> two{{{3.0, 0.0}, 0.0}, {{0.0, 2.0}, 0.0}};
+  const UnicycleCommand both = rendezvous_eq6(observe({0, 0}, 0.0, two), {});
+  EXPECT_DOUBLE_EQ(both.u, 3.0);
+  EXPECT_DOUBLE_EQ(both.omega, pi / 2);
+}
+
+TEST(RendezvousEq6, UsesTheRawUnwrappedHeading) {
+  const std::vector<NeighbourObservation> ahead{{{3.0, 0.0}, 0.0}};
+  const UnicycleCommand wound = rendezvous_eq6(observe({0, 0}, 2 * pi, ahead), {});
+  EXPECT_NEAR(wound.omega, -2 * pi, 1e-12);  // not wrapped to 0 (REPRODUCTION #8)
+}
+
+TEST(FormationEq9, RestsAtTheSpacingAndRepelsWhenTooClose) {
+  const double c = 4.0;
+  const std::vector<NeighbourObservation> at_spacing{{{2.0, 0.0}, c}};
+  const UnicycleCommand rest = formation_eq9(observe({0, 0}, 0.3, at_spacing), {});
+  EXPECT_NEAR(rest.u, 0.0, 1e-12);
+  EXPECT_NEAR(rest.omega, -0.3, 1e-12);  // k_d = 0: heading consensus to 0
+  const std::vector<NeighbourObservation> close{{{1.0, 0.0}, c}};
+  EXPECT_LT(formation_eq9(observe({0, 0}, 0.0, close), {}).u, 0.0);  // backs away
+  const std::vector<NeighbourObservation> far{{{5.0, 0.0}, c}};
+  EXPECT_GT(formation_eq9(observe({0, 0}, 0.0, far), {}).u, 0.0);
+}
+
+TEST(FormationTravelEq11, CorrectedSignSteersToThetaDAndPrintedToMinusThetaD) {
+  const double c = 8.0;
+  const std::vector<NeighbourObservation> at_spacing{{{std::sqrt(c), 0.0}, c}};
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = pi / 4;
+  const UnicycleCommand corrected = formation_travel_eq11(observe({0, 0}, 0.0, at_spacing), params);
+  EXPECT_NEAR(corrected.u, 0.5, 1e-12);
+  EXPECT_NEAR(corrected.omega, pi / 4, 1e-12);  // -(0) + (1 - 0) pi/4
+  params.theta_d_sign = ThetaDSign::printed;
+  const UnicycleCommand printed = formation_travel_eq11(observe({0, 0}, 0.0, at_spacing), params);
+  EXPECT_NEAR(printed.omega, -pi / 4, 1e-12);  // (k_d - 1) theta_d
+  // At theta = theta_d the corrected law is at rest in heading.
+  params.theta_d_sign = ThetaDSign::corrected;
+  EXPECT_NEAR(formation_travel_eq11(observe({0, 0}, pi / 4, at_spacing), params).omega, 0.0, 1e-12);
+}
+
+TEST(InvariantEq13, ApproachesWhenFarRetreatsWhenCloseTurnsTowardsTheNeighbour) {
+  const double c = 1.0;
+  const std::vector<LocalNeighbourObservation> far{{{3.0, 0.0}, c}};
+  const UnicycleCommand approach = invariant_eq13(far, {});
+  EXPECT_GT(approach.u, 0.9);
+  EXPECT_DOUBLE_EQ(approach.omega, 0.0);
+  const std::vector<LocalNeighbourObservation> close{{{0.5, 0.0}, c}};
+  EXPECT_LT(invariant_eq13(close, {}).u, 0.0);
+  const std::vector<LocalNeighbourObservation> left{{{0.0, 2.0}, c}};
+  const UnicycleCommand turn = invariant_eq13(left, {});
+  EXPECT_NEAR(turn.u, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(turn.omega, 1.0);
+  const std::vector<LocalNeighbourObservation> at_spacing{{{0.6, 0.8}, c}};
+  EXPECT_NEAR(invariant_eq13(at_spacing, {}).u, 0.0, 1e-12);
+}
+
+TEST(AvoidanceEq14, DrivesAlongTheObstacleWhenItIsAbeam) {
+  const UnicycleCommand abeam = avoidance_eq14(pi / 2, 0.5);
+  EXPECT_NEAR(abeam.u, 0.5, 1e-12);
+  EXPECT_NEAR(abeam.omega, 0.0, 1e-12);
+  const UnicycleCommand ahead = avoidance_eq14(0.0, 0.5);
+  EXPECT_NEAR(ahead.u, 0.0, 1e-12);
+  EXPECT_NEAR(ahead.omega, 1.0, 1e-12);
+}
+
+TEST(AlphaO, IsTheSignedAngleFromHeadingToObstacle) {
+  EXPECT_NEAR(alpha_o_of({0.0, 1.0}, 0.0), pi / 2, 1e-12);
+  EXPECT_NEAR(alpha_o_of({1.0, 0.0}, pi / 2), -pi / 2, 1e-12);
+  EXPECT_NEAR(alpha_o_of({-1.0, 0.0}, 4 * pi + 0.1), pi - 0.1, 1e-12);  // wrapped
+}
+
+TEST(WrapAngle, MapsIntoMinusPiToPi) {
+  EXPECT_NEAR(wrap_angle(3 * pi), pi, 1e-12);
+  EXPECT_NEAR(wrap_angle(-pi), pi, 1e-12);
+  EXPECT_NEAR(wrap_angle(2 * pi + 0.25), 0.25, 1e-12);
+  EXPECT_NEAR(wrap_angle(-2 * pi - 0.25), -0.25, 1e-12);
+}
+
+}  // namespace
+}  // namespace swarmbox
