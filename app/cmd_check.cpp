@@ -1,9 +1,67 @@
+// swarmbox check: parse and validate scenario files, report the graph against Assumption 1.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
 #include "app/commands.hpp"
+#include "app/scenario_lookup.hpp"
+#include "sim/errors.hpp"
+#include "sim/graph.hpp"
+#include "sim/scenario_yaml.hpp"
 
 namespace swarmbox::app {
 
+struct CheckCommandOptions {
+  std::vector<std::string> scenarios;
+  std::vector<std::string> sets;
+};
+
+namespace {
+
+const char* yes_no(bool value) { return value ? "yes" : "no"; }
+
+void check_command(const CheckCommandOptions& options) {
+  std::vector<Override> overrides;
+  for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
+  std::vector<std::string> problems;
+  for (const std::string& name : options.scenarios) {
+    try {
+      const std::string path = resolve_scenario(name);
+      const Scenario scenario = load_scenario_file(path, overrides);
+      const GraphReport report = analyse_graph(scenario);
+      std::printf("%s: ok: \"%s\", %d robots, law %s, physics %s, %.6g s at dt %.6g s\n",
+                  path.c_str(), scenario.name.c_str(), scenario.robot_count(),
+                  to_string(scenario.controller.law), to_string(scenario.physics),
+                  scenario.duration, scenario.dt);
+      std::printf("  graph %s%s: %zu edges, balanced %s, strongly connected %s\n",
+                  to_string(scenario.graph.kind),
+                  report.time_varying ? " (time-varying; at the initial poses)" : "", report.edges,
+                  yes_no(report.balanced), yes_no(report.strongly_connected));
+      for (const std::string& warning : feasibility_warnings(scenario, report))
+        std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), warning.c_str());
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.messages().begin(), e.messages().end());
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+}
+
+}  // namespace
+
 void setup_check(CLI::App& app) {
-  app.add_subcommand("check", "(not implemented yet)");
+  auto options = std::make_shared<CheckCommandOptions>();
+  CLI::App* check = app.add_subcommand(
+      "check",
+      "Parse and validate scenario files without running them; report whether the graph meets "
+      "the paper's Assumption 1 (balanced, strongly connected) and warn about infeasible "
+      "formations. Exit code 2 if any file is invalid.");
+  check->add_option("scenarios", options->scenarios, "Scenario files or shipped names")
+      ->required();
+  check->add_option("--set", options->sets, "Override a value before checking (KEY=VALUE)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  check->callback([options] { check_command(*options); });
 }
 
 }  // namespace swarmbox::app

@@ -1,9 +1,92 @@
+// swarmbox run: one scenario -> trajectory.csv, summary.json, scenario.yaml, trajectory.png.
+#include <cctype>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
 #include "app/commands.hpp"
+#include "app/progress.hpp"
+#include "app/scenario_lookup.hpp"
+#include "sim/errors.hpp"
+#include "sim/scenario_yaml.hpp"
+#include "sim/simulation.hpp"
 
 namespace swarmbox::app {
 
+struct RunCommandOptions {
+  std::string scenario = kDefaultScenario;
+  std::string output_dir;  ///< empty = out/<scenario name>
+  std::vector<std::string> sets;
+  std::string physics;  ///< empty = as in the file
+  bool no_png = false;
+  bool plots = false;
+  bool quiet = false;
+};
+
+namespace {
+
+std::string default_output_dir(const std::string& scenario_name) {
+  std::string safe;
+  for (char ch : scenario_name)
+    safe += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.')
+                ? ch
+                : '_';
+  if (safe.empty() || safe == "." || safe == "..") safe = "run";
+  return "out/" + safe;
+}
+
+void run_command(const RunCommandOptions& options) {
+  std::vector<Override> overrides;
+  for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
+  if (!options.physics.empty()) overrides.push_back({"physics", options.physics});
+  const std::string path = resolve_scenario(options.scenario);
+  const Scenario scenario = load_scenario_file(path, overrides);
+  const std::string dir =
+      options.output_dir.empty() ? default_output_dir(scenario.name) : options.output_dir;
+
+  ProgressBar bar(scenario.name, options.quiet);
+  RunOptions run_options;
+  if (bar.enabled()) run_options.progress = [&](double fraction) { bar.update(fraction); };
+  const RunResult result = run_scenario(scenario, run_options);
+  bar.finish();
+
+  write_run_outputs(dir, scenario, result);
+  if (options.quiet) return;
+  const Metrics& m = result.metrics;
+  std::printf("%s: %d robots, %s, %s, %.1f s simulated in %.3f s\n", scenario.name.c_str(),
+              scenario.robot_count(), to_string(scenario.controller.law),
+              to_string(scenario.physics), scenario.duration, result.wall_seconds);
+  std::printf("  formation_error %.4g m (tolerance %.3g m), %s", m.formation_error, m.tolerance,
+              m.converged ? "converged" : "not converged");
+  if (m.convergence_time) std::printf(" at t = %.2f s", *m.convergence_time);
+  std::printf("\n  wrote %s/{trajectory.csv,summary.json,scenario.yaml}\n", dir.c_str());
+}
+
+}  // namespace
+
 void setup_run(CLI::App& app) {
-  app.add_subcommand("run", "(not implemented yet)");
+  auto options = std::make_shared<RunCommandOptions>();
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Run one scenario and write trajectory.csv, summary.json, scenario.yaml and "
+      "trajectory.png into the output folder.");
+  run->add_option("scenario", options->scenario,
+                  "Scenario file, or the name of a shipped one (see `swarmbox list`)")
+      ->capture_default_str();
+  run->add_option("-o,--output", options->output_dir,
+                  "Output folder (default: out/<scenario name>)");
+  run->add_option("--set", options->sets,
+                  "Override a scenario value: --set controller.c=4 --set robots.poses.0.2=90deg")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  run->add_option("--physics", options->physics, "Backend, overriding the file")
+      ->check(CLI::IsMember({"box2d", "kinematic"}));
+  run->add_flag("--no-png", options->no_png, "Do not render trajectory.png");
+  run->add_flag("--plots", options->plots,
+                "Also render formation_error.png and headings.png (time series)");
+  run->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stdout");
+  run->callback([options] { run_command(*options); });
 }
 
 }  // namespace swarmbox::app

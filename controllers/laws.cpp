@@ -8,8 +8,13 @@ namespace swarmbox {
 
 namespace {
 
-Eigen::Vector2d heading_vector(double theta) {
-  return {std::cos(theta), std::sin(theta)};
+Eigen::Vector2d heading_vector(double theta) { return {std::cos(theta), std::sin(theta)}; }
+
+/// phi_ij of eq. (4) on the branch the caller holds (see NeighbourObservation::bearing_branch).
+double phi_of(const RobotObservation& robot, const NeighbourObservation& neighbour,
+              const LawParameters& params) {
+  return bearing_on_branch(bearing_eq4(robot.position, neighbour.position, params.bearing),
+                           neighbour.bearing_branch, params.bearing);
 }
 
 }  // namespace
@@ -24,6 +29,12 @@ double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Beari
     return dy > 0.0 ? std::numbers::pi / 2 : -std::numbers::pi / 2;
   }
   return std::atan(dy / dx);
+}
+
+double bearing_on_branch(double phi, double branch, Bearing bearing) {
+  if (std::isnan(branch)) return phi;
+  const double period = bearing == Bearing::atan2 ? 2.0 * std::numbers::pi : std::numbers::pi;
+  return phi - period * std::round((phi - branch) / period);
 }
 
 double attractive_potential_eq5(const Eigen::Vector2d& d) {
@@ -46,7 +57,7 @@ UnicycleCommand rendezvous_eq6(const RobotObservation& robot, const LawParameter
   for (const NeighbourObservation& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     command.u -= d_i.dot(t_i);  // -grad(g_a)^T t_i
-    command.omega -= robot.theta - bearing_eq4(robot.position, neighbour.position, params.bearing);
+    command.omega -= robot.theta - phi_of(robot, neighbour, params);
   }
   return command;
 }
@@ -57,7 +68,7 @@ UnicycleCommand formation_eq9(const RobotObservation& robot, const LawParameters
   for (const NeighbourObservation& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
-    const double phi_ij = bearing_eq4(robot.position, neighbour.position, params.bearing);
+    const double phi_ij = phi_of(robot, neighbour, params);
     command.u -= d_i.dot(t_i) * k_d;
     command.omega -= robot.theta - k_d * phi_ij;
   }
@@ -72,7 +83,7 @@ UnicycleCommand formation_travel_eq11(const RobotObservation& robot, const LawPa
   for (const NeighbourObservation& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
-    const double phi_ij = bearing_eq4(robot.position, neighbour.position, params.bearing);
+    const double phi_ij = phi_of(robot, neighbour, params);
     command.u -= d_i.dot(t_i) * k_d;
     command.omega += -(robot.theta - k_d * phi_ij) + sign * (1.0 - k_d) * params.theta_d;
   }

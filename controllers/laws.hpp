@@ -8,6 +8,7 @@
 // neighbour j the difference d_i = r_i - r_j.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <span>
 
@@ -44,6 +45,11 @@ struct UnicycleCommand {
 struct NeighbourObservation {
   Eigen::Vector2d position{0.0, 0.0};  ///< r_j, m
   double c = 0.0;  ///< equilibrium squared distance of this edge, m^2 (eqs. 8, 10)
+  /// Branch of phi_ij to stay on, rad (NaN = none). Eq. (4) jumps by 2 pi (atan2) or pi
+  /// (arctan) when the neighbour crosses a ray; an integrator that evaluates the law inside a
+  /// control period passes the bearing seen at the period's start, so the law is smooth within
+  /// the period and the jump happens between periods, as on a sampled controller.
+  double bearing_branch = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What robot i knows at the instant the law is evaluated.
@@ -72,6 +78,10 @@ struct LawParameters {
 /// Eq. (4): bearing of neighbour j seen from robot i. arctan(0/0) := 0 as in the paper's [3];
 /// for Bearing::arctan a vertical line (x_j = x_i, y_j != y_i) gives +-pi/2.
 double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Bearing bearing);
+
+/// phi (from bearing_eq4) moved by whole periods of the bearing (2 pi for atan2, pi for arctan)
+/// to lie within half a period of `branch`; phi itself when branch is NaN.
+double bearing_on_branch(double phi, double branch, Bearing bearing);
 
 /// Eq. (5): attractive potential g_a = 1/2 ||d||^2.
 double attractive_potential_eq5(const Eigen::Vector2d& d);

@@ -35,6 +35,11 @@ class ClosedLoop {
   virtual ~ClosedLoop() = default;
   /// Writes the command of every robot for poses (x, y, theta) given in `states`.
   virtual void commands(std::span<const RobotState> states, std::span<Command> out) const = 0;
+  /// The loop holds the branch of its discontinuous terms (the jump of eq. (4)'s bearing when a
+  /// neighbour crosses a ray) so that it is smooth between rebranch() calls. An integrator asks
+  /// whether a jump is due at these poses, locates it in time, then takes it with rebranch().
+  virtual bool jump_due(std::span<const RobotState> states) const = 0;
+  virtual void rebranch(std::span<const RobotState> states) = 0;
 };
 
 /// Event counters a backend accumulates over the run.
@@ -52,7 +57,7 @@ class Backend {
   virtual std::span<const RobotState> states() const = 0;
   /// Act + physics: hold `commands` (computed from states() at the start of the step) for dt.
   /// A backend may re-evaluate `loop` at intermediate poses (the kinematic one does).
-  virtual void advance(double dt, std::span<const Command> commands, const ClosedLoop& loop) = 0;
+  virtual void advance(double dt, std::span<const Command> commands, ClosedLoop& loop) = 0;
   virtual BackendCounters counters() const = 0;
 };
 

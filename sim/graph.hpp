@@ -34,6 +34,8 @@ class CommunicationGraph {
     return {edge_c_.data() + offsets_[i], edge_c_.data() + offsets_[i + 1]};
   }
   std::size_t edge_count() const { return targets_.size(); }
+  /// Index of robot i's first edge in the graph's edge order (for per-edge data).
+  std::size_t row_start(int i) const { return static_cast<std::size_t>(offsets_[i]); }
 
  private:
   void finish_rows();

@@ -34,6 +34,9 @@ constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -
                  e6 = 22.0 / 525, e7 = -1.0 / 40;
 static_assert(c2 > 0 && c3 > 0 && c4 > 0 && c5 > 0);  // stages are only used through a_ij
 
+/// Bearing jumps per control period that are located in time (see advance()).
+constexpr int kLocatedJumpsPerPeriod = 2;
+
 /// Internal steps allowed in one control period before the run is declared too stiff.
 constexpr int kMaxInternalSteps = 200000;
 
@@ -42,6 +45,8 @@ class KinematicBackend final : public Backend {
   explicit KinematicBackend(const Scenario& scenario)
       : n_(scenario.robot_count()),
         tolerance_(scenario.kinematic.tolerance),
+        min_step_(scenario.kinematic.min_step),
+        locate_jumps_(scenario.robot_count() <= scenario.kinematic.locate_jumps_up_to),
         saturate_(scenario.kinematic.saturate),
         half_wheel_base_(0.5 * scenario.model.wheel_base),
         max_wheel_speed_(scenario.model.max_wheel_speed),
@@ -65,11 +70,12 @@ class KinematicBackend final : public Backend {
 
   BackendCounters counters() const override { return {}; }
 
-  void advance(double dt, std::span<const Command> commands, const ClosedLoop& loop) override {
+  void advance(double dt, std::span<const Command> commands, ClosedLoop& loop) override {
     // k1 at the period's start is the command the step loop already computed.
     for (int i = 0; i < n_; ++i) derivative(i, commands[i], y_, k1_);
     double t = 0.0;
     int steps = 0;
+    int jumps = 0;
     while (t < dt) {
       if (++steps > kMaxInternalSteps)
         throw RuntimeFailure("kinematic integrator needed more than " +
@@ -78,20 +84,33 @@ class KinematicBackend final : public Backend {
                              "stiff (try a smaller controller.c or set controller.gain_limit)");
       const bool last = t + h_ >= dt * (1.0 - 1e-12);
       const double h = last ? dt - t : h_;
-      const double error = try_step(h, loop);
-      if (error <= 1.0) {
+      double error = try_step(h, loop);
+      // A bearing jump inside this step: shrink the step until the jump is located to within
+      // min_step, then take it between two steps (event location by bisection). A law that
+      // chatters on its discontinuity would ask for this at every step, so only the first
+      // kLocatedJumpsPerPeriod jumps of a period are located; later ones happen at step ends.
+      // In a large swarm some bearing jumps in nearly every step, and locating each would hold
+      // the whole swarm's step at min_step: there (more than locate_jumps_up_to robots) jumps
+      // are taken at internal step ends, as a sampled controller would take them.
+      const bool jump = error <= 1.0 && loop.jump_due(publish(y_new_, scratch_states_));
+      if (jump && locate_jumps_ && h > min_step_ && jumps < kLocatedJumpsPerPeriod)
+        error = 2.0;  // reject; the step halves towards the jump
+      if (error <= 1.0 || h <= min_step_) {
         t = last ? dt : t + h;
         y_.swap(y_new_);
-        k1_.swap(k7_);  // first same as last
+        k1_.swap(k7_);  // first same as last ...
+        if (jump) {  // ... unless a bearing jumped: then the law changes here
+          ++jumps;
+          loop.rebranch(publish(y_, scratch_states_));
+          evaluate(y_, loop, k1_);
+        }
         // A last step cut short to end the period must not shrink the carried step size.
         const double proposal = std::min(next_step(h, error), dt);
         h_ = last ? std::max(std::min(h_, dt), proposal) : proposal;
+      } else if (jump) {
+        h_ = std::max(0.5 * h, min_step_);
       } else {
-        h_ = next_step(h, error);
-        if (h_ < 1e-14 * std::max(1.0, dt))
-          throw RuntimeFailure(
-              "kinematic integrator step fell below 1e-14 s: the closed loop is "
-              "too stiff (try controller.gain_limit)");
+        h_ = std::max(next_step(h, error), min_step_);
       }
     }
     // Publish the state; the achieved velocities are the closed-loop command at the new state.
@@ -125,16 +144,20 @@ class KinematicBackend final : public Backend {
     out[3 * i + 2] = c.omega;
   }
 
+  std::span<const RobotState> publish(const std::vector<double>& y,
+                                      std::vector<RobotState>& out) const {
+    for (int i = 0; i < n_; ++i) out[i] = {y[3 * i], y[3 * i + 1], y[3 * i + 2], 0.0, 0.0, 0.0};
+    return out;
+  }
+
   void evaluate(const std::vector<double>& y, const ClosedLoop& loop, std::vector<double>& out) {
-    for (int i = 0; i < n_; ++i)
-      scratch_states_[i] = {y[3 * i], y[3 * i + 1], y[3 * i + 2], 0.0, 0.0, 0.0};
-    loop.commands(scratch_states_, commands_);
+    loop.commands(publish(y, scratch_states_), commands_);
     for (int i = 0; i < n_; ++i) derivative(i, commands_[i], y, out);
   }
 
   /// One Dormand-Prince step of size h from y_ (k1_ known); fills y_new_ and k7_ and returns
   /// the scaled error norm (<= 1 accepts).
-  double try_step(double h, const ClosedLoop& loop) {
+  double try_step(double h, ClosedLoop& loop) {
     const std::size_t size = y_.size();
     for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + h * a21 * k1_[s];
     evaluate(stage_, loop, k2_);
@@ -171,6 +194,8 @@ class KinematicBackend final : public Backend {
 
   int n_;
   double tolerance_;
+  double min_step_;
+  bool locate_jumps_;
   bool saturate_;
   double half_wheel_base_;
   double max_wheel_speed_;

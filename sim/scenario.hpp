@@ -140,8 +140,17 @@ struct MetricsSpec {
 };
 
 struct KinematicSpec {
-  /// Local error tolerance of the adaptive integrator (absolute, m and rad).
-  double tolerance = 1e-9;
+  /// Local error tolerance per internal step of the adaptive integrator (m and rad, scaled by
+  /// 1 + |value|).
+  double tolerance = 1e-6;
+  /// Smallest internal step, s: a step this short is accepted even if its error estimate is
+  /// too large (a law sliding along its own discontinuity chatters at this time scale instead
+  /// of stalling the run), and bearing jumps are located in time to within it.
+  double min_step = 1e-5;
+  /// Teams of at most this many robots have each jump of eq. (4)'s bearing located in time to
+  /// within min_step (accurate, and cheap when jumps are rare); larger swarms take the jumps
+  /// at internal step ends (cheap when some bearing jumps nearly every step).
+  int locate_jumps_up_to = 32;
   /// Wheel-speed saturation as in box2d (off = the paper's unbounded model).
   bool saturate = false;
 };

@@ -45,18 +45,48 @@ class ControlStage final : public ClosedLoop {
   ControlStage(const Scenario& scenario, const CommunicationGraph& graph)
       : scenario_(scenario), graph_(graph), params_(law_parameters(scenario.controller)) {}
 
-  /// Sense-stage inputs, fixed for the period.
-  void set_period_inputs(std::span<const char> avoiding, std::span<const Command> held,
-                         std::span<const int> nearest) {
+  /// Sense-stage inputs, fixed for the period: modes, held commands, nearest robots, and the
+  /// branch of every bearing phi_ij at the period's start (see bearing_on_branch).
+  void set_period_inputs(std::span<const RobotState> states, std::span<const char> avoiding,
+                         std::span<const Command> held, std::span<const int> nearest) {
     avoiding_ = avoiding;
     held_ = held;
     nearest_ = nearest;
+    rebranch(states);
     std::size_t widest = 1;
     for (int i = 0; i < graph_.robot_count(); ++i)
       widest = std::max(widest, graph_.neighbours(i).size());
     if (inertial_.size() < widest) {  // grows only when a disk graph gets denser
       inertial_.resize(widest);
       local_.resize(widest);
+    }
+  }
+
+  bool jump_due(std::span<const RobotState> states) const override {
+    if (scenario_.controller.law == Law::invariant) return false;
+    for (int i = 0; i < graph_.robot_count(); ++i) {
+      const auto heard = graph_.neighbours(i);
+      const double* held = branch_.data() + graph_.row_start(i);
+      const Eigen::Vector2d r_i(states[i].x, states[i].y);
+      for (std::size_t e = 0; e < heard.size(); ++e) {
+        const double raw = bearing_eq4(r_i, {states[heard[e]].x, states[heard[e]].y},
+                                       scenario_.controller.bearing);
+        if (bearing_on_branch(raw, held[e], scenario_.controller.bearing) != raw) return true;
+      }
+    }
+    return false;
+  }
+
+  void rebranch(std::span<const RobotState> states) override {
+    if (scenario_.controller.law == Law::invariant) return;
+    branch_.resize(graph_.edge_count());
+    for (int i = 0; i < graph_.robot_count(); ++i) {
+      const auto heard = graph_.neighbours(i);
+      double* branch = branch_.data() + graph_.row_start(i);
+      const Eigen::Vector2d r_i(states[i].x, states[i].y);
+      for (std::size_t e = 0; e < heard.size(); ++e)
+        branch[e] = bearing_eq4(r_i, {states[heard[e]].x, states[heard[e]].y},
+                                scenario_.controller.bearing);
     }
   }
 
@@ -88,8 +118,9 @@ class ControlStage final : public ClosedLoop {
     } else {
       const auto heard = graph_.neighbours(i);
       const auto c = graph_.edge_c(i);
+      const double* branch = branch_.data() + graph_.row_start(i);
       for (std::size_t e = 0; e < heard.size(); ++e)
-        inertial_[e] = {{states[heard[e]].x, states[heard[e]].y}, c[e]};
+        inertial_[e] = {{states[heard[e]].x, states[heard[e]].y}, c[e], branch[e]};
       const RobotObservation observation{{me.x, me.y}, me.theta, {inertial_.data(), heard.size()}};
       switch (law) {
         case Law::rendezvous:
@@ -118,6 +149,7 @@ class ControlStage final : public ClosedLoop {
   // Scratch observations (single-threaded control stage), sized to the widest row.
   mutable std::vector<NeighbourObservation> inertial_;
   mutable std::vector<LocalNeighbourObservation> local_;
+  std::vector<double> branch_;  // per edge, rad
 };
 
 /// Robot pairs whose footprints overlap, for the kinematic backend's contact count (it has no
@@ -203,7 +235,7 @@ class Simulation {
         }
       }
     }
-    control_.set_period_inputs(avoiding_, commands_, nearest_);
+    control_.set_period_inputs(states, avoiding_, commands_, nearest_);
     for (int i = 0; i < n_; ++i)
       if (!avoiding_[i]) commands_[i] = control_.law_command(i, states);
 

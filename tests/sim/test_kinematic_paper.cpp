@@ -67,6 +67,7 @@ TEST(KinematicFig2, LyapunovFunctionNeverIncreases) {
 TEST(KinematicFig2, PrintedArctanBearingStacksTheRobotsOnAVerticalLine) {
   Scenario scenario = fig2();
   scenario.controller.bearing = Bearing::arctan;
+  scenario.duration = 20.0;
   const RunResult result = run_scenario(scenario);
   const auto p = final_positions(result.recording);
   double x_lo = p[0].x(), x_hi = p[0].x(), y_lo = p[0].y(), y_hi = p[0].y();
@@ -74,7 +75,9 @@ TEST(KinematicFig2, PrintedArctanBearingStacksTheRobotsOnAVerticalLine) {
     x_lo = std::min(x_lo, q.x()), x_hi = std::max(x_hi, q.x());
     y_lo = std::min(y_lo, q.y()), y_hi = std::max(y_hi, q.y());
   }
-  EXPECT_LT(x_hi - x_lo, 0.01);  // one vertical line ...
+  // One vertical line (the arctan jump at x_j = x_i keeps omega chattering, so the line is a
+  // few centimetres wide) ...
+  EXPECT_LT(x_hi - x_lo, 0.05);
   EXPECT_GT(y_hi - y_lo, 1.0);   // ... not one point
   EXPECT_FALSE(result.metrics.converged);
 }

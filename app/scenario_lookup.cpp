@@ -1,0 +1,71 @@
+#include "app/scenario_lookup.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/errors.hpp"
+
+namespace fs = std::filesystem;
+
+namespace swarmbox::app {
+
+std::string scenario_dir() {
+  if (const char* env = std::getenv("SWARMBOX_SCENARIOS"); env && *env) return env;
+  return SWARMBOX_SCENARIO_DIR;
+}
+
+namespace {
+
+std::string first_comment(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("#", 0) == 0) {
+      line.erase(0, line.find_first_not_of("# "));
+      return line;
+    }
+    if (!line.empty()) break;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::vector<ShippedScenario> shipped_scenarios() {
+  std::vector<ShippedScenario> found;
+  const fs::path root(scenario_dir());
+  std::error_code error;
+  if (!fs::is_directory(root, error)) return found;
+  for (const auto& entry : fs::recursive_directory_iterator(root, error)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".yaml") continue;
+    std::string name = fs::relative(entry.path(), root).replace_extension().generic_string();
+    // fig3_formation_travel -> fig3: the part before the first '_' of the file name.
+    const std::size_t slash = name.rfind('/');
+    const std::size_t underscore = name.find('_', slash == std::string::npos ? 0 : slash);
+    if (underscore != std::string::npos) name.erase(underscore);
+    found.push_back({name, entry.path().string(), first_comment(entry.path())});
+  }
+  std::sort(found.begin(), found.end(),
+            [](const ShippedScenario& a, const ShippedScenario& b) { return a.name < b.name; });
+  return found;
+}
+
+std::string resolve_scenario(const std::string& name_or_path) {
+  std::error_code error;
+  if (fs::is_regular_file(name_or_path, error)) return name_or_path;
+  if (fs::is_directory(name_or_path, error))
+    throw InputError(name_or_path + ": is a folder, expected a scenario file (.yaml)");
+  std::string names;
+  for (const ShippedScenario& s : shipped_scenarios()) {
+    const std::string stem =
+        fs::relative(s.path, scenario_dir()).replace_extension().generic_string();
+    if (s.name == name_or_path || stem == name_or_path) return s.path;
+    names += (names.empty() ? "" : ", ") + s.name;
+  }
+  throw InputError(name_or_path + ": no such file, and no shipped scenario of that name" +
+                   (names.empty() ? std::string() : " (shipped: " + names + "; see `swarmbox list`)"));
+}
+
+}  // namespace swarmbox::app
