@@ -7,6 +7,10 @@ target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
 # Only this library includes <box2d/...>.
 add_library(swarmbox_sim STATIC
   scenario.cpp
+  scenario_yaml.cpp
+  yaml_reader.cpp
+  layout.cpp
+  obstacle_geometry.cpp
   metrics.cpp
 )
 target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
