@@ -326,9 +326,14 @@ void read_graph(Problems& problems, const Field& field, GraphSpec& graph,
     problems.report(*undirected, "undirected only applies to an edges list");
   if (const auto k = m.get("k_nearest")) {
     graph.kind = GraphKind::k_nearest;
-    const int most = robot_count ? std::max(1, *robot_count - 1) : kMaxRobots - 1;
-    if (const auto value = yaml::read_integer(problems, *k, 1, most))
-      graph.k = static_cast<int>(*value);
+    if (const auto value = yaml::read_integer(problems, *k, 1, kMaxRobots - 1)) {
+      const int most = robot_count ? std::max(1, *robot_count - 1) : kMaxRobots - 1;
+      if (*value > most)
+        problems.report(*k, "expected at most " + std::to_string(most) +
+                                " neighbours (the other robots), got " + std::to_string(*value));
+      else
+        graph.k = static_cast<int>(*value);
+    }
   }
   if (m.has("disk")) {
     graph.kind = GraphKind::disk;
@@ -650,6 +655,21 @@ std::optional<std::pair<YAML::Mark, std::string>> find_non_text(std::string_view
   return std::nullopt;
 }
 
+/// yaml-cpp's message for a tab in the indentation ("illegal map value") does not say so.
+std::string tab_hint(std::string_view text, const YAML::Mark& mark) {
+  if (mark.is_null()) return {};
+  std::size_t start = 0;
+  for (int line = 0; line < mark.line && start != std::string_view::npos; ++line) {
+    start = text.find('\n', start);
+    if (start != std::string_view::npos) ++start;
+  }
+  if (start == std::string_view::npos) return {};
+  const std::string_view line = text.substr(start, text.find('\n', start) - start);
+  const auto indent_end = line.find_first_not_of(" \t");
+  if (line.substr(0, indent_end).find('\t') == std::string_view::npos) return {};
+  return " (this line is indented with a tab; YAML allows only spaces)";
+}
+
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -752,7 +772,8 @@ Scenario load(const std::string& text, const std::string& display_name,
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& error) {
-    problems.report_file(error.mark, "YAML syntax error: " + error.msg);
+    problems.report_file(error.mark,
+                         "YAML syntax error: " + error.msg + tab_hint(text, error.mark));
     problems.throw_if_any();
   }
   YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
@@ -877,6 +898,12 @@ std::string write_scenario_yaml(const Scenario& s) {
   const auto& m = s.model;
   out << "# swarmbox scenario, fully resolved: every key, defaults and --set applied, angles in\n"
          "# radians. Running this file repeats the run exactly.\n";
+  if (!s.source.empty()) {
+    std::string source = s.source;
+    for (char& c : source)
+      if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    out << "# Resolved from " << source << "\n";
+  }
   out << "name: " << yaml_string(s.name) << "\n";
   out << "duration: " << number_text(s.duration) << "  # s\n";
   out << "dt: " << number_text(s.dt) << "  # s\n";

@@ -80,10 +80,17 @@ const Problems::OverrideSource* Problems::override_for(const std::string& path) 
   return nullptr;
 }
 
+int Problems::override_index(const std::string& label) const {
+  for (std::size_t k = 0; k < overrides_.size(); ++k)
+    if (overrides_[k].label == label) return static_cast<int>(k);
+  return static_cast<int>(overrides_.size());  // being applied right now
+}
+
 void Problems::report(const YAML::Mark& mark, const std::string& path, const std::string& what) {
   const std::string key = path.empty() ? std::string() : path + ": ";
   if (const OverrideSource* source = override_for(path)) {
-    entries_.push_back({1, 0, 0, entries_.size(), source->label + ": " + key + what});
+    entries_.push_back(
+        {1, override_index(source->label), 0, entries_.size(), source->label + ": " + key + what});
   } else if (mark.is_null()) {
     entries_.push_back({2, 0, 0, entries_.size(), display_name_ + ": " + key + what});
   } else {
@@ -95,7 +102,8 @@ void Problems::report(const YAML::Mark& mark, const std::string& path, const std
 
 void Problems::report_override(const std::string& label, const std::string& path,
                                const std::string& what) {
-  entries_.push_back({1, 0, 0, entries_.size(), label + ": " + path + ": " + what});
+  entries_.push_back(
+      {1, override_index(label), 0, entries_.size(), label + ": " + path + ": " + what});
 }
 
 void Problems::report_file(const YAML::Mark& mark, const std::string& what) {
@@ -152,6 +160,10 @@ std::optional<std::string_view> closest_name(std::string_view got,
   // A plausible typo: a third of the longer name may be wrong (at least one character).
   const std::size_t allowed = std::max<std::size_t>(1, std::max(got.size(), std::size_t{3}) / 3);
   if (best && best_distance <= allowed) return best;
+  // Or a shortened name: `gain` for `gain_limit`.
+  if (got.size() >= 3)
+    for (const std::string_view candidate : candidates)
+      if (candidate.starts_with(got)) return candidate;
   return std::nullopt;
 }
 

@@ -58,12 +58,14 @@ class Problems {
   };
   struct Entry {
     int group;  ///< 0 = located in the file, 1 = an override, 2 = nowhere in particular
-    int line;
+    int line;   ///< 0-based file line; for an override, its index
     int column;
     std::size_t order;
     std::string text;
   };
   const OverrideSource* override_for(const std::string& path) const;
+  /// Position of an override in the command line, so its problems are listed in that order.
+  int override_index(const std::string& label) const;
 
   std::string display_name_;
   std::vector<OverrideSource> overrides_;

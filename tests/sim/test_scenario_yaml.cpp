@@ -339,6 +339,8 @@ TEST(ScenarioYamlErrors, UnknownKeysSuggestTheClosestKnownKey) {
                       "test.yaml:2:11: robots.model.raduis: unknown key, did you mean `radius`?");
   expect_single_error(std::string(kTwoRobots) + "contoller: {c: 1}\n",
                       "test.yaml:5:1: contoller: unknown key, did you mean `controller`?");
+  expect_single_error(std::string(kTwoRobots) + "controller: {gain: 3}\n",
+                      "test.yaml:5:14: controller.gain: unknown key, did you mean `gain_limit`?");
   const auto far = errors_of(std::string(kTwoRobots) + "banana: 1\n");
   ASSERT_EQ(far.size(), 1u);
   EXPECT_NE(far[0].find("test.yaml:5:1: banana: unknown key (known keys: name, duration"),
@@ -398,8 +400,9 @@ TEST(ScenarioYamlErrors, BadGraphs) {
                       "test.yaml:6:19: graph.edges.1: edge [1, 0] is the reverse of graph.edges.0");
   expect_single_error(base + "graph:\n  edges: [[0, 1, 0]]\n",
                       "test.yaml:6:18: graph.edges.0.2: expected a number > 0");
-  expect_single_error(base + "graph: {k_nearest: 2}\n",
-                      "test.yaml:5:20: graph.k_nearest: expected an integer from 1 to 1, got 2");
+  expect_single_error(
+      base + "graph: {k_nearest: 2}\n",
+      "test.yaml:5:20: graph.k_nearest: expected at most 1 neighbours (the other robots), got 2");
   expect_single_error(
       base + "graph: {k_nearest: 1, disk: 2}\n",
       "test.yaml:5:8: graph: expected exactly one of edges, k_nearest or disk, got 2");
@@ -489,6 +492,9 @@ TEST(ScenarioYamlErrors, WholeFileProblems) {
   const auto syntax = errors_of("robots:\n  poses: [[0, 0, 0]\nduration: 3\n");
   ASSERT_EQ(syntax.size(), 1u);
   EXPECT_NE(syntax[0].find("YAML syntax error"), std::string::npos) << syntax[0];
+  expect_single_error("robots:\n\tposes: [[0, 0, 0]]\n",
+                      "test.yaml:2:7: YAML syntax error: illegal map value (this line is indented "
+                      "with a tab; YAML allows only spaces)");
   expect_single_error(std::string("robots: \x01\x02\x03\n", 13),
                       "test.yaml:1:9: not a text file: control character 0x01");
   expect_single_error(std::string("\x7f"
@@ -633,6 +639,15 @@ TEST(ScenarioYamlOverrides, InvalidOverridesNameTheOverride) {
       kTwoRobots,
       "--set robots.poses.0=[1, 2]: robots.poses.0: expected [x, y, theta], got 2 numbers",
       {parse_override("robots.poses.0=[1, 2]")});
+  // Override problems come in command-line order, whenever they are found.
+  const auto ordered =
+      errors_of(kTwoRobots,
+                {{"dt", "fast"}, {"robots.poses.9", "[0, 0, 0]"}, {"controller.law", "rendezvus"}});
+  ASSERT_EQ(ordered.size(), 3u) << joined(ordered);
+  EXPECT_EQ(ordered[0].substr(0, 13), "--set dt=fast");
+  EXPECT_EQ(ordered[1].substr(0, 30), "--set robots.poses.9=[0, 0, 0]");
+  EXPECT_EQ(ordered[2].substr(0, 30), "--set controller.law=rendezvus");
+  EXPECT_NE(ordered[2].find("did you mean `rendezvous`?"), std::string::npos) << ordered[2];
   // A file problem keeps its file position next to an override problem.
   const auto both = errors_of(std::string(kTwoRobots) + "dt: fast\n", {{"sensor.rays", "0"}});
   ASSERT_EQ(both.size(), 2u) << joined(both);
@@ -869,8 +884,11 @@ void expect_round_trip(const Scenario& original) {
   ASSERT_NO_THROW(reread = load_scenario_text(written, "scenario.yaml")) << written;
   expect_same_scenario(original, reread);
   EXPECT_FALSE(reread.generate);  // the poses are written out
-  if (!original.generate) {
-    EXPECT_EQ(write_scenario_yaml(reread), written);
+  EXPECT_EQ(reread.source, "scenario.yaml");
+  if (!original.generate) {  // then the text is a fixed point too (but for the source comment)
+    Scenario same_source = original;
+    same_source.source = "scenario.yaml";
+    EXPECT_EQ(write_scenario_yaml(reread), write_scenario_yaml(same_source));
   }
 }
 
