@@ -8,6 +8,7 @@ target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
 add_library(swarmbox_sim STATIC
   scenario.cpp
   scenario_yaml.cpp
+  scenario_yaml_writer.cpp
   yaml_reader.cpp
   layout.cpp
   obstacle_geometry.cpp

@@ -212,6 +212,12 @@ TEST(ScenarioYaml, EmptySectionsEnableAvoidanceAndArenaWithDefaults) {
   EXPECT_EQ(off.avoidance.k_u, 0.25);
 }
 
+TEST(ScenarioYaml, DefaultRecordPeriodIsNeverFinerThanAStep) {
+  const Scenario s = load_scenario_text(std::string(kTwoRobots) + "dt: 0.1\n", "t.yaml");
+  EXPECT_EQ(s.record.every, 0.1);
+  EXPECT_EQ(s.record_stride(), 1);
+}
+
 TEST(ScenarioYaml, DegreeStringsAreAcceptedWhereverAnAngleIs) {
   const Scenario s = load_scenario_text(R"(robots:
   poses: [[0, 0, -90deg], [1, 0, "45 deg"], [2, 0, 0.5]]
