@@ -674,6 +674,65 @@ std::string tab_hint(std::string_view text, const YAML::Mark& mark) {
   return " (this line is indented with a tab; YAML allows only spaces)";
 }
 
+/// The text's lines, without their line breaks.
+std::vector<std::string_view> lines_of(std::string_view text) {
+  std::vector<std::string_view> lines;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto end = text.find('\n', start);
+    std::string_view line =
+        text.substr(start, end == std::string_view::npos ? text.npos : end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return lines;
+}
+
+bool is_blank_or_comment(std::string_view line) {
+  const auto first = line.find_first_not_of(" \t");
+  return first == std::string_view::npos || line[first] == '#';
+}
+
+/// `---` or `...` at the start of a line, alone or followed by a space.
+bool is_marker(std::string_view line, std::string_view marker) {
+  return line.substr(0, 3) == marker && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+}
+
+/// Where a second YAML document starts: a `---` after content, or content after a `...`.
+std::optional<YAML::Mark> second_document(std::string_view text) {
+  bool content = false;
+  bool ended = false;
+  const auto lines = lines_of(text);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const std::string_view line = lines[k];
+    YAML::Mark mark;
+    mark.line = static_cast<int>(k);
+    if (is_marker(line, "---")) {
+      if (content || ended) return mark;
+      content = !is_blank_or_comment(line.substr(3));
+      continue;
+    }
+    if (is_marker(line, "...")) {
+      ended = true;
+      continue;
+    }
+    if (is_blank_or_comment(line) || (!content && line.starts_with('%'))) continue;
+    if (ended) return mark;
+    content = true;
+  }
+  return std::nullopt;
+}
+
+/// Anything but blank lines, comments and document markers.
+bool has_content(std::string_view text) {
+  for (const std::string_view line : lines_of(text))
+    if (!is_blank_or_comment(line) && !is_marker(line, "---") && !is_marker(line, "..."))
+      return true;
+  return false;
+}
+
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -771,25 +830,30 @@ Scenario load(const std::string& text, const std::string& display_name,
     problems.report_file(bad->first, bad->second);
     problems.throw_if_any();
   }
-  // Stage 2: YAML.
-  std::vector<YAML::Node> documents;
+  // Stage 2: YAML. One document only; YAML::LoadAll is avoided on purpose: yaml-cpp 0.7 loops
+  // forever, allocating, on a stray ',', ']' or '}' there (jbeder/yaml-cpp PR #1319), while
+  // YAML::Load reports it as a syntax error.
+  if (const auto second = second_document(text)) {
+    problems.report_file(*second,
+                         "expected one YAML document, got a second one (remove the "
+                         "'---' or '...' line before it)");
+    problems.throw_if_any();
+  }
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& error) {
     problems.report_file(error.mark,
                          "YAML syntax error: " + error.msg + tab_hint(text, error.mark));
     problems.throw_if_any();
   }
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
-  if (documents.size() > 1) {
-    problems.report_file(documents[1].Mark(), "expected one YAML document, got " +
-                                                  std::to_string(documents.size()) +
-                                                  " (remove the second '---')");
-  }
   if (!root.IsDefined() || root.IsNull()) {
     problems.report_file(YAML::Mark(),
-                         "empty scenario file: expected a map of scenario keys "
-                         "(name, duration, dt, robots, graph, controller, ...)");
+                         has_content(text)
+                             ? "expected a map of scenario keys (name, duration, dt, robots, "
+                               "graph, controller, ...), got no value"
+                             : "empty scenario file: expected a map of scenario keys "
+                               "(name, duration, dt, robots, graph, controller, ...)");
     problems.throw_if_any();
   }
   if (!root.IsMap()) {

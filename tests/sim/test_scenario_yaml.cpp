@@ -493,7 +493,17 @@ TEST(ScenarioYamlErrors, WholeFileProblems) {
                       "graph, controller, ...), got 2 numbers");
   expect_single_error("hello\n", "test.yaml:1:1: expected a map of scenario keys");
   expect_single_error(std::string(kTwoRobots) + "---\nduration: 3\n",
-                      "test.yaml:6:1: expected one YAML document, got 2");
+                      "test.yaml:5:1: expected one YAML document, got a second one");
+  expect_single_error(std::string(kTwoRobots) + "...\nduration: 3\n",
+                      "test.yaml:6:1: expected one YAML document, got a second one");
+  EXPECT_NO_THROW(
+      load_scenario_text("%YAML 1.2\n---\n" + std::string(kTwoRobots) + "...\n# end\n", "t.yaml"));
+  // A stray flow indicator is a syntax error (yaml-cpp's LoadAll would loop forever on it).
+  expect_single_error(std::string(kTwoRobots) + "dt: 0.1\n,\n", "test.yaml:6:1: YAML syntax error");
+  expect_single_error(std::string(kTwoRobots) + "}\n", "test.yaml:5:1: YAML syntax error");
+  expect_single_error(",\n",
+                      "test.yaml:1:1: expected a map of scenario keys (name, duration, dt, "
+                      "robots, graph, controller, ...), got no value");
   expect_single_error("robots:\n  poses: [[0, 0, 0]\nduration: 3\n", "test.yaml:3:");
   const auto syntax = errors_of("robots:\n  poses: [[0, 0, 0]\nduration: 3\n");
   ASSERT_EQ(syntax.size(), 1u);
