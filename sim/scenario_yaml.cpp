@@ -61,6 +61,38 @@ constexpr Layout kLayouts[] = {Layout::random_disk, Layout::grid, Layout::circle
 constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
                                        AlphaConvention::obstacle_to_heading};
 
+// The keys of each map of the schema (scenarios/README.md has the table).
+constexpr std::string_view kTopKeys[] = {
+    "name",      "duration", "dt",        "seed",  "physics", "robots",  "graph",    "controller",
+    "avoidance", "sensor",   "obstacles", "arena", "record",  "metrics", "kinematic"};
+constexpr std::string_view kRobotsKeys[] = {"model", "poses", "generate"};
+constexpr std::string_view kModelKeys[] = {"radius",          "wheel_base",      "mass",
+                                           "max_wheel_speed", "max_wheel_force", "lateral_friction",
+                                           "footprint"};
+constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
+                                              "min_spacing", "center", "heading"};
+constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
+constexpr std::string_view kControllerKeys[] = {
+    "law", "c", "spacing", "u_d", "theta_d", "bearing", "theta_d_sign", "sensing", "gain_limit"};
+constexpr std::string_view kAvoidanceKeys[] = {"enabled", "r_detection", "k_u",
+                                               "r_exit",  "min_dwell",   "alpha"};
+constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
+                                            "noise_std", "detect_robots", "period"};
+constexpr std::string_view kObstacleKeys[] = {"circle", "box", "polygon"};
+constexpr std::string_view kCircleKeys[] = {"center", "radius"};
+constexpr std::string_view kBoxKeys[] = {"center", "size", "angle"};
+constexpr std::string_view kArenaKeys[] = {"enabled", "min", "max", "wall_thickness"};
+constexpr std::string_view kRecordKeys[] = {"every"};
+constexpr std::string_view kMetricsKeys[] = {"tolerance"};
+constexpr std::string_view kKinematicKeys[] = {"tolerance", "saturate"};
+/// Where a misplaced top-level key belongs (`--set c=4` -> `controller.c`).
+constexpr yaml::Section kSections[] = {
+    {"robots.model", kModelKeys},  {"robots.generate", kGenerateKeys},
+    {"graph", kGraphKeys},         {"controller", kControllerKeys},
+    {"avoidance", kAvoidanceKeys}, {"sensor", kSensorKeys},
+    {"arena", kArenaKeys},         {"record", kRecordKeys},
+    {"metrics", kMetricsKeys},     {"kinematic", kKinematicKeys}};
+
 template <class E, std::size_t N>
 std::span<const E> all(const E (&values)[N]) {
   return std::span<const E>(values, N);
@@ -190,13 +222,10 @@ void read_generate(const MapReader& m, GenerateSpec& spec) {
 }
 
 void read_robots(Problems& problems, const Field& field, Scenario& s) {
-  const MapReader robots(problems, field, {"model", "poses", "generate"});
+  const MapReader robots(problems, field, kRobotsKeys);
   if (!robots.is_map()) return;
   if (const auto model = robots.get("model"))
-    read_model(MapReader(problems, *model,
-                         {"radius", "wheel_base", "mass", "max_wheel_speed", "max_wheel_force",
-                          "lateral_friction", "footprint"}),
-               s.model);
+    read_model(MapReader(problems, *model, kModelKeys), s.model);
   const auto poses = robots.get("poses");
   const auto generate = robots.get("generate");
   if (poses && generate) {
@@ -209,9 +238,7 @@ void read_robots(Problems& problems, const Field& field, Scenario& s) {
   if (poses) read_poses(problems, *poses, s.poses);
   if (generate && !poses) {
     GenerateSpec spec;
-    read_generate(MapReader(problems, *generate,
-                            {"count", "layout", "radius", "min_spacing", "center", "heading"}),
-                  spec);
+    read_generate(MapReader(problems, *generate, kGenerateKeys), spec);
     s.generate = spec;
   }
 }
@@ -310,7 +337,7 @@ void read_graph(Problems& problems, const Field& field, GraphSpec& graph,
     problems.report(field, "expected " + expected + ", got " + yaml::describe(field.node));
     return;
   }
-  const MapReader m(problems, field, {"edges", "undirected", "k_nearest", "disk"});
+  const MapReader m(problems, field, kGraphKeys);
   const int kinds = int{m.has("edges")} + int{m.has("k_nearest")} + int{m.has("disk")};
   if (kinds != 1) {
     problems.report(
@@ -392,7 +419,7 @@ void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bo
     problems.report(item, "expected {circle: ...}, {box: ...} or {polygon: ...}, got nothing");
     return;
   }
-  const MapReader m(problems, item, {"circle", "box", "polygon"});
+  const MapReader m(problems, item, kObstacleKeys);
   if (!m.is_map()) return;
   const int shapes = int{m.has("circle")} + int{m.has("box")} + int{m.has("polygon")};
   if (shapes != 1) {
@@ -407,7 +434,7 @@ void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bo
   const std::size_t before = problems.count();
   if (const auto circle = m.get("circle")) {
     obstacle.shape = ObstacleShape::circle;
-    const MapReader c(problems, *circle, {"center", "radius"});
+    const MapReader c(problems, *circle, kCircleKeys);
     if (c.is_map()) {
       c.require("center", "[x, y]");
       c.require("radius", "a number > 0");
@@ -416,7 +443,7 @@ void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bo
     }
   } else if (const auto box = m.get("box")) {
     obstacle.shape = ObstacleShape::box;
-    const MapReader b(problems, *box, {"center", "size", "angle"});
+    const MapReader b(problems, *box, kBoxKeys);
     if (b.is_map()) {
       b.require("center", "[x, y]");
       b.require("size", "[width, height]");
@@ -476,10 +503,7 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   Scenario s;
   s.name = default_name;
   const Field top_field{root, "", root.Mark().is_null() ? YAML::Mark() : root.Mark()};
-  const MapReader top(
-      problems, top_field,
-      {"name", "duration", "dt", "seed", "physics", "robots", "graph", "controller", "avoidance",
-       "sensor", "obstacles", "arena", "record", "metrics", "kinematic"});
+  const MapReader top(problems, top_field, kTopKeys, kSections);
 
   if (const auto name = top.get("name")) {
     if (const auto text = yaml::read_string(problems, *name)) {
@@ -510,33 +534,26 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   if (const auto obstacles = top.get("obstacles"))
     read_obstacles(problems, *obstacles, s.obstacles);
   if (const auto arena = top.get("arena"))
-    read_arena(MapReader(problems, *arena, {"enabled", "min", "max", "wall_thickness"}), s.arena);
+    read_arena(MapReader(problems, *arena, kArenaKeys), s.arena);
   const bool placement_ok = problems.count() == before_placement;
 
   if (const auto graph = top.get("graph")) read_graph(problems, *graph, s.graph, robot_count);
   if (const auto controller = top.get("controller"))
-    read_controller(MapReader(problems, *controller,
-                              {"law", "c", "spacing", "u_d", "theta_d", "bearing", "theta_d_sign",
-                               "sensing", "gain_limit"}),
-                    s.controller);
+    read_controller(MapReader(problems, *controller, kControllerKeys), s.controller);
   if (const auto avoidance = top.get("avoidance"))
-    read_avoidance(MapReader(problems, *avoidance,
-                             {"enabled", "r_detection", "k_u", "r_exit", "min_dwell", "alpha"}),
-                   s.avoidance);
+    read_avoidance(MapReader(problems, *avoidance, kAvoidanceKeys), s.avoidance);
   if (const auto sensor = top.get("sensor"))
-    read_sensor(MapReader(problems, *sensor,
-                          {"rays", "range", "fov", "noise_std", "detect_robots", "period"}),
-                s.sensor);
+    read_sensor(MapReader(problems, *sensor, kSensorKeys), s.sensor);
   if (const auto record = top.get("record")) {
-    const MapReader m(problems, *record, {"every"});
+    const MapReader m(problems, *record, kRecordKeys);
     m.number("every", s.record.every, Limits::positive(kMaxDuration));
   }
   if (const auto metrics = top.get("metrics")) {
-    const MapReader m(problems, *metrics, {"tolerance"});
+    const MapReader m(problems, *metrics, kMetricsKeys);
     m.optional_number("tolerance", s.metrics.tolerance, Limits::positive(kMaxLength));
   }
   if (const auto kinematic = top.get("kinematic")) {
-    const MapReader m(problems, *kinematic, {"tolerance", "saturate"});
+    const MapReader m(problems, *kinematic, kKinematicKeys);
     m.number("tolerance", s.kinematic.tolerance, Limits{1e-15, 1.0});
     m.boolean("saturate", s.kinematic.saturate);
   }

@@ -157,9 +157,9 @@ std::optional<std::string_view> closest_name(std::string_view got,
       best_distance = distance;
     }
   }
-  // A plausible typo: a third of the longer name may be wrong (at least one character).
+  // A plausible typo: a third of the name may be wrong (at least one character, and never all).
   const std::size_t allowed = std::max<std::size_t>(1, std::max(got.size(), std::size_t{3}) / 3);
-  if (best && best_distance <= allowed) return best;
+  if (best && best_distance <= allowed && best_distance < got.size()) return best;
   // Or a shortened name: `gain` for `gain_limit`.
   if (got.size() >= 3)
     for (const std::string_view candidate : candidates)
@@ -406,7 +406,8 @@ std::vector<Field> items(const Field& sequence) {
 // ---------------------------------------------------------------------------------------------
 // MapReader
 
-MapReader::MapReader(Problems& problems, Field map, std::vector<std::string_view> known_keys)
+MapReader::MapReader(Problems& problems, Field map, std::span<const std::string_view> known_keys,
+                     std::span<const Section> sections)
     : problems_(problems), map_(std::move(map)) {
   if (!map_.node.IsDefined() || map_.node.IsNull()) {
     is_map_ = true;  // `avoidance:` = an empty map
@@ -428,10 +429,20 @@ MapReader::MapReader(Problems& problems, Field map, std::vector<std::string_view
     const std::string path = map_.path.empty() ? key : map_.path + "." + key;
     if (std::find(known_keys.begin(), known_keys.end(), key) == known_keys.end()) {
       std::string what = "unknown key";
-      if (const auto suggestion = closest_name(key, known_keys))
+      std::vector<std::string> homes;  // sections that do have this key
+      for (const Section& section : sections)
+        if (std::find(section.keys.begin(), section.keys.end(), key) != section.keys.end())
+          homes.push_back("`" + std::string(section.path) + "." + key + "`");
+      if (!homes.empty()) {
+        what += ", did you mean ";
+        for (std::size_t k = 0; k < homes.size(); ++k)
+          what += (k == 0 ? "" : k + 1 == homes.size() ? " or " : ", ") + homes[k];
+        what += "?";
+      } else if (const auto suggestion = closest_name(key, known_keys)) {
         what += ", did you mean `" + std::string(*suggestion) + "`?";
-      else
+      } else {
         what += " (known keys: " + join(known_keys, ", ") + ")";
+      }
       problems_.report(key_mark, path, what);
       continue;
     }

@@ -120,12 +120,20 @@ std::optional<std::size_t> read_choice(Problems&, const Field&,
 /// The items of a sequence as Fields ("path.0", "path.1", ...).
 std::vector<Field> items(const Field& sequence);
 
+/// A nested map's key list, named by its path ("controller").
+struct Section {
+  std::string_view path;
+  std::span<const std::string_view> keys;
+};
+
 /// A map whose keys are checked against a known list: an unknown key (with its closest known
-/// name), a duplicate key, or a value that is not a map is reported on construction. An empty
-/// value (`avoidance:`) reads as an empty map.
+/// name, or the section it belongs to when it is a key of one of `sections`), a duplicate key,
+/// or a value that is not a map is reported on construction. An empty value (`avoidance:`)
+/// reads as an empty map.
 class MapReader {
  public:
-  MapReader(Problems& problems, Field map, std::vector<std::string_view> known_keys);
+  MapReader(Problems& problems, Field map, std::span<const std::string_view> known_keys,
+            std::span<const Section> sections = {});
 
   bool is_map() const { return is_map_; }
   const Field& field() const { return map_; }

@@ -347,6 +347,12 @@ TEST(ScenarioYamlErrors, UnknownKeysSuggestTheClosestKnownKey) {
                       "test.yaml:5:1: contoller: unknown key, did you mean `controller`?");
   expect_single_error(std::string(kTwoRobots) + "controller: {gain: 3}\n",
                       "test.yaml:5:14: controller.gain: unknown key, did you mean `gain_limit`?");
+  // A top-level key that belongs to a section says which (handy with --set).
+  expect_single_error(kTwoRobots, "--set c=4: c: unknown key, did you mean `controller.c`?",
+                      {{"c", "4"}});
+  expect_single_error(std::string(kTwoRobots) + "tolerance: 1\n",
+                      "test.yaml:5:1: tolerance: unknown key, did you mean `metrics.tolerance` or "
+                      "`kinematic.tolerance`?");
   const auto far = errors_of(std::string(kTwoRobots) + "banana: 1\n");
   ASSERT_EQ(far.size(), 1u);
   EXPECT_NE(far[0].find("test.yaml:5:1: banana: unknown key (known keys: name, duration"),
