@@ -7,6 +7,11 @@ target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
 # Only this library includes <box2d/...>.
 add_library(swarmbox_sim STATIC
   scenario.cpp
+  scenario_yaml.cpp
+  scenario_yaml_writer.cpp
+  yaml_reader.cpp
+  layout.cpp
+  obstacle_geometry.cpp
   metrics.cpp
   json.cpp
   spatial_grid.cpp

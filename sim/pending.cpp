@@ -3,7 +3,6 @@
 #include "sim/backend.hpp"
 #include "sim/errors.hpp"
 #include "sim/ray_sensor.hpp"
-#include "sim/scenario_yaml.hpp"
 
 namespace swarmbox {
 
@@ -17,19 +16,5 @@ RaySensor::RaySensor(const Scenario&) : impl_(nullptr) {
 }
 RaySensor::~RaySensor() = default;
 void RaySensor::scan(std::span<const RobotState>, std::int64_t, std::span<ObstacleReading>) {}
-
-Override parse_override(const std::string&) {
-  throw InputError("--set: not available yet");
-}
-Scenario load_scenario_file(const std::string& path, const std::vector<Override>&) {
-  throw InputError(path + ": scenario files are not available in this build yet");
-}
-Scenario load_scenario_text(const std::string&, const std::string& name,
-                            const std::vector<Override>&) {
-  throw InputError(name + ": scenario files are not available in this build yet");
-}
-std::string write_scenario_yaml(const Scenario&) {
-  return "# pending\n";
-}
 
 }  // namespace swarmbox
