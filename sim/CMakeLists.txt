@@ -8,6 +8,11 @@ target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
 add_library(swarmbox_sim STATIC
   scenario.cpp
   metrics.cpp
+  geometry.cpp
+  box2d_world.cpp
+  box2d_backend.cpp
+  diff_drive.cpp
+  ray_sensor.cpp
 )
 target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarmbox_sim

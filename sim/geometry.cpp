@@ -1,0 +1,572 @@
+#include "sim/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "sim/errors.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+using Eigen::Vector2d;
+
+/// Box2D's b2_linearSlop: vertices closer than this would be welded by b2PolygonShape::Set.
+constexpr double kMinEdgeLength = 0.005;  // m
+
+double cross(const Vector2d& a, const Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+double signed_area(const std::vector<Vector2d>& v) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) twice += cross(v[i], v[(i + 1) % v.size()]);
+  return 0.5 * twice;
+}
+
+/// Turn at vertex b of a -> b -> c, scaled to be comparable across polygon sizes.
+double turn(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+  return cross(b - a, c - b);
+}
+
+bool segments_intersect(const Vector2d& p1, const Vector2d& p2, const Vector2d& q1,
+                        const Vector2d& q2) {
+  const double d1 = cross(q2 - q1, p1 - q1);
+  const double d2 = cross(q2 - q1, p2 - q1);
+  const double d3 = cross(p2 - p1, q1 - p1);
+  const double d4 = cross(p2 - p1, q2 - p1);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  auto on_segment = [](const Vector2d& a, const Vector2d& b, const Vector2d& p) {
+    return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
+           std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+  };
+  return (d1 == 0 && on_segment(q1, q2, p1)) || (d2 == 0 && on_segment(q1, q2, p2)) ||
+         (d3 == 0 && on_segment(p1, p2, q1)) || (d4 == 0 && on_segment(p1, p2, q2));
+}
+
+bool point_in_triangle(const Vector2d& p, const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+  return cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0;
+}
+
+/// Ear clipping of a simple counter-clockwise polygon into triangles.
+bool ear_clip(const std::vector<Vector2d>& polygon, std::vector<std::vector<Vector2d>>& out) {
+  std::vector<int> ring(polygon.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) ring[i] = static_cast<int>(i);
+  while (ring.size() > 3) {
+    const int n = static_cast<int>(ring.size());
+    bool clipped = false;
+    for (int k = 0; k < n && !clipped; ++k) {
+      const Vector2d& a = polygon[ring[(k + n - 1) % n]];
+      const Vector2d& b = polygon[ring[k]];
+      const Vector2d& c = polygon[ring[(k + 1) % n]];
+      if (turn(a, b, c) <= 0) continue;  // reflex or flat: not an ear
+      bool empty = true;
+      for (int m = 0; m < n && empty; ++m) {
+        if (m == k || m == (k + n - 1) % n || m == (k + 1) % n) continue;
+        const Vector2d& p = polygon[ring[m]];
+        if (p != a && p != b && p != c && point_in_triangle(p, a, b, c)) empty = false;
+      }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      ring.erase(ring.begin() + k);
+      clipped = true;
+    }
+    if (!clipped) return false;
+  }
+  const Vector2d& a = polygon[ring[0]];
+  const Vector2d& b = polygon[ring[1]];
+  const Vector2d& c = polygon[ring[2]];
+  if (turn(a, b, c) <= 0) return false;
+  out.push_back({a, b, c});
+  return true;
+}
+
+std::string where(const Scenario& scenario, const std::string& key) {
+  return scenario.source.empty() ? key : scenario.source + ": " + key;
+}
+
+std::vector<Vector2d> box_corners(const Vector2d& center, const Vector2d& size, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double hx = 0.5 * size.x(), hy = 0.5 * size.y();
+  std::vector<Vector2d> corners;
+  for (const Vector2d& local :
+       {Vector2d(-hx, -hy), Vector2d(hx, -hy), Vector2d(hx, hy), Vector2d(-hx, hy)})
+    corners.push_back(center +
+                      Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y()));
+  return corners;
+}
+
+double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
+  const Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+/// Signed distance from a point to a convex polygon piece (< 0 inside).
+double point_polygon_distance(const Vector2d& p, const ConvexPiece& polygon) {
+  double inside = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < polygon.vertex_count; ++i)
+    inside = std::max(inside, polygon.normals[i].dot(p - polygon.vertices[i]));
+  if (inside <= 0.0) return inside;
+  double outside = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < polygon.vertex_count; ++i)
+    outside = std::min(outside, segment_distance(p, polygon.vertices[i],
+                                                 polygon.vertices[(i + 1) % polygon.vertex_count]));
+  return outside;
+}
+
+/// Largest gap between `b` and the edge planes of `a` (the SAT separation along a's normals).
+double face_separation(const ConvexPiece& a, const ConvexPiece& b) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < a.vertex_count; ++i) {
+    double gap = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < b.vertex_count; ++j)
+      gap = std::min(gap, a.normals[i].dot(b.vertices[j] - a.vertices[i]));
+    best = std::max(best, gap);
+  }
+  return best;
+}
+
+bool finite(const Vector2d& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y());
+}
+
+}  // namespace
+
+ConvexPiece make_circle_piece(const Vector2d& center, double radius) {
+  ConvexPiece piece;
+  piece.kind = ConvexPiece::Kind::circle;
+  piece.center = center;
+  piece.radius = radius;
+  piece.bounds = {center - Vector2d(radius, radius), center + Vector2d(radius, radius)};
+  return piece;
+}
+
+ConvexPiece make_polygon_piece(const std::vector<Vector2d>& ccw_vertices) {
+  const int n = static_cast<int>(ccw_vertices.size());
+  ConvexPiece piece;
+  piece.kind = ConvexPiece::Kind::polygon;
+  piece.vertex_count = n;
+  Vector2d sum(0.0, 0.0);
+  piece.bounds = {ccw_vertices[0], ccw_vertices[0]};
+  for (int i = 0; i < n; ++i) {
+    piece.vertices[i] = ccw_vertices[i];
+    const Vector2d edge = ccw_vertices[(i + 1) % n] - ccw_vertices[i];
+    piece.normals[i] = Vector2d(edge.y(), -edge.x()).normalized();
+    sum += ccw_vertices[i];
+    piece.bounds.min = piece.bounds.min.cwiseMin(ccw_vertices[i]);
+    piece.bounds.max = piece.bounds.max.cwiseMax(ccw_vertices[i]);
+  }
+  piece.center = sum / n;
+  for (int i = 0; i < n; ++i)
+    piece.radius = std::max(piece.radius, (ccw_vertices[i] - piece.center).norm());
+  return piece;
+}
+
+PolygonSplit split_polygon(std::vector<Vector2d> v) {
+  PolygonSplit split;
+  if (v.size() < 3) {
+    split.error = "a polygon needs at least 3 vertices, got " + std::to_string(v.size());
+    return split;
+  }
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!finite(v[i])) {
+      split.error = "vertex " + std::to_string(i) + " is not a finite number";
+      return split;
+    }
+    const std::size_t next = (i + 1) % v.size();
+    if ((v[next] - v[i]).norm() < kMinEdgeLength) {
+      split.error = "vertices " + std::to_string(i) + " and " + std::to_string(next) +
+                    " are closer than 5 mm (Box2D would weld them)";
+      return split;
+    }
+  }
+  const double area = signed_area(v);
+  Vector2d lo = v[0], hi = v[0];
+  for (const Vector2d& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double scale = (hi - lo).norm();
+  if (std::abs(area) <= 1e-9 * scale * scale) {
+    split.error = "the polygon has no area (its vertices are collinear)";
+    return split;
+  }
+  if (area < 0) std::reverse(v.begin(), v.end());
+  // Self-intersection: any two non-adjacent edges that touch.
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;
+      if (segments_intersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n])) {
+        split.error = "the polygon is not simple: edges " + std::to_string(i) + " and " +
+                      std::to_string(j) + " cross";
+        return split;
+      }
+    }
+  // Drop vertices on a straight line between their neighbours (Box2D's hull drops them too).
+  std::vector<Vector2d> clean;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2d& a = v[(i + n - 1) % n];
+    const Vector2d& c = v[(i + 1) % n];
+    if (std::abs(turn(a, v[i], c)) > 1e-12 * scale * scale) clean.push_back(v[i]);
+  }
+  v = std::move(clean);
+  bool convex = true;
+  for (std::size_t i = 0; i < v.size() && convex; ++i)
+    convex = turn(v[(i + v.size() - 1) % v.size()], v[i], v[(i + 1) % v.size()]) > 0;
+  if (convex) {
+    if (v.size() <= static_cast<std::size_t>(kMaxPieceVertices)) {
+      split.pieces.push_back(v);
+      return split;
+    }
+    // Fan from vertex 0: each piece is v0 plus up to 7 consecutive vertices.
+    for (std::size_t start = 1; start + 1 < v.size();) {
+      const std::size_t end = std::min(start + kMaxPieceVertices - 2, v.size() - 1);
+      std::vector<Vector2d> piece{v[0]};
+      for (std::size_t k = start; k <= end; ++k) piece.push_back(v[k]);
+      split.pieces.push_back(std::move(piece));
+      start = end;
+    }
+    return split;
+  }
+  if (!ear_clip(v, split.pieces)) {
+    split.pieces.clear();
+    split.error = "the non-convex polygon could not be decomposed into triangles";
+  }
+  return split;
+}
+
+std::string describe_obstacle(const Scenario& scenario, int obstacle) {
+  return "obstacles[" + std::to_string(obstacle) + "] (" +
+         to_string(scenario.obstacles[static_cast<std::size_t>(obstacle)].shape) + ")";
+}
+
+std::string describe_piece(const Scenario& scenario, const ConvexPiece& piece) {
+  switch (piece.wall) {
+    case Wall::bottom:
+      return "the arena's bottom wall";
+    case Wall::top:
+      return "the arena's top wall";
+    case Wall::left:
+      return "the arena's left wall";
+    case Wall::right:
+      return "the arena's right wall";
+    case Wall::none:
+      break;
+  }
+  return piece.obstacle >= 0 ? describe_obstacle(scenario, piece.obstacle) : "a robot";
+}
+
+std::vector<ConvexPiece> scenario_pieces(const Scenario& scenario) {
+  std::vector<ConvexPiece> pieces;
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const Obstacle& obstacle = scenario.obstacles[i];
+    const std::string key = where(scenario, "obstacles[" + std::to_string(i) + "]");
+    std::vector<ConvexPiece> mine;
+    switch (obstacle.shape) {
+      case ObstacleShape::circle:
+        if (!finite(obstacle.center) || !(obstacle.radius > 0.0) ||
+            !std::isfinite(obstacle.radius)) {
+          problems.push_back(key + ": a circle needs a finite center and a radius > 0 m");
+          continue;
+        }
+        mine.push_back(make_circle_piece(obstacle.center, obstacle.radius));
+        break;
+      case ObstacleShape::box: {
+        if (!finite(obstacle.center) || !(obstacle.size.x() > 0.0) || !(obstacle.size.y() > 0.0) ||
+            !finite(obstacle.size) || !std::isfinite(obstacle.angle)) {
+          problems.push_back(key + ": a box needs a finite center and both sizes > 0 m");
+          continue;
+        }
+        if (obstacle.size.minCoeff() < kMinEdgeLength) {
+          problems.push_back(key + ": a box side must be at least 5 mm");
+          continue;
+        }
+        mine.push_back(
+            make_polygon_piece(box_corners(obstacle.center, obstacle.size, obstacle.angle)));
+        break;
+      }
+      case ObstacleShape::polygon: {
+        PolygonSplit split = split_polygon(obstacle.vertices);
+        if (!split.error.empty()) {
+          problems.push_back(key + ".vertices: " + split.error);
+          continue;
+        }
+        for (const auto& convex : split.pieces) mine.push_back(make_polygon_piece(convex));
+        break;
+      }
+    }
+    for (ConvexPiece& piece : mine) {
+      piece.obstacle = static_cast<int>(i);
+      pieces.push_back(piece);
+    }
+  }
+  const ArenaSpec& arena = scenario.arena;
+  if (arena.enabled) {
+    const std::string key = where(scenario, "arena");
+    if (!finite(arena.min) || !finite(arena.max) || !(arena.max.x() > arena.min.x()) ||
+        !(arena.max.y() > arena.min.y())) {
+      problems.push_back(key + ": max must be greater than min in both x and y");
+    } else if (!(arena.wall_thickness >= kMinEdgeLength) || !std::isfinite(arena.wall_thickness)) {
+      problems.push_back(key + ".wall_thickness: must be at least 0.005 m");
+    } else {
+      const double t = arena.wall_thickness;
+      const Vector2d mid = 0.5 * (arena.min + arena.max);
+      const Vector2d extent = arena.max - arena.min;
+      struct WallBox {
+        Wall wall;
+        Vector2d center, size;
+      };
+      const WallBox walls[] = {
+          {Wall::bottom, {mid.x(), arena.min.y() - 0.5 * t}, {extent.x() + 2 * t, t}},
+          {Wall::top, {mid.x(), arena.max.y() + 0.5 * t}, {extent.x() + 2 * t, t}},
+          {Wall::left, {arena.min.x() - 0.5 * t, mid.y()}, {t, extent.y()}},
+          {Wall::right, {arena.max.x() + 0.5 * t, mid.y()}, {t, extent.y()}},
+      };
+      for (const WallBox& w : walls) {
+        ConvexPiece piece = make_polygon_piece(box_corners(w.center, w.size, 0.0));
+        piece.wall = w.wall;
+        pieces.push_back(piece);
+      }
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+  return pieces;
+}
+
+ConvexPiece robot_footprint(const RobotModel& model, const Pose& pose) {
+  const Vector2d position(pose.x, pose.y);
+  if (model.footprint.empty()) return make_circle_piece(position, model.radius);
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  std::vector<Vector2d> world;
+  for (const Vector2d& local : model.footprint)
+    world.push_back(position +
+                    Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y()));
+  if (signed_area(world) < 0) std::reverse(world.begin(), world.end());
+  return make_polygon_piece(world);
+}
+
+std::optional<double> ray_circle_entry(const Vector2d& center, double radius,
+                                       const Vector2d& origin, const Vector2d& direction,
+                                       double max_distance) {
+  // Box2D's b2CircleShape::RayCast in doubles: a ray starting inside never hits.
+  const Vector2d s = origin - center;
+  const double b = s.squaredNorm() - radius * radius;
+  const double c = s.dot(direction);
+  const double sigma = c * c - b;
+  if (sigma < 0.0) return std::nullopt;
+  const double t = -(c + std::sqrt(sigma));
+  if (t >= 0.0 && t <= max_distance) return t;
+  return std::nullopt;
+}
+
+std::optional<double> ray_entry_distance(const ConvexPiece& piece, const Vector2d& origin,
+                                         const Vector2d& direction, double max_distance) {
+  if (piece.kind == ConvexPiece::Kind::circle)
+    return ray_circle_entry(piece.center, piece.radius, origin, direction, max_distance);
+  // Clip the ray against every edge's half-plane (Box2D's b2PolygonShape::RayCast, in doubles).
+  double lower = 0.0, upper = max_distance;
+  int entering = -1;
+  for (int i = 0; i < piece.vertex_count; ++i) {
+    const double numerator = piece.normals[i].dot(piece.vertices[i] - origin);
+    const double denominator = piece.normals[i].dot(direction);
+    if (denominator == 0.0) {
+      if (numerator < 0.0) return std::nullopt;
+    } else if (denominator < 0.0 && numerator < lower * denominator) {
+      lower = numerator / denominator;
+      entering = i;
+    } else if (denominator > 0.0 && numerator < upper * denominator) {
+      upper = numerator / denominator;
+    }
+    if (upper < lower) return std::nullopt;
+  }
+  if (entering < 0) return std::nullopt;
+  return lower;
+}
+
+double separation(const ConvexPiece& a, const ConvexPiece& b) {
+  using Kind = ConvexPiece::Kind;
+  if (a.kind == Kind::circle && b.kind == Kind::circle)
+    return (a.center - b.center).norm() - a.radius - b.radius;
+  if (a.kind == Kind::circle) return point_polygon_distance(a.center, b) - a.radius;
+  if (b.kind == Kind::circle) return point_polygon_distance(b.center, a) - b.radius;
+  return std::max(face_separation(a, b), face_separation(b, a));
+}
+
+PieceGrid::PieceGrid(const std::vector<ConvexPiece>& pieces, double cell) {
+  if (pieces.empty()) return;
+  Aabb all = pieces[0].bounds;
+  for (const ConvexPiece& piece : pieces) {
+    all.min = all.min.cwiseMin(piece.bounds.min);
+    all.max = all.max.cwiseMax(piece.bounds.max);
+    bounds_.push_back(piece.bounds);
+  }
+  const Vector2d extent = all.max - all.min;
+  cell_ = std::max(cell, 1e-3);
+  // Keep the grid to a few million cells, however far apart the obstacles are.
+  constexpr double kMaxCells = 1 << 22;
+  while ((std::floor(extent.x() / cell_) + 1) * (std::floor(extent.y() / cell_) + 1) > kMaxCells)
+    cell_ *= 2.0;
+  origin_ = all.min;
+  cells_x_ = static_cast<int>(std::floor(extent.x() / cell_)) + 1;
+  cells_y_ = static_cast<int>(std::floor(extent.y() / cell_)) + 1;
+  cell_start_.assign(static_cast<std::size_t>(cells_x_) * cells_y_ + 1, 0);
+  auto for_each_cell = [&](const Aabb& box, auto&& visit) {
+    const int x0 = std::clamp(static_cast<int>(std::floor((box.min.x() - origin_.x()) / cell_)), 0,
+                              cells_x_ - 1);
+    const int x1 = std::clamp(static_cast<int>(std::floor((box.max.x() - origin_.x()) / cell_)), 0,
+                              cells_x_ - 1);
+    const int y0 = std::clamp(static_cast<int>(std::floor((box.min.y() - origin_.y()) / cell_)), 0,
+                              cells_y_ - 1);
+    const int y1 = std::clamp(static_cast<int>(std::floor((box.max.y() - origin_.y()) / cell_)), 0,
+                              cells_y_ - 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) visit(static_cast<std::size_t>(y) * cells_x_ + x);
+  };
+  for (const Aabb& box : bounds_) for_each_cell(box, [&](std::size_t c) { ++cell_start_[c + 1]; });
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_items_.resize(static_cast<std::size_t>(cell_start_.back()));
+  std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < bounds_.size(); ++i)
+    for_each_cell(bounds_[i],
+                  [&](std::size_t c) { cell_items_[fill[c]++] = static_cast<std::int32_t>(i); });
+}
+
+void PieceGrid::query(const Aabb& box, std::vector<int>& out) const {
+  if (cells_x_ == 0) return;
+  const double fx0 = std::floor((box.min.x() - origin_.x()) / cell_);
+  const double fx1 = std::floor((box.max.x() - origin_.x()) / cell_);
+  const double fy0 = std::floor((box.min.y() - origin_.y()) / cell_);
+  const double fy1 = std::floor((box.max.y() - origin_.y()) / cell_);
+  if (fx1 < 0 || fy1 < 0 || fx0 >= cells_x_ || fy0 >= cells_y_) return;
+  const int x0 = std::max(0, static_cast<int>(fx0)),
+            x1 = std::min(cells_x_ - 1, static_cast<int>(fx1));
+  const int y0 = std::max(0, static_cast<int>(fy0)),
+            y1 = std::min(cells_y_ - 1, static_cast<int>(fy1));
+  const std::size_t first = out.size();
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t c = static_cast<std::size_t>(y) * cells_x_ + x;
+      for (std::int32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
+        if (bounds_[static_cast<std::size_t>(cell_items_[k])].overlaps(box))
+          out.push_back(cell_items_[k]);
+    }
+  if (out.size() - first > 1) {
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+    out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
+  }
+}
+
+}  // namespace swarmbox
+
+namespace swarmbox {
+
+namespace {
+
+std::string metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", value);
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> start_overlaps(const Scenario& scenario,
+                                        const std::vector<ConvexPiece>& pieces) {
+  constexpr std::size_t kMaxReported = 20;
+  constexpr double kTouching = 1e-9;  // m: robots placed exactly touching are fine
+  std::vector<std::string> problems;
+  const int n = scenario.robot_count();
+  if (n == 0) return problems;
+  const std::string key = where(scenario, scenario.generate ? "robots.generate" : "robots.poses");
+  std::vector<ConvexPiece> footprints;
+  footprints.reserve(static_cast<std::size_t>(n));
+  double reach = 0.0;  // largest footprint bounding radius about the robot centre, m
+  for (const Pose& pose : scenario.poses) {
+    footprints.push_back(robot_footprint(scenario.model, pose));
+    const Vector2d centre(pose.x, pose.y);
+    const ConvexPiece& f = footprints.back();
+    reach = std::max(reach, std::max((f.bounds.max - centre).cwiseAbs().maxCoeff(),
+                                     (f.bounds.min - centre).cwiseAbs().maxCoeff()));
+  }
+  // Robots against robots: sort by grid cell (cell = one footprint diameter), then look only at
+  // the 3 x 3 neighbouring cells.
+  const double cell = std::max(2.0 * reach * std::sqrt(2.0), 1e-6);
+  auto cell_of = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+  auto cell_key = [](std::int64_t cx, std::int64_t cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffu);
+  };
+  std::vector<std::pair<std::uint64_t, int>> sorted;
+  sorted.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    sorted.push_back({cell_key(cell_of(scenario.poses[i].x), cell_of(scenario.poses[i].y)), i});
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::vector<std::string>> per_robot(static_cast<std::size_t>(n));
+  // A pile of robots on one spot would make n^2 lines: stop looking after enough of them.
+  constexpr std::size_t kMaxFound = 1000;
+  std::size_t found = 0;
+  for (int i = 0; i < n && found < kMaxFound; ++i) {
+    const std::int64_t cx = cell_of(scenario.poses[i].x), cy = cell_of(scenario.poses[i].y);
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::uint64_t k = cell_key(cx + dx, cy + dy);
+        auto range =
+            std::equal_range(sorted.begin(), sorted.end(), std::make_pair(k, -1),
+                             [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (auto it = range.first; it != range.second; ++it) {
+          const int j = it->second;
+          if (j <= i) continue;
+          const double gap = separation(footprints[i], footprints[j]);
+          if (gap >= -kTouching) continue;
+          std::string line = key + ": robots " + std::to_string(i) + " and " + std::to_string(j) +
+                             " overlap at the start (";
+          if (scenario.model.footprint.empty()) {
+            const double distance = (footprints[i].center - footprints[j].center).norm();
+            line += "distance " + metres(distance) + " m < " + metres(2 * scenario.model.radius) +
+                    " m)";
+          } else {
+            line += "footprints " + metres(-gap) + " m deep)";
+          }
+          per_robot[i].push_back(line);
+          ++found;
+        }
+      }
+  }
+  // Robots against obstacles and walls.
+  const PieceGrid grid(pieces, std::max(4.0 * reach, 1.0));
+  std::vector<int> candidates;
+  for (int i = 0; i < n; ++i) {
+    candidates.clear();
+    grid.query(footprints[i].bounds, candidates);
+    for (int p : candidates) {
+      const double gap = separation(footprints[i], pieces[static_cast<std::size_t>(p)]);
+      if (gap >= -kTouching) continue;
+      per_robot[i].push_back(key + ": robot " + std::to_string(i) + " overlaps " +
+                             describe_piece(scenario, pieces[static_cast<std::size_t>(p)]) +
+                             " at the start (" + metres(-gap) + " m deep)");
+      break;  // one obstacle per robot is enough to say
+    }
+    const ArenaSpec& arena = scenario.arena;
+    const Pose& pose = scenario.poses[i];
+    if (arena.enabled && (pose.x < arena.min.x() || pose.x > arena.max.x() ||
+                          pose.y < arena.min.y() || pose.y > arena.max.y()))
+      per_robot[i].push_back(key + ": robot " + std::to_string(i) + " at (" + metres(pose.x) +
+                             ", " + metres(pose.y) + ") starts outside the arena");
+  }
+  std::size_t total = 0;
+  for (auto& lines : per_robot) {
+    std::sort(lines.begin(), lines.end());
+    for (auto& line : lines) {
+      if (problems.size() < kMaxReported) problems.push_back(std::move(line));
+      ++total;
+    }
+  }
+  if (total > problems.size())
+    problems.push_back(key + ": ... and " + std::to_string(total - problems.size()) +
+                       " more overlaps at the start");
+  return problems;
+}
+
+}  // namespace swarmbox
