@@ -184,15 +184,6 @@ PolygonSplit split_polygon(std::vector<Vector2d> v) {
       return split;
     }
   }
-  const double area = signed_area(v);
-  Vector2d lo = v[0], hi = v[0];
-  for (const Vector2d& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double scale = (hi - lo).norm();
-  if (std::abs(area) <= 1e-9 * scale * scale) {
-    split.error = "the polygon has no area (its vertices are collinear)";
-    return split;
-  }
-  if (area < 0) std::reverse(v.begin(), v.end());
   // Self-intersection: any two non-adjacent edges that touch.
   const std::size_t n = v.size();
   for (std::size_t i = 0; i < n; ++i)
@@ -204,6 +195,15 @@ PolygonSplit split_polygon(std::vector<Vector2d> v) {
         return split;
       }
     }
+  const double area = signed_area(v);
+  Vector2d lo = v[0], hi = v[0];
+  for (const Vector2d& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double scale = (hi - lo).norm();
+  if (std::abs(area) <= 1e-9 * scale * scale) {
+    split.error = "the polygon has no area (its vertices are collinear)";
+    return split;
+  }
+  if (area < 0) std::reverse(v.begin(), v.end());
   // Drop vertices on a straight line between their neighbours (Box2D's hull drops them too).
   std::vector<Vector2d> clean;
   for (std::size_t i = 0; i < n; ++i) {

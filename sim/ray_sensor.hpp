@@ -15,7 +15,7 @@
 namespace swarmbox {
 
 struct ObstacleReading {
-  bool detected = false;                                      ///< some ray hit within range
+  bool detected = false;  ///< some ray hit within range
   double distance = std::numeric_limits<double>::infinity();  ///< ||d_o||, m
   Eigen::Vector2d d_o{0.0, 0.0};  ///< robot centre -> nearest hit point, world frame, m
 };
@@ -33,7 +33,8 @@ class RaySensor {
 
   /// Scans from every robot's pose, all from the same pre-step states. `step` selects the noise
   /// draw, so results depend only on (seed, robot, step), never on thread count or order.
-  void scan(std::span<const RobotState> robots, std::int64_t step, std::span<ObstacleReading> out);
+  void scan(std::span<const RobotState> robots, std::int64_t step,
+            std::span<ObstacleReading> out);
 
   /// Worker threads for scan (default 2; results never depend on it).
   void set_thread_count(int threads);
