@@ -1,1 +1,6 @@
 # Benchmarks: `swarmbox_bench` (performance is measured here, never asserted in tests).
+
+# Box2D backend and RaySensor throughput: `build/bench/swarmbox_box2d_bench [steps_scale]`.
+add_executable(swarmbox_box2d_bench box2d_bench.cpp)
+target_include_directories(swarmbox_box2d_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarmbox_box2d_bench PRIVATE swarmbox_sim box2d::box2d swarmbox_warnings)

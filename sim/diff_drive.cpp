@@ -29,16 +29,31 @@ DiffDrive::DiffDrive(const RobotModel& model, int robot_count)
 
 namespace {
 
+/// A body's heading frame and the velocity of its origin (the robot centre, the wheel axle's
+/// midpoint), which differs from the centre-of-mass velocity when the footprint's centroid is
+/// off the axle.
 struct Frame {
-  Eigen::Vector2d heading;  // unit, along the body x axis
-  Eigen::Vector2d left;     // unit, the body's left normal
-  Eigen::Vector2d origin;   // body origin (the robot centre), m
+  Eigen::Vector2d heading;   // unit, along the body x axis
+  Eigen::Vector2d left;      // unit, the body's left normal
+  Eigen::Vector2d offset;    // origin - centre of mass, world frame, m
+  Eigen::Vector2d velocity;  // of the origin, m/s
+  double omega;              // rad/s
 };
 
 Frame frame_of(const b2Body& body) {
-  const double angle = static_cast<double>(body.GetAngle());
-  const Eigen::Vector2d heading(std::cos(angle), std::sin(angle));
-  return {heading, Eigen::Vector2d(-heading.y(), heading.x()), to_eigen(body.GetPosition())};
+  const b2Rot& q = body.GetTransform().q;
+  Frame f;
+  f.heading = {static_cast<double>(q.c), static_cast<double>(q.s)};
+  f.left = {-f.heading.y(), f.heading.x()};
+  f.offset = to_eigen(body.GetPosition() - body.GetWorldCenter());
+  f.omega = static_cast<double>(body.GetAngularVelocity());
+  f.velocity =
+      to_eigen(body.GetLinearVelocity()) + f.omega * Eigen::Vector2d(-f.offset.y(), f.offset.x());
+  return f;
+}
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
 }
 
 }  // namespace
@@ -47,18 +62,17 @@ void DiffDrive::apply_traction(std::span<b2Body* const> bodies, std::span<const 
                                double h) {
   assert(bodies.size() == commands.size());
   const double half = 0.5 * model_.wheel_base;
+  const double cap = model_.max_wheel_force;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     b2Body& body = *bodies[i];
     const WheelSpeeds target = wheel_speeds(commands[i], model_);
     // A resting robot told to rest stays asleep (Box2D skips sleeping bodies).
     if (!body.IsAwake() && target.left == 0.0 && target.right == 0.0) continue;
     const Frame f = frame_of(body);
-    const Eigen::Vector2d left_wheel = f.origin + half * f.left;
-    const Eigen::Vector2d right_wheel = f.origin - half * f.left;
-    const double left_speed =
-        to_eigen(body.GetLinearVelocityFromWorldPoint(to_b2(left_wheel))).dot(f.heading);
-    const double right_speed =
-        to_eigen(body.GetLinearVelocityFromWorldPoint(to_b2(right_wheel))).dot(f.heading);
+    // The wheels sit at +-b/2 along the left normal, so their forward speeds are u -+ omega b/2.
+    const double u = f.velocity.dot(f.heading);
+    const double left_speed = u - f.omega * half;
+    const double right_speed = u + f.omega * half;
     // Forces (F_L, F_R) with (F_L + F_R) h / m = change of u and (F_R - F_L) (b/2) h / I =
     // change of omega bring both wheels to their targets in one substep.
     const double mass = static_cast<double>(body.GetMass());
@@ -69,39 +83,40 @@ void DiffDrive::apply_traction(std::span<b2Body* const> bodies, std::span<const 
         ((target.right - right_speed) - (target.left - left_speed)) / model_.wheel_base;
     const double sum = mass * du / h;
     const double difference = inertia * domega / (half * h);
-    const double cap = model_.max_wheel_force;
     const double left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
     const double right_force = std::clamp(0.5 * (sum + difference), -cap, cap);
-    body.ApplyForce(to_b2(left_force * f.heading), to_b2(left_wheel), true);
-    body.ApplyForce(to_b2(right_force * f.heading), to_b2(right_wheel), true);
+    // Both wheel forces as one force at the centre of mass plus their torque about it.
+    const Eigen::Vector2d total = (left_force + right_force) * f.heading;
+    const double torque = (right_force - left_force) * half + cross(f.offset, total);
+    body.ApplyForceToCenter(to_b2(total), true);
+    body.ApplyTorque(static_cast<float>(torque), true);
   }
 }
 
 void DiffDrive::apply_grip(std::span<b2Body* const> bodies, double h) {
-  const double half = 0.5 * model_.wheel_base;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     b2Body& body = *bodies[i];
     if (!body.IsAwake()) continue;
     const Frame f = frame_of(body);
-    const double share = 0.5 * static_cast<double>(body.GetMass());     // each wheel's mass share
-    const double cap = model_.lateral_friction * share * kGravity * h;  // N s
-    // Both wheels' sideways speeds before either impulse: each cancels its own share.
-    Eigen::Vector2d wheels[2] = {f.origin + half * f.left, f.origin - half * f.left};
-    double sideways[2];
-    for (int wheel = 0; wheel < 2; ++wheel)
-      sideways[wheel] =
-          to_eigen(body.GetLinearVelocityFromWorldPoint(to_b2(wheels[wheel]))).dot(f.left);
+    const double share = 0.5 * static_cast<double>(body.GetMass());     // each wheel's load share
+    const double cap = model_.lateral_friction * share * kGravity * h;  // N s per wheel
+    // The wheels are offset along the normal, so rotation moves them only forward: both see
+    // the origin's sideways speed, and each cancels its share of it.
+    const double sideways = f.velocity.dot(f.left);
+    const double wanted = -share * sideways;
+    const bool saturated = std::abs(wanted) > cap;
+    const double impulse = 2.0 * std::clamp(wanted, -cap, cap);
     for (int wheel = 0; wheel < 2; ++wheel) {
-      const double wanted = -share * sideways[wheel];
-      const bool saturated = std::abs(wanted) > cap;
-      const double impulse = std::clamp(wanted, -cap, cap);
       std::uint8_t& skidding = skidding_[2 * i + static_cast<std::size_t>(wheel)];
       if (saturated && !skidding) ++skid_events_;
       skidding = saturated;
-      if (impulse != 0.0)
-        body.ApplyLinearImpulse(to_b2(impulse * f.left), to_b2(wheels[wheel]), false);
     }
-    const double slip = std::abs(to_eigen(body.GetLinearVelocity()).dot(f.left));
+    if (impulse != 0.0) {
+      body.ApplyLinearImpulseToCenter(to_b2(impulse * f.left), false);
+      if (f.offset.squaredNorm() > 0.0)
+        body.ApplyAngularImpulse(static_cast<float>(cross(f.offset, impulse * f.left)), false);
+    }
+    const double slip = std::abs(sideways + impulse / (2.0 * share));
     max_slip_ = std::max(max_slip_, slip);
   }
 }

@@ -43,6 +43,9 @@ struct RaySensor::Impl {
   std::vector<ConvexPiece> pieces;
   PieceGrid grid;
   std::vector<Vector2d> directions;  ///< body-frame beam directions
+  bool full_circle = true;           ///< beams all round (else first_beam .. -first_beam)
+  double first_beam = 0.0;           ///< angle of beam 0 from the heading, rad
+  double beam_spacing = 1.0;         ///< angle between neighbouring beams, rad
   int threads = 2;
 
   // Robots as sensed shapes (detect_robots): rebuilt every scan, sorted by grid cell.
@@ -64,12 +67,54 @@ struct RaySensor::Impl {
     std::sort(robot_cells.begin(), robot_cells.end());
   }
 
+  /// Calls visit(k) for every beam k that could meet a circle of radius `bound` around
+  /// `center`, seen from p with heading theta (a few beams more at the sector edges is fine).
+  template <typename Visit>
+  void for_each_beam_near(const Vector2d& p, double theta, const Vector2d& center, double bound,
+                          Visit&& visit) const {
+    const int rays = static_cast<int>(directions.size());
+    const Vector2d to_center = center - p;
+    const double distance = to_center.norm();
+    if (distance <= bound * (1.0 + 1e-9) || rays == 1) {
+      for (int k = 0; k < rays; ++k) visit(static_cast<std::size_t>(k));
+      return;
+    }
+    constexpr double kMargin = 1e-7;  // rad: beams on the sector edge are always tried
+    const double half_width = std::asin(bound / distance) + kMargin;
+    // Bearing of the centre from the heading, in (-pi, pi].
+    const double bearing =
+        std::remainder(std::atan2(to_center.y(), to_center.x()) - theta, 2.0 * std::numbers::pi);
+    if (full_circle) {
+      const int first = static_cast<int>(std::ceil((bearing - half_width) / beam_spacing));
+      const int last = static_cast<int>(std::floor((bearing + half_width) / beam_spacing));
+      if (last - first + 1 >= rays) {
+        for (int k = 0; k < rays; ++k) visit(static_cast<std::size_t>(k));
+        return;
+      }
+      for (int k = first; k <= last; ++k)
+        visit(static_cast<std::size_t>(((k % rays) + rays) % rays));
+      return;
+    }
+    // A limited field of view: beams at first_beam + k * beam_spacing, k = 0..rays-1, all
+    // inside (-pi, pi); the sector may wrap around +-pi, so try it shifted by one turn too.
+    for (const double shift : {-2.0 * std::numbers::pi, 0.0, 2.0 * std::numbers::pi}) {
+      const double low = bearing + shift - half_width - first_beam;
+      const double high = bearing + shift + half_width - first_beam;
+      const int first = std::max(0, static_cast<int>(std::ceil(low / beam_spacing)));
+      const int last = std::min(rays - 1, static_cast<int>(std::floor(high / beam_spacing)));
+      for (int k = first; k <= last; ++k) visit(static_cast<std::size_t>(k));
+    }
+  }
+
   /// Scans robots [first, last) with its own scratch space.
   void scan_range(std::span<const RobotState> robots, std::int64_t step, std::size_t first,
                   std::size_t last, std::span<ObstacleReading> out) const {
     std::vector<int> candidates;
     std::vector<const ConvexPiece*> shapes;  // obstacle pieces within range
     std::vector<Vector2d> others;            // other robots' centres within range
+    std::vector<Vector2d> world_directions;  // beams of the current robot
+    std::vector<double> nearest;             // per beam: nearest entry so far, m
+    std::vector<std::uint8_t> hit;           // per beam: something was hit
     const double range = spec.range;
     for (std::size_t i = first; i < last; ++i) {
       const RobotState& robot = robots[i];
@@ -103,27 +148,37 @@ struct RaySensor::Impl {
       ObstacleReading reading;
       if (!shapes.empty() || !others.empty()) {
         const double c = std::cos(robot.theta), s = std::sin(robot.theta);
-        for (std::size_t k = 0; k < directions.size(); ++k) {
+        const std::size_t rays = directions.size();
+        world_directions.resize(rays);
+        nearest.assign(rays, range);
+        hit.assign(rays, 0);
+        for (std::size_t k = 0; k < rays; ++k) {
           const Vector2d& local = directions[k];
-          const Vector2d direction(c * local.x() - s * local.y(), s * local.x() + c * local.y());
-          double nearest = range;
-          bool hit = false;
-          for (const ConvexPiece* shape : shapes)
-            if (const auto t = ray_entry_distance(*shape, p, direction, nearest)) {
-              nearest = *t;
-              hit = true;
+          world_directions[k] = {c * local.x() - s * local.y(), s * local.x() + c * local.y()};
+        }
+        // Each shape is tried only by the beams inside the angular sector of its bounding
+        // circle; the nearest entry of each beam is then the same as trying every shape.
+        auto cast = [&](const Vector2d& center, double bound, auto&& entry) {
+          for_each_beam_near(p, robot.theta, center, bound, [&](std::size_t k) {
+            if (const auto t = entry(world_directions[k], nearest[k])) {
+              nearest[k] = *t;
+              hit[k] = 1;
             }
-          for (const Vector2d& other : others)
-            if (const auto t = ray_circle_entry(other, robot_radius, p, direction, nearest)) {
-              nearest = *t;
-              hit = true;
-            }
-          if (!hit) continue;  // a beam that hits nothing reports nothing, noise or not
-          double measured = nearest;
+          });
+        };
+        for (const ConvexPiece* shape : shapes)
+          cast(shape->center, shape->radius, [&](const Vector2d& direction, double limit) {
+            return ray_entry_distance(*shape, p, direction, limit);
+          });
+        for (const Vector2d& other : others)
+          cast(other, robot_radius, [&](const Vector2d& direction, double limit) {
+            return ray_circle_entry(other, robot_radius, p, direction, limit);
+          });
+        for (std::size_t k = 0; k < rays; ++k) {
+          if (!hit[k]) continue;  // a beam that hits nothing reports nothing, noise or not
+          double measured = nearest[k];
           if (spec.noise_std > 0.0) {
-            const auto counter =
-                static_cast<std::uint64_t>(step) * static_cast<std::uint64_t>(directions.size()) +
-                k;
+            const auto counter = static_cast<std::uint64_t>(step) * rays + k;
             measured +=
                 spec.noise_std * random_gaussian(seed, i, RandomPurpose::sensor_noise, counter);
             measured = std::clamp(measured, 0.0, range);
@@ -131,7 +186,7 @@ struct RaySensor::Impl {
           if (!reading.detected || measured < reading.distance) {
             reading.detected = true;
             reading.distance = measured;
-            reading.d_o = measured * direction;
+            reading.d_o = measured * world_directions[k];
           }
         }
       }
@@ -149,7 +204,12 @@ RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
   // Cells about one range wide: a robot's query touches at most 3 x 3 cells.
   impl.grid = PieceGrid(impl.pieces, std::max(scenario.sensor.range, 0.5));
   impl.robot_cell = std::max(scenario.sensor.range + scenario.model.radius, 0.1);
-  for (int k = 0; k < std::max(0, scenario.sensor.rays); ++k) {
+  const int rays = std::max(0, scenario.sensor.rays);
+  impl.full_circle = scenario.sensor.fov >= 2.0 * std::numbers::pi - 1e-12;
+  impl.first_beam = rays > 0 ? ray_angle(scenario.sensor, 0) : 0.0;
+  impl.beam_spacing = impl.full_circle ? 2.0 * std::numbers::pi / std::max(1, rays)
+                                       : scenario.sensor.fov / std::max(1, rays - 1);
+  for (int k = 0; k < rays; ++k) {
     const double angle = ray_angle(scenario.sensor, k);
     impl.directions.emplace_back(std::cos(angle), std::sin(angle));
   }
