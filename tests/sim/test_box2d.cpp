@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -240,6 +241,63 @@ TEST(Box2dStart, BadObstaclesAreNamed) {
         << error.messages()[0];
     EXPECT_NE(error.messages()[1].find("obstacles[1]: a box needs"), std::string::npos)
         << error.messages()[1];
+  }
+}
+
+TEST(Box2dDrive, ARobotThatFellAsleepWakesWhenCommanded) {
+  Box2dBackend backend(scenario_with({{0.0, 0.0, 0.0}}));
+  drive(backend, {0.0, 0.0}, 200);  // Box2D puts bodies to sleep after 0.5 s at rest
+  EXPECT_FALSE(backend.world().robot(0)->IsAwake());
+  drive(backend, {1.0, 0.0}, 50);
+  EXPECT_NEAR(backend.states()[0].u, 1.0, 0.02);
+}
+
+TEST(Box2dDrive, PolygonFootprintDrivesLikeACircle) {
+  Scenario scenario = scenario_with({{0.0, 0.0, 0.5}});
+  scenario.model.footprint = {{0.2, -0.15}, {0.2, 0.15}, {-0.2, 0.15}, {-0.2, -0.15}};
+  Box2dBackend backend(scenario);
+  EXPECT_NEAR(backend.world().robot(0)->GetMass(), scenario.model.mass, 1e-5);
+  drive(backend, {1.0, 0.0}, 100);
+  EXPECT_NEAR(backend.states()[0].u, 1.0, 0.02);
+  EXPECT_NEAR(backend.states()[0].theta, 0.5, 1e-3);
+  drive(backend, {0.0, 1.0}, 100);
+  EXPECT_NEAR(backend.states()[0].omega, 1.0, 0.02);
+}
+
+TEST(Box2dStart, OverlappingPolygonFootprintsAreNamed) {
+  Scenario scenario = scenario_with({{0.0, 0.0, 0.0}, {0.35, 0.0, 0.0}});
+  scenario.model.footprint = {{0.2, -0.15}, {0.2, 0.15}, {-0.2, 0.15}, {-0.2, -0.15}};
+  try {
+    Box2dBackend backend(scenario);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    ASSERT_EQ(error.messages().size(), 1u);
+    EXPECT_NE(
+        error.messages()[0].find("robots 0 and 1 overlap at the start (footprints 0.05 m deep)"),
+        std::string::npos)
+        << error.messages()[0];
+  }
+  scenario.model.footprint = {{0, 0}, {1, 0}, {1, 1}, {0.5, 0.2}, {0, 1}};  // not convex
+  EXPECT_THROW(Box2dBackend{scenario}, InputError);
+}
+
+TEST(Box2dWarmUp, WorldsSteppedOnWorkerThreadsMatchTheMainThread) {
+  box2d_warm_up();
+  auto run = [](std::vector<RobotState>& out) {
+    Box2dBackend backend(scenario_with({{0.0, 0.0, 0.0}, {1.0, 0.05, kPi}}));
+    drive(backend, {0.5, 0.2}, 300);
+    out.assign(backend.states().begin(), backend.states().end());
+  };
+  std::vector<RobotState> main_thread, first, second;
+  run(main_thread);
+  std::thread a([&] { run(first); });
+  std::thread b([&] { run(second); });
+  a.join();
+  b.join();
+  for (std::size_t i = 0; i < main_thread.size(); ++i) {
+    EXPECT_EQ(first[i].x, main_thread[i].x);
+    EXPECT_EQ(second[i].y, main_thread[i].y);
+    EXPECT_EQ(second[i].theta, main_thread[i].theta);
   }
 }
 

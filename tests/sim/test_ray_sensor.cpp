@@ -306,6 +306,47 @@ TEST(RaySensorOracle, ScansMatchBox2dRayCastOnRandomWorlds) {
   agreement.expect_mostly_exact();
 }
 
+TEST(RaySensor, DetectedRobotsMatchBruteForce) {
+  std::mt19937_64 rng(31);
+  Scenario scenario = random_world(rng, 40, 30.0);
+  scenario.sensor.detect_robots = true;
+  scenario.sensor.rays = 24;
+  const auto pieces = scenario_pieces(scenario);
+  std::uniform_real_distribution<double> coordinate(-15.0, 15.0);
+  std::vector<RobotState> robots(400);
+  for (auto& robot : robots) robot = {coordinate(rng), coordinate(rng), coordinate(rng)};
+  RaySensor sensor(scenario);
+  const auto readings = scan(sensor, robots);
+  int seen_robot = 0;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const Vector2d p(robots[i].x, robots[i].y);
+    std::optional<double> nearest;
+    bool robot_nearest = false;
+    for (int k = 0; k < scenario.sensor.rays; ++k) {
+      const double a = robots[i].theta + ray_angle(scenario.sensor, k);
+      const Vector2d direction(std::cos(a), std::sin(a));
+      for (const ConvexPiece& piece : pieces)
+        if (auto t = ray_entry_distance(piece, p, direction, nearest.value_or(3.0))) {
+          nearest = t;
+          robot_nearest = false;
+        }
+      for (std::size_t j = 0; j < robots.size(); ++j)
+        if (j != i)
+          if (auto t = ray_circle_entry({robots[j].x, robots[j].y}, scenario.model.radius, p,
+                                        direction, nearest.value_or(3.0))) {
+            nearest = t;
+            robot_nearest = true;
+          }
+    }
+    ASSERT_EQ(readings[i].detected, nearest.has_value()) << i;
+    if (nearest) {
+      EXPECT_NEAR(readings[i].distance, *nearest, 1e-9) << i;
+    }
+    seen_robot += robot_nearest;
+  }
+  EXPECT_GT(seen_robot, 20);
+}
+
 TEST(RaySensor, ResultsDoNotDependOnTheThreadCount) {
   std::mt19937_64 rng(99);
   Scenario scenario = random_world(rng, 300, 60.0);
