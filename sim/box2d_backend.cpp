@@ -27,6 +27,7 @@ int Box2dBackend::substeps(double dt) {
 
 void Box2dBackend::advance(double dt, std::span<const Command> commands, const ClosedLoop&) {
   assert(commands.size() == states_.size());
+  assert(dt > 0.0);
   const int n = substeps(dt);
   const double h = dt / n;
   const auto& bodies = world_.robots();
@@ -44,11 +45,15 @@ void Box2dBackend::refresh_states() {
     RobotState& state = states_[i];
     const Eigen::Vector2d position = to_eigen(body.GetPosition());
     const double angle = static_cast<double>(body.GetAngle());
-    // Box2D's angle is continuous already; carry it in doubles so theta stays unwrapped even
-    // if the float angle were ever renormalised.
-    state.theta += std::remainder(angle - last_angle_[i], 2.0 * std::numbers::pi);
+    // Box2D's angle is continuous already; theta accumulates its changes in doubles, so it
+    // stays unwrapped even if the float angle were ever renormalised by a whole turn.
+    double turned = angle - last_angle_[i];
+    if (std::abs(turned) > std::numbers::pi)
+      turned = std::remainder(turned, 2.0 * std::numbers::pi);
+    state.theta += turned;
     last_angle_[i] = angle;
-    const Eigen::Vector2d heading(std::cos(angle), std::sin(angle));
+    const b2Rot& q = body.GetTransform().q;
+    const Eigen::Vector2d heading(static_cast<double>(q.c), static_cast<double>(q.s));
     const Eigen::Vector2d velocity = to_eigen(body.GetLinearVelocity());
     state.x = position.x();
     state.y = position.y();

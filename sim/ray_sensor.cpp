@@ -5,6 +5,7 @@
 #include "sim/ray_sensor.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -225,6 +226,7 @@ void RaySensor::set_thread_count(int threads) {
 
 void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
                      std::span<ObstacleReading> out) {
+  assert(robots.size() == out.size());
   Impl& impl = *impl_;
   if (impl.spec.detect_robots) impl.index_robots(robots);
   const std::size_t n = robots.size();
