@@ -9,11 +9,13 @@
 
 namespace swarmbox {
 
-Box2dBackend::Box2dBackend(const Scenario& scenario)
-    : world_(scenario),
+Box2dBackend::Box2dBackend(const Scenario& scenario, double max_physics_step)
+    : max_physics_step_(max_physics_step),
+      world_(scenario),
       drive_(scenario.model, scenario.robot_count()),
       states_(static_cast<std::size_t>(scenario.robot_count())),
       last_angle_(static_cast<std::size_t>(scenario.robot_count())) {
+  assert(max_physics_step > 0.0);
   for (std::size_t i = 0; i < states_.size(); ++i) {
     states_[i].theta = scenario.poses[i].theta;
     last_angle_[i] = static_cast<double>(world_.robot(static_cast<int>(i))->GetAngle());
@@ -21,8 +23,8 @@ Box2dBackend::Box2dBackend(const Scenario& scenario)
   refresh_states();
 }
 
-int Box2dBackend::substeps(double dt) {
-  return std::max(1, static_cast<int>(std::ceil(dt / kMaxPhysicsStep - 1e-9)));
+int Box2dBackend::substeps(double dt) const {
+  return std::max(1, static_cast<int>(std::ceil(dt / max_physics_step_ - 1e-9)));
 }
 
 void Box2dBackend::advance(double dt, std::span<const Command> commands, const ClosedLoop&) {

@@ -12,14 +12,16 @@
 
 namespace swarmbox {
 
-/// Longest Box2D step, s. The wheel controller tracks in one substep, so the control period
-/// (0.01 s by default) needs no further cutting.
+/// Longest Box2D step by default, s. The wheel controller tracks in one substep, so the default
+/// control period (0.01 s) needs no further cutting. Halving it halves the transient overlap of
+/// robots piling into each other (about 11 mm -> 6 mm in a 30-robot jam) at twice the cost.
 inline constexpr double kMaxPhysicsStep = 0.01;
 
 class Box2dBackend final : public Backend {
  public:
-  /// Throws InputError (see Box2dWorld).
-  explicit Box2dBackend(const Scenario& scenario);
+  /// Throws InputError (see Box2dWorld). Control periods are cut into substeps of at most
+  /// max_physics_step seconds.
+  explicit Box2dBackend(const Scenario& scenario, double max_physics_step = kMaxPhysicsStep);
 
   std::span<const RobotState> states() const override { return states_; }
   /// `loop` is ignored: Box2D cannot re-evaluate the law inside a step.
@@ -27,7 +29,7 @@ class Box2dBackend final : public Backend {
   BackendCounters counters() const override;
 
   /// Number of substeps a control period of dt seconds is cut into.
-  static int substeps(double dt);
+  int substeps(double dt) const;
 
   /// For tests and the benchmark: the world itself (e.g. to push a body).
   Box2dWorld& world() { return world_; }
@@ -35,6 +37,7 @@ class Box2dBackend final : public Backend {
   void refresh_states();
 
  private:
+  double max_physics_step_;  ///< s
   Box2dWorld world_;
   DiffDrive drive_;
   std::vector<RobotState> states_;

@@ -202,8 +202,8 @@ RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
   impl.seed = scenario.seed;
   impl.robot_radius = scenario.model.radius;
   impl.pieces = scenario_pieces(scenario);
-  // Cells about one range wide: a robot's query touches at most 3 x 3 cells.
-  impl.grid = PieceGrid(impl.pieces, std::max(scenario.sensor.range, 0.5));
+  // Cells two ranges wide: a robot's query box touches at most 2 x 2 cells.
+  impl.grid = PieceGrid(impl.pieces, std::max(2.0 * scenario.sensor.range, 0.5));
   impl.robot_cell = std::max(scenario.sensor.range + scenario.model.radius, 0.1);
   const int rays = std::max(0, scenario.sensor.rays);
   impl.full_circle = scenario.sensor.fov >= 2.0 * std::numbers::pi - 1e-12;

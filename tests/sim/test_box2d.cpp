@@ -174,6 +174,47 @@ TEST(Box2dContacts, NonConvexPolygonObstacleIsSolid) {
   EXPECT_EQ(backend.counters().obstacle_contacts, 1);
 }
 
+/// 30 robots on a circle all drive at the centre and keep pushing (the rendezvous jam).
+/// Returns the deepest robot-robot penetration while they arrive and once jammed, m.
+std::pair<double, double> jam_penetration(double max_physics_step) {
+  std::vector<Pose> poses;
+  for (int i = 0; i < 30; ++i) {
+    const double a = 2 * kPi * i / 30;
+    poses.push_back({3.0 * std::cos(a), 3.0 * std::sin(a), a + kPi});
+  }
+  Box2dBackend backend(scenario_with(poses), max_physics_step);
+  double arriving = 0.0, jammed = 0.0;
+  for (int s = 0; s < 1500; ++s) {
+    std::vector<Command> commands;
+    for (const RobotState& r : backend.states()) {
+      const double error = std::remainder(std::atan2(-r.y, -r.x) - r.theta, 2 * kPi);
+      commands.push_back({std::min(1.0, std::hypot(r.x, r.y)) * std::cos(error), 2.0 * error});
+    }
+    backend.advance(0.01, commands, NoLoop{});
+    const auto states = backend.states();
+    double deepest = 0.0;
+    for (std::size_t i = 0; i < states.size(); ++i)
+      for (std::size_t j = i + 1; j < states.size(); ++j)
+        deepest = std::max(deepest,
+                           0.4 - std::hypot(states[i].x - states[j].x, states[i].y - states[j].y));
+    (s < 1000 ? arriving : jammed) = std::max(s < 1000 ? arriving : jammed, deepest);
+  }
+  EXPECT_GT(backend.counters().robot_contacts, 30);
+  return {arriving, jammed};
+}
+
+TEST(Box2dContacts, AJammedClusterPenetratesAboutTheSlop) {
+  // Box2D holds resting contacts at b2_linearSlop (5 mm) of overlap, and its position solver
+  // accepts up to 3 slops; impacts while the cluster forms briefly reach about 2 slops.
+  const auto [arriving, jammed] = jam_penetration(kMaxPhysicsStep);
+  EXPECT_LT(jammed, b2_linearSlop + 0.0005);
+  EXPECT_LT(arriving, 3.0 * b2_linearSlop);
+  // Finer physics steps halve the transient.
+  const auto [arriving_fine, jammed_fine] = jam_penetration(0.005);
+  EXPECT_LT(jammed_fine, b2_linearSlop + 0.0005);
+  EXPECT_LT(arriving_fine, 1.5 * b2_linearSlop);
+}
+
 TEST(Box2dStart, OverlappingRobotsAreNamed) {
   try {
     Box2dBackend backend(scenario_with({{0, 0, 0}, {5, 5, 0}, {0.3, 0, 0}}));
