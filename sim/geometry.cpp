@@ -459,10 +459,6 @@ void PieceGrid::query(const Aabb& box, std::vector<int>& out) const {
   }
 }
 
-}  // namespace swarmbox
-
-namespace swarmbox {
-
 namespace {
 
 std::string metres(double value) {
@@ -567,6 +563,18 @@ std::vector<std::string> start_overlaps(const Scenario& scenario,
     problems.push_back(key + ": ... and " + std::to_string(total - problems.size()) +
                        " more overlaps at the start");
   return problems;
+}
+
+ObstacleIndex::ObstacleIndex(std::vector<ConvexPiece> pieces, double cell)
+    : pieces_(std::move(pieces)), grid_(pieces_, cell) {}
+
+bool ObstacleIndex::is_clear(const ConvexPiece& footprint, double margin) const {
+  const Eigen::Vector2d pad(margin, margin);
+  std::vector<int> candidates;
+  grid_.query({footprint.bounds.min - pad, footprint.bounds.max + pad}, candidates);
+  for (int p : candidates)
+    if (separation(footprint, pieces_[static_cast<std::size_t>(p)]) < margin) return false;
+  return true;
 }
 
 }  // namespace swarmbox

@@ -117,4 +117,20 @@ class PieceGrid {
   std::vector<std::int32_t> cell_items_;
 };
 
+/// The static obstacles and walls, indexed for "is this footprint clear of them?" — what
+/// robots.generate asks of each candidate placement.
+class ObstacleIndex {
+ public:
+  /// `cell`: grid cell size, m (about the size of a footprint plus margin is good).
+  explicit ObstacleIndex(std::vector<ConvexPiece> pieces, double cell = 2.0);
+  /// True when the footprint keeps at least `margin` metres from every piece. Exact for circle
+  /// footprints; for polygons near a polygon's corner it may err on the side of "blocked".
+  bool is_clear(const ConvexPiece& footprint, double margin = 0.0) const;
+  const std::vector<ConvexPiece>& pieces() const { return pieces_; }
+
+ private:
+  std::vector<ConvexPiece> pieces_;
+  PieceGrid grid_;
+};
+
 }  // namespace swarmbox

@@ -151,5 +151,23 @@ TEST(ScenarioPieces, BadArenaIsAnInputError) {
   EXPECT_THROW(scenario_pieces(scenario), InputError);
 }
 
+TEST(ObstacleIndex, TellsClearPlacementsFromBlockedOnes) {
+  Scenario scenario;
+  Obstacle box;
+  box.shape = ObstacleShape::box;
+  box.center = {0, 0};
+  box.size = {2, 2};
+  scenario.obstacles.push_back(box);
+  scenario.arena.enabled = true;
+  scenario.arena.min = {-10, -10};
+  scenario.arena.max = {10, 10};
+  const ObstacleIndex index(scenario_pieces(scenario));
+  EXPECT_TRUE(index.is_clear(make_circle_piece({1.3, 0}, 0.2)));
+  EXPECT_FALSE(index.is_clear(make_circle_piece({1.3, 0}, 0.2), 0.2));
+  EXPECT_FALSE(index.is_clear(make_circle_piece({1.1, 0}, 0.2)));
+  EXPECT_FALSE(index.is_clear(make_circle_piece({9.9, 5}, 0.2)));  // in the right wall
+  EXPECT_TRUE(index.is_clear(make_circle_piece({5, 5}, 0.2), 1.0));
+}
+
 }  // namespace
 }  // namespace swarmbox
