@@ -20,7 +20,11 @@ add_library(swarmbox_sim STATIC
   kinematic_backend.cpp
   simulation.cpp
   output.cpp
-  pending.cpp
+  geometry.cpp
+  box2d_world.cpp
+  box2d_backend.cpp
+  diff_drive.cpp
+  ray_sensor.cpp
 )
 target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarmbox_sim

@@ -38,8 +38,9 @@ class ClosedLoop {
   /// The loop holds the branch of its discontinuous terms (the jump of eq. (4)'s bearing when a
   /// neighbour crosses a ray) so that it is smooth between rebranch() calls. An integrator asks
   /// whether a jump is due at these poses, locates it in time, then takes it with rebranch().
-  virtual bool jump_due(std::span<const RobotState> states) const = 0;
-  virtual void rebranch(std::span<const RobotState> states) = 0;
+  /// Loops without discontinuous terms keep these defaults.
+  virtual bool jump_due(std::span<const RobotState> /*states*/) const { return false; }
+  virtual void rebranch(std::span<const RobotState> /*states*/) {}
 };
 
 /// Event counters a backend accumulates over the run.
