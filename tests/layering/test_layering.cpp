@@ -14,7 +14,8 @@ namespace {
 
 std::vector<std::string> files_including(const std::string& folder, const std::regex& pattern) {
   std::vector<std::string> hits;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(SWARMBOX_SOURCE_DIR) / folder)) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(SWARMBOX_SOURCE_DIR) / folder)) {
     if (!entry.is_regular_file()) continue;
     std::ifstream in(entry.path());
     std::string line;
@@ -25,6 +26,9 @@ std::vector<std::string> files_including(const std::string& folder, const std::r
 }
 
 const std::regex kBox2dInclude(R"(#\s*include\s*[<"]box2d)");
+// render/ may read sim/recording.hpp (plain data) and sim/errors.hpp (header-only error types,
+// so render's failures map to the app's exit codes) and nothing else of sim/.
+const std::regex kSimIncludeOtherThanData(R"(#\s*include\s*"sim/(?!(recording|errors)\.hpp"))");
 
 }  // namespace
 
@@ -42,12 +46,18 @@ TEST(Layering, ControllersNeverIncludeSimOrRender) {
 }
 
 TEST(Layering, RenderNeverIncludesThePhysicsSide) {
-  // render/ may read sim/recording.hpp (plain data) and nothing else of sim/.
-  const std::regex sim_include(R"(#\s*include\s*"sim/(?!recording\.hpp"))");
-  EXPECT_EQ(files_including("render", sim_include), std::vector<std::string>{});
+  EXPECT_EQ(files_including("render", kSimIncludeOtherThanData), std::vector<std::string>{});
 }
 
 TEST(Layering, TheCheckSeesAnInclude) {
   // Guards the guard: the pattern must match what sim/ really writes.
   EXPECT_TRUE(std::regex_search(std::string("#include <box2d/box2d.h>"), kBox2dInclude));
+  EXPECT_TRUE(
+      std::regex_search(std::string("#include \"sim/scenario.hpp\""), kSimIncludeOtherThanData));
+  EXPECT_TRUE(std::regex_search(std::string("#include \"sim/recording_extras.hpp\""),
+                                kSimIncludeOtherThanData));
+  EXPECT_FALSE(
+      std::regex_search(std::string("#include \"sim/recording.hpp\""), kSimIncludeOtherThanData));
+  EXPECT_FALSE(
+      std::regex_search(std::string("#include \"sim/errors.hpp\""), kSimIncludeOtherThanData));
 }

@@ -1,0 +1,351 @@
+#include "render/figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace swarmbox::render {
+
+namespace {
+
+/// A tick's text; a power of ten carries its exponent separately (drawn raised and smaller).
+struct TickText {
+  std::string base;
+  std::string superscript;
+};
+
+struct AxisTicks {
+  std::vector<double> values;  ///< world units of the axis
+  std::vector<TickText> texts;
+};
+
+constexpr double kSuperscriptScale = 0.72;
+
+double text_width(const TickText& t, double size_px, const TextMeasure& text) {
+  double width = text.width_px(t.base, size_px);
+  if (!t.superscript.empty()) width += text.width_px(t.superscript, size_px * kSuperscriptScale);
+  return width;
+}
+
+std::string with_minus(int value) {
+  std::string digits = std::to_string(std::abs(value));
+  return value < 0 ? "\xE2\x88\x92" + digits : digits;
+}
+
+std::string pi_fraction(long halves) {
+  if (halves == 0) return "0";
+  const std::string sign = halves < 0 ? "\xE2\x88\x92" : "";
+  const long n = std::labs(halves);
+  const std::string pi = "\xCF\x80";
+  if (n % 2 == 0) return sign + (n == 2 ? "" : std::to_string(n / 2)) + pi;
+  return sign + (n == 1 ? "" : std::to_string(n)) + pi + "/2";
+}
+
+AxisTicks make_ticks(TickFormat format, double lo, double hi, double units_per_px,
+                     double target_spacing_px) {
+  AxisTicks ticks;
+  const double wanted = target_spacing_px * units_per_px;
+  switch (format) {
+    case TickFormat::decimal: {
+      const double step = nice_step(wanted);
+      ticks.values = ticks_in(lo, hi, step);
+      for (double v : ticks.values) ticks.texts.push_back({tick_label(v, step), ""});
+      break;
+    }
+    case TickFormat::power_of_ten: {
+      if (hi - lo >= 1.0) {  // whole decades
+        const double step = std::max(1.0, std::round(nice_step(wanted)));
+        ticks.values = ticks_in(lo, hi, step);
+        for (double v : ticks.values)
+          ticks.texts.push_back({"10", with_minus(static_cast<int>(std::lround(v)))});
+      } else {  // less than a decade: 1, 2, 5 x 10^k as plain numbers
+        for (int k = static_cast<int>(std::floor(lo)) - 1; k <= static_cast<int>(std::ceil(hi));
+             ++k)
+          for (double m : {1.0, 2.0, 5.0}) {
+            const double v = std::log10(m) + k;
+            if (v < lo - 1e-9 || v > hi + 1e-9) continue;
+            char buffer[32];
+            std::snprintf(buffer, sizeof buffer, "%g", m * std::pow(10.0, k));
+            ticks.values.push_back(v);
+            ticks.texts.push_back({buffer, ""});
+          }
+      }
+      break;
+    }
+    case TickFormat::pi_multiples: {
+      const double half_pi = std::numbers::pi / 2;
+      const double step = half_pi * std::max(1.0, std::ceil(wanted / half_pi));
+      for (double v : ticks_in(lo, hi, step)) {
+        ticks.values.push_back(v);
+        ticks.texts.push_back({pi_fraction(std::lround(v / half_pi)), ""});
+      }
+      break;
+    }
+  }
+  return ticks;
+}
+
+/// Places a tick text (with its optional superscript) as labels.
+void add_tick_text(DrawList& list, const TickText& t, Point at, HAlign h, VAlign v, double size_px,
+                   const TextMeasure& text) {
+  const double sup_px = size_px * kSuperscriptScale;
+  const double total = text_width(t, size_px, text);
+  double left = at.x;
+  if (h == HAlign::centre) left -= 0.5 * total;
+  if (h == HAlign::right) left -= total;
+  list.labels.push_back({t.base, {left, at.y}, size_px, palette::kText, HAlign::left, v, false});
+  if (t.superscript.empty()) return;
+  // Raise the exponent by about half a cap height of the base text.
+  double baseline_shift = 0.45 * size_px;
+  list.labels.push_back({t.superscript,
+                         {left + text.width_px(t.base, size_px), at.y - baseline_shift},
+                         sup_px,
+                         palette::kText,
+                         HAlign::left,
+                         v,
+                         false});
+}
+
+Polyline segment(Point a, Point b, Colour colour, double width) {
+  return Polyline{{a, b}, Stroke{colour, width, std::nullopt}, false};
+}
+
+}  // namespace
+
+FigureStyle FigureStyle::for_size(int width, int height) {
+  FigureStyle s;
+  s.ui = std::clamp(std::min(width / 1200.0, height / 900.0), 0.4, 6.0);
+  // Text stays readable in small images: never below ~10 px.
+  const auto text = [&](double base) { return std::max(10.0, base * s.ui); };
+  s.title_px = text(22.0);
+  s.label_px = text(18.0);
+  s.tick_px = text(15.0);
+  s.legend_px = text(15.0);
+  s.axis_width_px = std::max(1.0, 1.3 * s.ui);
+  s.grid_width_px = std::max(0.8, 1.0 * s.ui);
+  s.tick_length_px = 6.0 * s.ui;
+  s.margin_px = 16.0 * s.ui;
+  return s;
+}
+
+Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& style,
+                   const TextMeasure& text) {
+  const double ui = style.ui;
+  const double gap = 8.0 * ui;
+  const double width = list.width;
+  const double height = list.height;
+
+  // Legend column, right of the axes.
+  const double swatch_w = 36.0 * ui;
+  const double legend_pad = 10.0 * ui;
+  const double row_h = std::max(style.legend_px * 1.6, 18.0 * ui);
+  double legend_w = 0.0;
+  for (const LegendItem& item : spec.legend)
+    legend_w = std::max(legend_w, swatch_w + gap + text.width_px(item.text, style.legend_px));
+  const double bar_w = 18.0 * ui;
+  if (spec.colour_bar) {
+    const std::string widest = std::to_string(std::max(0, spec.colour_bar->count - 1));
+    legend_w = std::max(legend_w, bar_w + gap + text.width_px(widest, style.legend_px));
+    legend_w = std::max(legend_w, text.width_px(spec.colour_bar->title, style.legend_px));
+  }
+  const bool has_legend = legend_w > 0;
+  if (has_legend) legend_w += 2 * legend_pad;
+
+  const double top = style.margin_px + (spec.title.empty() ? 0.0 : style.title_px * 1.9);
+  const double right = width - style.margin_px - (has_legend ? legend_w + 2.0 * gap : 0.0);
+  const double bottom = height - style.margin_px - style.label_px * 1.25 - gap -
+                        style.tick_px * 1.2 - style.tick_length_px - 0.5 * gap;
+  const double ticks_left_of_label = style.margin_px + style.label_px * 1.25 + gap;
+
+  // Two passes: the y tick labels' width decides the left edge, which moves the ticks.
+  double y_tick_width = text.width_px("0.0", style.tick_px);
+  Viewport viewport;
+  AxisTicks x_ticks, y_ticks;
+  for (int pass = 0; pass < 2; ++pass) {
+    const PixelRect area{ticks_left_of_label + y_tick_width + 0.75 * gap + style.tick_length_px,
+                         top, right, bottom};
+    viewport = spec.equal_aspect
+                   ? Viewport::fit_equal_aspect(spec.data, area, spec.padding_px, spec.min_extent)
+                   : Viewport::fit_independent(spec.data, area, spec.padding_px, spec.min_extent);
+    const Box& w = viewport.world();
+    const double x_spacing = spec.equal_aspect ? 90.0 * ui : 110.0 * ui;
+    const double y_spacing = spec.equal_aspect ? 90.0 * ui : 60.0 * ui;
+    x_ticks = make_ticks(spec.x_format, w.x_min, w.x_max, 1.0 / viewport.scale_x(), x_spacing);
+    y_ticks = make_ticks(spec.y_format, w.y_min, w.y_max, 1.0 / viewport.scale_y(), y_spacing);
+    if (spec.equal_aspect && spec.x_format == TickFormat::decimal &&
+        spec.y_format == TickFormat::decimal) {
+      // One scale, so one step: the grid is made of squares.
+      x_ticks = make_ticks(spec.x_format, w.x_min, w.x_max, 1.0 / viewport.scale_x(),
+                           std::max(x_spacing, y_spacing));
+      y_ticks = make_ticks(spec.y_format, w.y_min, w.y_max, 1.0 / viewport.scale_x(),
+                           std::max(x_spacing, y_spacing));
+    }
+    double widest = 0.0;
+    for (const TickText& t : y_ticks.texts)
+      widest = std::max(widest, text_width(t, style.tick_px, text));
+    if (pass == 0) y_tick_width = widest;
+  }
+  list.viewport = viewport;
+  const PixelRect& plot = viewport.pixels();
+  const Box& world = viewport.world();
+
+  // Grid, under everything the data layer draws.
+  std::vector<Shape> grid;
+  for (double x : x_ticks.values)
+    grid.push_back(
+        segment({x, world.y_min}, {x, world.y_max}, palette::kGrid, style.grid_width_px));
+  for (double y : y_ticks.values)
+    grid.push_back(
+        segment({world.x_min, y}, {world.x_max, y}, palette::kGrid, style.grid_width_px));
+  list.data.insert(list.data.begin(), grid.begin(), grid.end());
+
+  // Axes box and ticks.
+  list.overlay.push_back(Polyline{{{plot.left, plot.top},
+                                   {plot.right, plot.top},
+                                   {plot.right, plot.bottom},
+                                   {plot.left, plot.bottom}},
+                                  Stroke{palette::kAxes, style.axis_width_px, std::nullopt},
+                                  true});
+  for (std::size_t k = 0; k < x_ticks.values.size(); ++k) {
+    const double px = viewport.to_pixel({x_ticks.values[k], 0.0}).x;
+    list.overlay.push_back(segment({px, plot.bottom}, {px, plot.bottom + style.tick_length_px},
+                                   palette::kAxes, style.axis_width_px));
+    add_tick_text(list, x_ticks.texts[k], {px, plot.bottom + style.tick_length_px + 0.5 * gap},
+                  HAlign::centre, VAlign::top, style.tick_px, text);
+  }
+  for (std::size_t k = 0; k < y_ticks.values.size(); ++k) {
+    const double py = viewport.to_pixel({0.0, y_ticks.values[k]}).y;
+    list.overlay.push_back(segment({plot.left - style.tick_length_px, py}, {plot.left, py},
+                                   palette::kAxes, style.axis_width_px));
+    add_tick_text(list, y_ticks.texts[k], {plot.left - style.tick_length_px - 0.75 * gap, py},
+                  HAlign::right, VAlign::middle, style.tick_px, text);
+  }
+
+  // Axis labels and title.
+  list.labels.push_back({spec.x_label,
+                         {0.5 * (plot.left + plot.right), height - style.margin_px},
+                         style.label_px,
+                         palette::kText,
+                         HAlign::centre,
+                         VAlign::bottom,
+                         false});
+  list.labels.push_back({spec.y_label,
+                         {style.margin_px, 0.5 * (plot.top + plot.bottom)},
+                         style.label_px,
+                         palette::kText,
+                         HAlign::left,
+                         VAlign::middle,
+                         true});
+  if (!spec.title.empty())
+    list.labels.push_back({spec.title,
+                           {0.5 * width, style.margin_px},
+                           style.title_px,
+                           palette::kText,
+                           HAlign::centre,
+                           VAlign::top,
+                           false});
+
+  if (!has_legend) return viewport;
+
+  // Legend box: colour bar first, then one row per item.
+  const double lx = right + 2.0 * gap;
+  double y = plot.top + legend_pad;
+  std::vector<Shape> legend_shapes;
+  std::vector<Label> legend_labels;
+  if (spec.colour_bar) {
+    const int count = std::max(1, spec.colour_bar->count);
+    legend_labels.push_back({spec.colour_bar->title,
+                             {lx + legend_pad, y},
+                             style.legend_px,
+                             palette::kText,
+                             HAlign::left,
+                             VAlign::top,
+                             false});
+    y += style.legend_px * 1.6;
+    const double bar_h = std::clamp(plot.height() * 0.35, 80.0 * ui, 260.0 * ui);
+    const int bands = std::min(count, 128);
+    for (int b = 0; b < bands; ++b) {
+      // Id 0 at the top, like a legend list.
+      const double y0 = y + bar_h * b / bands;
+      const double y1 = y + bar_h * (b + 1) / bands;
+      const int id = static_cast<int>((static_cast<long>(b) * count + count / (2 * bands)) / bands);
+      legend_shapes.push_back(Polygon{{{lx + legend_pad, y0},
+                                       {lx + legend_pad + bar_w, y0},
+                                       {lx + legend_pad + bar_w, y1},
+                                       {lx + legend_pad, y1}},
+                                      robot_colour(std::min(id, count - 1), count),
+                                      std::nullopt});
+    }
+    legend_shapes.push_back(Polyline{{{lx + legend_pad, y},
+                                      {lx + legend_pad + bar_w, y},
+                                      {lx + legend_pad + bar_w, y + bar_h},
+                                      {lx + legend_pad, y + bar_h}},
+                                     Stroke{palette::kAxes, style.grid_width_px, std::nullopt},
+                                     true});
+    const double step = nice_step(std::max(1.0, (count - 1) / 4.0));
+    std::vector<double> ids = ticks_in(0, count - 1, step);
+    if (ids.empty() || ids.back() < count - 1 - 0.35 * step)
+      ids.push_back(count - 1);
+    else
+      ids.back() = count - 1;
+    for (double id : ids) {
+      const double py = y + bar_h * (id + 0.5) / count;
+      legend_labels.push_back({std::to_string(static_cast<long>(id)),
+                               {lx + legend_pad + bar_w + gap, py},
+                               style.legend_px,
+                               palette::kText,
+                               HAlign::left,
+                               VAlign::middle,
+                               false});
+      legend_shapes.push_back(segment({lx + legend_pad + bar_w - 4 * ui, py},
+                                      {lx + legend_pad + bar_w, py}, palette::kAxes,
+                                      style.grid_width_px));
+    }
+    y += bar_h + 0.8 * row_h;
+  }
+  for (const LegendItem& item : spec.legend) {
+    const PixelRect box{lx + legend_pad, y, lx + legend_pad + swatch_w, y + row_h};
+    DrawList swatch_list;
+    item.draw_swatch(swatch_list, box, style);
+    legend_shapes.insert(legend_shapes.end(), swatch_list.overlay.begin(),
+                         swatch_list.overlay.end());
+    legend_labels.push_back({item.text,
+                             {box.right + gap, y + 0.5 * row_h},
+                             style.legend_px,
+                             palette::kText,
+                             HAlign::left,
+                             VAlign::middle,
+                             false});
+    y += row_h;
+  }
+  y += legend_pad;
+  list.overlay.push_back(
+      Polygon{{{lx, plot.top}, {lx + legend_w, plot.top}, {lx + legend_w, y}, {lx, y}},
+              palette::kBackground,
+              Stroke{palette::kLegendEdge, style.grid_width_px, std::nullopt}});
+  list.overlay.insert(list.overlay.end(), legend_shapes.begin(), legend_shapes.end());
+  list.labels.insert(list.labels.end(), legend_labels.begin(), legend_labels.end());
+  return viewport;
+}
+
+namespace swatch {
+
+void line(DrawList& list, const PixelRect& box, Stroke stroke) {
+  const double y = 0.5 * (box.top + box.bottom);
+  list.overlay.push_back(Polyline{{{box.left + 2, y}, {box.right - 2, y}}, stroke, false});
+}
+
+void patch(DrawList& list, const PixelRect& box, Colour fill, std::optional<Stroke> outline) {
+  const double inset_y = 0.22 * box.height();
+  list.overlay.push_back(Polygon{{{box.left + 4, box.top + inset_y},
+                                  {box.right - 4, box.top + inset_y},
+                                  {box.right - 4, box.bottom - inset_y},
+                                  {box.left + 4, box.bottom - inset_y}},
+                                 fill,
+                                 outline});
+}
+
+}  // namespace swatch
+
+}  // namespace swarmbox::render

@@ -1,0 +1,73 @@
+// The frame every figure shares: title, axes with nice ticks and a light grid, axis labels and a
+// legend to the right of the axes (never over the data). Plot builders describe the frame in a
+// FrameSpec; add_frame() lays it out and returns the data viewport.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/draw_list.hpp"
+
+namespace swarmbox::render {
+
+/// Sizes of text and strokes for an output size, scaled from the 1200 x 900 default.
+struct FigureStyle {
+  double ui = 1.0;          ///< scale factor relative to 1200 x 900
+  double title_px = 22.0;   ///< title text size
+  double label_px = 18.0;   ///< axis label size
+  double tick_px = 15.0;    ///< tick label size
+  double legend_px = 15.0;  ///< legend text size
+  double axis_width_px = 1.3;
+  double grid_width_px = 1.0;
+  double tick_length_px = 6.0;
+  double margin_px = 16.0;  ///< empty border around the figure
+
+  static FigureStyle for_size(int width, int height);
+};
+
+enum class TickFormat {
+  decimal,       ///< 1, 2 or 5 x 10^k steps
+  power_of_ten,  ///< the axis holds log10(value); labels read 10^k
+  pi_multiples,  ///< radians; labels read −π, −π/2, 0, π/2, π
+};
+
+/// One legend row: a swatch drawn by the plot builder into `box` (px) and a text.
+struct LegendItem {
+  std::string text;
+  std::function<void(DrawList&, const PixelRect& box, const FigureStyle&)> draw_swatch;
+};
+
+/// A colour bar for many robots: ids 0 .. count-1 along robot_colour().
+struct ColourBar {
+  int count = 0;
+  std::string title = "robot id";
+};
+
+struct FrameSpec {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  Box data;                   ///< everything the data layer will draw, world units
+  bool equal_aspect = false;  ///< one scale for x and y (phase plots)
+  double padding_px = 18.0;   ///< free space between the data and the axes box
+  double min_extent = 1.0;    ///< smallest world extent shown along an axis
+  TickFormat x_format = TickFormat::decimal;
+  TickFormat y_format = TickFormat::decimal;
+  std::optional<ColourBar> colour_bar;
+  std::vector<LegendItem> legend;
+};
+
+/// Adds title, grid (front of `list.data`), axes box, ticks and labels (overlay, labels) and the
+/// legend for `list.width` x `list.height`; sets and returns list.viewport.
+Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& style,
+                   const TextMeasure& text);
+
+/// Legend swatches shared by the plots.
+namespace swatch {
+void line(DrawList& list, const PixelRect& box, Stroke stroke);
+void patch(DrawList& list, const PixelRect& box, Colour fill, std::optional<Stroke> outline);
+}  // namespace swatch
+
+}  // namespace swarmbox::render

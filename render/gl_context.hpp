@@ -1,0 +1,48 @@
+// The one place that touches OSMesa and OpenGL: an off-screen RGBA context in main memory (Mesa's
+// software rasteriser; no DISPLAY, no GPU), filled with opaque triangles and read back.
+// Anti-aliasing is done by the caller (supersampling), so GL only ever fills opaque triangles
+// and the result is the same on every machine that runs the same Mesa.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/colour.hpp"
+#include "render/geometry.hpp"
+
+struct osmesa_context;  // OSMesaContext, without pulling <GL/osmesa.h> into every file
+
+namespace swarmbox::render {
+
+class OffscreenGl {
+ public:
+  /// Creates and makes current a width x height context; throws RenderError if OSMesa cannot.
+  OffscreenGl(int width, int height);
+  ~OffscreenGl();
+  OffscreenGl(const OffscreenGl&) = delete;
+  OffscreenGl& operator=(const OffscreenGl&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// "Mesa ... llvmpipe ...", GL_VERSION: for the bench report.
+  std::string renderer() const;
+
+  void clear(Colour colour);
+  /// Later triangles only touch pixels inside `rect` (px, y down); nullopt = whole image.
+  void clip(const std::optional<PixelRect>& rect);
+  /// Triangles in pixel coordinates (x right, y down; 6 floats per triangle).
+  void fill_triangles(std::span<const float> xy, Colour colour);
+  /// RGBA8, top row first, width * height * 4 bytes.
+  std::vector<std::uint8_t> read_rgba();
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<std::uint8_t> buffer_;  ///< OSMesa draws here (bottom row first)
+  osmesa_context* context_ = nullptr;
+};
+
+}  // namespace swarmbox::render

@@ -1,0 +1,25 @@
+// The phase plot (trajectory.png) as a draw list: the paper's figure style (x-y in metres, equal
+// aspect, one colour per robot, "o" at the start, footprint + heading tick at the end,
+// avoidance stretches dashed over a light halo, obstacles filled grey, legend and title).
+#pragma once
+
+#include "render/draw_list.hpp"
+#include "render/render_scene.hpp"
+#include "sim/recording.hpp"
+
+namespace swarmbox::render {
+
+/// Throws InputError when the recording is empty or inconsistent, or the size is unusable.
+DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
+                          const RenderOptions& options, const TextMeasure& text);
+
+/// Checks width/height/supersample; throws InputError naming the bad option.
+void check_render_options(const RenderOptions& options);
+
+/// Checks the recording's shape; throws InputError saying what is wrong.
+void check_recording(const Recording& recording);
+
+/// Stroke width of a robot's path for a group of `robot_count`, px at ui = 1.
+double path_width_px(int robot_count);
+
+}  // namespace swarmbox::render

@@ -1,0 +1,133 @@
+#include "render/raster.hpp"
+
+#include <algorithm>
+#include <variant>
+
+#include "render/gl_context.hpp"
+#include "render/tessellate.hpp"
+
+namespace swarmbox::render {
+
+namespace {
+
+// Off-screen buffers stay within what llvmpipe accepts and a modest amount of memory.
+constexpr long kMaxBufferSide = 8192;          // px
+constexpr long kMaxBufferPixels = 40'000'000;  // 160 MB of RGBA
+
+/// Collects triangles of one colour and hands them to GL when the colour changes.
+class TriangleBatch {
+ public:
+  explicit TriangleBatch(OffscreenGl& gl) : gl_(gl) {}
+  ~TriangleBatch() { flush(); }
+  std::vector<float>& for_colour(Colour colour) {
+    if (colour != colour_ || xy_.size() > 3'000'000) {
+      flush();
+      colour_ = colour;
+    }
+    return xy_;
+  }
+  void flush() {
+    gl_.fill_triangles(xy_, colour_);
+    xy_.clear();
+  }
+
+ private:
+  OffscreenGl& gl_;
+  Colour colour_;
+  std::vector<float> xy_;
+};
+
+/// Maps a layer's coordinates to buffer pixels: world via the viewport, or output px; then x s.
+struct ToBuffer {
+  const Viewport* viewport;  ///< nullptr = already output px
+  double s;
+  double length_scale;  ///< world length -> buffer px (for world radii)
+
+  Point operator()(Point p) const {
+    if (viewport) p = viewport->to_pixel(p);
+    return {p.x * s, p.y * s};
+  }
+};
+
+void draw_shape(const Shape& shape, const ToBuffer& to, TriangleBatch& batch,
+                std::vector<Point>& scratch) {
+  const double s = to.s;
+  const auto stroke = [&](const std::vector<Point>& points, bool closed, const Stroke& st) {
+    std::optional<Dash> dash;
+    if (st.dash) dash = Dash{st.dash->on_px * s, st.dash->off_px * s};
+    stroke_polyline(points, closed, st.width_px * s, dash, batch.for_colour(st.colour));
+  };
+  if (const auto* line = std::get_if<Polyline>(&shape)) {
+    scratch.clear();
+    for (Point p : line->points) scratch.push_back(to(p));
+    stroke(scratch, line->closed, line->stroke);
+  } else if (const auto* polygon = std::get_if<Polygon>(&shape)) {
+    scratch.clear();
+    for (Point p : polygon->vertices) scratch.push_back(to(p));
+    if (polygon->fill) fill_polygon(scratch, batch.for_colour(*polygon->fill));
+    if (polygon->outline) stroke(scratch, true, *polygon->outline);
+  } else if (const auto* circle = std::get_if<Circle>(&shape)) {
+    const Point centre = to(circle->centre);
+    const double radius =
+        circle->radius_in_pixels ? circle->radius * s : circle->radius * to.length_scale;
+    if (circle->fill) fill_disc(centre, radius, batch.for_colour(*circle->fill));
+    if (circle->outline) stroke(circle_points(centre, radius), true, *circle->outline);
+  }
+}
+
+}  // namespace
+
+int effective_supersample(int width, int height, int requested) {
+  int s = std::max(1, requested);
+  while (s > 1 && (static_cast<long>(width) * s > kMaxBufferSide ||
+                   static_cast<long>(height) * s > kMaxBufferSide ||
+                   static_cast<long>(width) * height * s * s > kMaxBufferPixels))
+    --s;
+  return s;
+}
+
+Image rasterize(const DrawList& list, const Font& font, int supersample) {
+  const int s = effective_supersample(list.width, list.height, supersample);
+  OffscreenGl gl(list.width * s, list.height * s);
+  gl.clear(list.background);
+  std::vector<Point> scratch;
+  {
+    const PixelRect& plot = list.viewport.pixels();
+    gl.clip(PixelRect{plot.left * s, plot.top * s, plot.right * s, plot.bottom * s});
+    TriangleBatch batch(gl);
+    const ToBuffer to{&list.viewport, static_cast<double>(s), list.viewport.scale_x() * s};
+    for (const Shape& shape : list.data) draw_shape(shape, to, batch, scratch);
+  }
+  {
+    gl.clip(std::nullopt);
+    TriangleBatch batch(gl);
+    const ToBuffer to{nullptr, static_cast<double>(s), static_cast<double>(s)};
+    for (const Shape& shape : list.overlay) draw_shape(shape, to, batch, scratch);
+  }
+  const std::vector<std::uint8_t> rgba = gl.read_rgba();
+
+  // Box filter: each output pixel is the mean of its s x s buffer pixels.
+  Image image(list.width, list.height, list.background);
+  const std::size_t buffer_width = static_cast<std::size_t>(list.width) * s;
+  const int n = s * s;
+  for (int y = 0; y < list.height; ++y)
+    for (int x = 0; x < list.width; ++x) {
+      int sum[3] = {0, 0, 0};
+      for (int dy = 0; dy < s; ++dy) {
+        const std::uint8_t* row =
+            rgba.data() + ((static_cast<std::size_t>(y) * s + dy) * buffer_width +
+                           static_cast<std::size_t>(x) * s) *
+                              4;
+        for (int dx = 0; dx < s; ++dx)
+          for (int c = 0; c < 3; ++c) sum[c] += row[dx * 4 + c];
+      }
+      const std::size_t k = (static_cast<std::size_t>(y) * list.width + x) * 3;
+      for (int c = 0; c < 3; ++c)
+        image.rgb[k + c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+    }
+
+  for (const Label& label : list.labels) font.draw(image, label);
+  return image;
+}
+
+}  // namespace swarmbox::render

@@ -1,0 +1,226 @@
+#include "render/time_series.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "render/figure.hpp"
+#include "render/phase_plot.hpp"
+#include "sim/errors.hpp"
+
+namespace swarmbox::render {
+
+namespace {
+
+constexpr double kDecimationPx = 0.35;
+
+std::string format_number(double value, const char* unit) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.3g %s", value, unit);
+  return buffer;
+}
+
+Stroke convergence_stroke(double ui) {
+  return Stroke{palette::kConvergence, 1.6 * ui, Dash{7.0 * ui, 4.0 * ui}};
+}
+
+Colour band_edge() {
+  return mix(palette::kToleranceBand, Colour{0, 90, 0}, 0.45);
+}
+
+/// A vertical line across the whole plot at time t (world), in the data layer.
+void add_time_marker(DrawList& list, double t, const Stroke& stroke) {
+  const Box& w = list.viewport.world();
+  list.data.push_back(Polyline{{{t, w.y_min}, {t, w.y_max}}, stroke, false});
+}
+
+LegendItem convergence_legend(double t) {
+  return {"converged at t = " + format_number(t, "s"),
+          [](DrawList& l, const PixelRect& b, const FigureStyle& st) {
+            const double x = 0.5 * (b.left + b.right);
+            l.overlay.push_back(
+                Polyline{{{x, b.top + 2}, {x, b.bottom - 2}},
+                         Stroke{palette::kConvergence, 1.6 * st.ui, Dash{4.0 * st.ui, 2.5 * st.ui}},
+                         false});
+          }};
+}
+
+/// Appends `points` (world) as a polyline, dropping points within kDecimationPx of the last.
+void add_decimated(DrawList& list, const std::vector<Point>& points, const Stroke& stroke) {
+  if (points.size() < 2) return;
+  Polyline line{{}, stroke, false};
+  Point last_px{};
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Point px = list.viewport.to_pixel(points[k]);
+    if (k == 0 || k + 1 == points.size() ||
+        std::hypot(px.x - last_px.x, px.y - last_px.y) >= kDecimationPx) {
+      line.points.push_back(points[k]);
+      last_px = px;
+    }
+  }
+  list.data.push_back(std::move(line));
+}
+
+void check_time_axis(const Recording& recording) {
+  check_recording(recording);
+  for (std::size_t k = 1; k < recording.time.size(); ++k)
+    if (!(recording.time[k] >= recording.time[k - 1]))
+      throw InputError("render: sample times must not decrease (sample " + std::to_string(k) +
+                       ": t = " + std::to_string(recording.time[k]) + " after " +
+                       std::to_string(recording.time[k - 1]) + ")");
+}
+
+}  // namespace
+
+double wrap_angle(double theta) {
+  double wrapped = std::remainder(theta, 2 * std::numbers::pi);  // [-pi, pi]
+  if (wrapped <= -std::numbers::pi) wrapped += 2 * std::numbers::pi;
+  return wrapped;
+}
+
+DrawList build_formation_error_plot(const Recording& recording, const RenderScene& scene,
+                                    const RenderOptions& options, const TextMeasure& text) {
+  check_render_options(options);
+  check_time_axis(recording);
+  if (recording.formation_error.size() != recording.time.size())
+    throw InputError("render: formation_error has " +
+                     std::to_string(recording.formation_error.size()) + " values for " +
+                     std::to_string(recording.time.size()) + " samples");
+  const FigureStyle style = FigureStyle::for_size(options.width, options.height);
+
+  // Log scale: zeros (a perfect formation) are drawn at a floor below the smallest value.
+  double smallest = std::numeric_limits<double>::infinity();
+  for (double e : recording.formation_error)
+    if (e > 0 && std::isfinite(e)) smallest = std::min(smallest, e);
+  if (!std::isfinite(smallest)) smallest = scene.tolerance.value_or(1.0) * 1e-3;
+  const double floor_value = smallest * 0.5;
+  std::vector<Point> series;
+  series.reserve(recording.time.size());
+  Box data;
+  for (std::size_t k = 0; k < recording.time.size(); ++k) {
+    const double e = recording.formation_error[k];
+    if (!std::isfinite(e)) continue;
+    const Point p{recording.time[k], std::log10(std::max(e, floor_value))};
+    series.push_back(p);
+    data.include(p);
+  }
+  if (scene.tolerance && *scene.tolerance > 0)
+    data.include({recording.time.front(), std::log10(*scene.tolerance)});
+
+  DrawList list;
+  list.width = options.width;
+  list.height = options.height;
+  FrameSpec frame;
+  frame.title = scene.title;
+  frame.x_label = "t [s]";
+  frame.y_label = "formation error [m]";
+  frame.data = data;
+  frame.y_format = TickFormat::power_of_ten;
+  const Colour series_colour{0, 114, 178};
+  const double line_px = 1.9 * style.ui;
+  frame.legend.push_back(
+      {"formation error",
+       [series_colour, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
+         swatch::line(l, b, Stroke{series_colour, line_px, std::nullopt});
+       }});
+  if (scene.tolerance && *scene.tolerance > 0)
+    frame.legend.push_back({"within tolerance (" + format_number(*scene.tolerance, "m") + ")",
+                            [](DrawList& l, const PixelRect& b, const FigureStyle& st) {
+                              swatch::patch(l, b, palette::kToleranceBand,
+                                            Stroke{band_edge(), st.grid_width_px, std::nullopt});
+                            }});
+  if (scene.convergence_time) frame.legend.push_back(convergence_legend(*scene.convergence_time));
+  const Viewport viewport = add_frame(list, frame, style, text);
+
+  if (scene.tolerance && *scene.tolerance > 0) {
+    const Box& w = viewport.world();
+    const double level = std::log10(*scene.tolerance);
+    // Under the grid, so the grid still reads through the band.
+    list.data.insert(
+        list.data.begin(),
+        Polygon{{{w.x_min, w.y_min}, {w.x_max, w.y_min}, {w.x_max, level}, {w.x_min, level}},
+                palette::kToleranceBand,
+                std::nullopt});
+    list.data.push_back(Polyline{{{w.x_min, level}, {w.x_max, level}},
+                                 Stroke{band_edge(), 1.2 * style.ui, std::nullopt},
+                                 false});
+  }
+  if (scene.convergence_time)
+    add_time_marker(list, *scene.convergence_time, convergence_stroke(style.ui));
+  add_decimated(list, series, Stroke{series_colour, line_px, std::nullopt});
+  return list;
+}
+
+DrawList build_headings_plot(const Recording& recording, const RenderScene& scene,
+                             const RenderOptions& options, const TextMeasure& text) {
+  check_render_options(options);
+  check_time_axis(recording);
+  const int n = recording.robot_count;
+  const FigureStyle style = FigureStyle::for_size(options.width, options.height);
+  const double line_px = path_width_px(n) * style.ui;
+
+  DrawList list;
+  list.width = options.width;
+  list.height = options.height;
+  FrameSpec frame;
+  frame.title = scene.title;
+  frame.x_label = "t [s]";
+  frame.y_label = "heading \xCE\xB8 [rad]";
+  frame.data.include({recording.time.front(), -std::numbers::pi});
+  frame.data.include({recording.time.back(), std::numbers::pi});
+  frame.y_format = TickFormat::pi_multiples;
+  if (n <= kMaxDiscreteRobotColours) {
+    for (int i = 0; i < n; ++i) {
+      const Colour colour = robot_colour(i, n);
+      frame.legend.push_back(
+          {"robot " + std::to_string(i),
+           [colour, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
+             swatch::line(l, b, Stroke{colour, 1.4 * line_px, std::nullopt});
+           }});
+    }
+  } else {
+    frame.colour_bar = ColourBar{n, "robot id"};
+  }
+  const Stroke reference_stroke{palette::kNeutral, 1.4 * style.ui,
+                                Dash{2.5 * style.ui, 3.0 * style.ui}};
+  if (scene.heading_reference)
+    frame.legend.push_back(
+        {"reference heading (" + format_number(wrap_angle(*scene.heading_reference), "rad") + ")",
+         [reference_stroke](DrawList& l, const PixelRect& b, const FigureStyle&) {
+           swatch::line(l, b, reference_stroke);
+         }});
+  if (scene.convergence_time) frame.legend.push_back(convergence_legend(*scene.convergence_time));
+  const Viewport viewport = add_frame(list, frame, style, text);
+
+  if (scene.heading_reference) {
+    const Box& w = viewport.world();
+    const double ref = wrap_angle(*scene.heading_reference);
+    list.data.push_back(Polyline{{{w.x_min, ref}, {w.x_max, ref}}, reference_stroke, false});
+  }
+  if (scene.convergence_time)
+    add_time_marker(list, *scene.convergence_time, convergence_stroke(style.ui));
+  // Each robot's wrapped heading; the line breaks where it wraps around +-pi.
+  std::vector<Point> piece;
+  for (int i = 0; i < n; ++i) {
+    const Stroke stroke{robot_colour(i, n), line_px, std::nullopt};
+    piece.clear();
+    double previous = 0.0;
+    for (int k = 0; k < recording.sample_count(); ++k) {
+      const double theta = recording.at(k, i).theta;
+      if (!std::isfinite(theta)) continue;
+      const double wrapped = wrap_angle(theta);
+      if (!piece.empty() && std::abs(wrapped - previous) > std::numbers::pi) {
+        add_decimated(list, piece, stroke);
+        piece.clear();
+      }
+      piece.push_back({recording.time[static_cast<std::size_t>(k)], wrapped});
+      previous = wrapped;
+    }
+    add_decimated(list, piece, stroke);
+  }
+  return list;
+}
+
+}  // namespace swarmbox::render

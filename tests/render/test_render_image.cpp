@@ -1,0 +1,199 @@
+// Rendered pixels of a hand-made run: OSMesa with no DISPLAY, read back, tested pixel by pixel.
+#include "render/render.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "render/font.hpp"
+#include "render/phase_plot.hpp"
+#include "render/png.hpp"
+#include "render/render_error.hpp"
+#include "render/time_series.hpp"
+#include "sim/errors.hpp"
+#include "test_recordings.hpp"
+
+namespace swarmbox::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+int distance(Colour a, Colour b) {
+  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+}
+
+Colour pixel_at(const Image& image, Point px) {
+  return image.at(static_cast<int>(std::floor(px.x)), static_cast<int>(std::floor(px.y)));
+}
+
+class RenderImage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ::unsetenv("DISPLAY");  // headless: must not need an X server
+    ASSERT_EQ(std::getenv("DISPLAY"), nullptr);
+    folder_ = fs::temp_directory_path() /
+              ("swarmbox_render_test_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
+  }
+  void TearDown() override { fs::remove_all(folder_); }
+
+  const Recording recording_ = testing::three_robots_past_an_obstacle();
+  const RenderScene scene_ = testing::scene_with_obstacles();
+  fs::path folder_;
+};
+
+TEST_F(RenderImage, HasTheRequestedSize) {
+  RenderOptions options;
+  options.width = 640;
+  options.height = 360;
+  const Image image = render_trajectory_image(recording_, scene_, options);
+  EXPECT_EQ(image.width, 640);
+  EXPECT_EQ(image.height, 360);
+  EXPECT_EQ(image.rgb.size(), 640u * 360u * 3u);
+}
+
+TEST_F(RenderImage, ObstacleMarkersRobotColoursAndBackgroundAreWhereTheyBelong) {
+  const RenderOptions options;  // 1200 x 900
+  const Font font(find_font(""));
+  const DrawList list = build_phase_plot(recording_, scene_, options, font);
+  const Image image = render_trajectory_image(recording_, scene_, options);
+  ASSERT_EQ(image.width, 1200);
+  ASSERT_EQ(image.height, 900);
+  const Viewport& v = list.viewport;
+
+  // The obstacles' centres are filled with the obstacle colour.
+  EXPECT_LE(distance(pixel_at(image, v.to_pixel({0.0, 0.0})), palette::kObstacleFill), 3);
+  EXPECT_LE(distance(pixel_at(image, v.to_pixel({4.0, -2.5})), palette::kObstacleFill), 3);
+
+  // Each robot's start is ringed by its "o": the ring around the initial position is in the
+  // robot's colour (not the background) almost all the way round.
+  for (int i = 0; i < 3; ++i) {
+    const RobotSample& start = recording_.at(0, i);
+    const Point centre = v.to_pixel({start.x, start.y});
+    const Colour colour = robot_colour(i, 3);
+    int on_ring = 0;
+    const int directions = 16;
+    for (int d = 0; d < directions; ++d) {
+      const double a = 2 * std::numbers::pi * d / directions;
+      const Colour c =
+          pixel_at(image, {centre.x + 5.5 * std::cos(a), centre.y + 5.5 * std::sin(a)});
+      if (distance(c, colour) < distance(c, palette::kBackground)) ++on_ring;
+    }
+    EXPECT_GE(on_ring, 13) << "robot " << i;
+    // Inside the "o", left of the start (the path leaves to the right), is background-ish.
+    const Colour inside = pixel_at(image, {centre.x - 2.0, centre.y - 2.0});
+    EXPECT_LT(distance(inside, palette::kBackground), distance(inside, colour)) << "robot " << i;
+  }
+
+  // Every robot's colour appears, and white background dominates.
+  std::vector<int> seen(3, 0);
+  long background = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const Colour c = image.at(x, y);
+      if (c == palette::kBackground) ++background;
+      for (int i = 0; i < 3; ++i)
+        if (distance(c, robot_colour(i, 3)) <= 30) ++seen[static_cast<std::size_t>(i)];
+    }
+  for (int i = 0; i < 3; ++i) EXPECT_GT(seen[static_cast<std::size_t>(i)], 200) << "robot " << i;
+  EXPECT_GT(background, static_cast<long>(0.6 * image.width * image.height));
+
+  // The avoidance stretch of robot 1 has its light halo next to the line.
+  const Point over_obstacle = v.to_pixel({0.0, 3.0});
+  bool halo = false;
+  for (int dy = -6; dy <= 6; ++dy) {
+    const Colour c = pixel_at(image, {over_obstacle.x, over_obstacle.y + dy});
+    halo = halo || distance(c, mix(robot_colour(1, 3), palette::kBackground, 0.68)) <= 12;
+  }
+  EXPECT_TRUE(halo);
+}
+
+TEST_F(RenderImage, TwoRendersGiveIdenticalPixels) {
+  const Image first = render_trajectory_image(recording_, scene_, {});
+  const Image second = render_trajectory_image(recording_, scene_, {});
+  EXPECT_TRUE(first.rgb == second.rgb);
+}
+
+TEST_F(RenderImage, PngHoldsTheRenderedPixelsAndNoTemporaryIsLeft) {
+  const std::string path = (folder_ / "trajectory.png").string();
+  render_trajectory_png(recording_, scene_, {}, path);
+  const Image written = read_png(path);
+  const Image rendered = render_trajectory_image(recording_, scene_, {});
+  EXPECT_EQ(written.width, 1200);
+  EXPECT_EQ(written.height, 900);
+  EXPECT_TRUE(written.rgb == rendered.rgb);
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(folder_))
+    files.push_back(entry.path().filename());
+  EXPECT_EQ(files, std::vector<std::string>{"trajectory.png"});
+}
+
+TEST_F(RenderImage, AFailedWriteLeavesNoFileBehind) {
+  EXPECT_THROW(
+      render_trajectory_png(recording_, scene_, {}, (folder_ / "missing" / "t.png").string()),
+      RenderError);
+  fs::create_directory(folder_ / "taken.png");  // a folder where the PNG should go
+  EXPECT_THROW(render_trajectory_png(recording_, scene_, {}, (folder_ / "taken.png").string()),
+               RenderError);
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(folder_))
+    files.push_back(entry.path().filename());
+  EXPECT_EQ(files, std::vector<std::string>{"taken.png"});
+}
+
+TEST_F(RenderImage, AMissingFontIsAClearError) {
+  RenderOptions options;
+  options.font_path = "/nonexistent/font.ttf";
+  try {
+    render_trajectory_image(recording_, scene_, options);
+    FAIL() << "no error for a missing font";
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/font.ttf"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(standard_font_paths().empty());
+}
+
+TEST_F(RenderImage, TimeSeriesAreWrittenOrSkippedWithAReason) {
+  const TimeSeriesFiles files = render_time_series_pngs(recording_, scene_, {}, folder_.string());
+  EXPECT_EQ(files.written.size(), 2u);
+  EXPECT_TRUE(files.skipped.empty());
+  const Image errors = read_png((folder_ / "formation_error.png").string());
+  EXPECT_EQ(errors.width, 1200);
+  EXPECT_TRUE(fs::exists(folder_ / "headings.png"));
+
+  Recording without_error = recording_;
+  without_error.formation_error.clear();
+  fs::remove(folder_ / "formation_error.png");
+  const TimeSeriesFiles partial =
+      render_time_series_pngs(without_error, scene_, {}, folder_.string());
+  EXPECT_EQ(partial.written.size(), 1u);
+  ASSERT_EQ(partial.skipped.size(), 1u);
+  EXPECT_NE(partial.skipped[0].find("formation_error"), std::string::npos);
+  EXPECT_FALSE(fs::exists(folder_ / "formation_error.png"));
+}
+
+TEST_F(RenderImage, ToleranceBandIsShadedBelowTheTolerance) {
+  const Font font(find_font(""));
+  const DrawList list = build_formation_error_plot(recording_, scene_, {}, font);
+  const Image image = render_formation_error_image(recording_, scene_, {});
+  // Under the tolerance (0.1 m) early on, where the error (2 exp(-t/2)) is far above it.
+  int in_band = 0;
+  for (double t : {0.7, 1.1, 1.3, 2.7})
+    for (double e : {0.03, 0.05, 0.07}) {
+      const Colour c = pixel_at(image, list.viewport.to_pixel({t, std::log10(e)}));
+      if (distance(c, palette::kToleranceBand) <= 6) ++in_band;
+    }
+  EXPECT_GE(in_band, 9);
+  const Colour above = pixel_at(image, list.viewport.to_pixel({8.0, std::log10(0.5)}));
+  EXPECT_GT(distance(above, palette::kToleranceBand), 20);
+}
+
+}  // namespace
+}  // namespace swarmbox::render
