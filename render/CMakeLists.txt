@@ -7,6 +7,7 @@ add_library(swarmbox_render STATIC
   figure.cpp
   phase_plot.cpp
   time_series.cpp
+  simplify.cpp
   tessellate.cpp
   font.cpp
   gl_context.cpp

@@ -266,9 +266,9 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
     const double bar_h = std::clamp(plot.height() * 0.35, 80.0 * ui, 260.0 * ui);
     const int bands = std::min(count, 128);
     for (int b = 0; b < bands; ++b) {
-      // Id 0 at the top, like a legend list.
-      const double y0 = y + bar_h * b / bands;
-      const double y1 = y + bar_h * (b + 1) / bands;
+      // Id 0 at the bottom, like a y axis.
+      const double y1 = y + bar_h - bar_h * b / bands;
+      const double y0 = y + bar_h - bar_h * (b + 1) / bands;
       const int id = static_cast<int>((static_cast<long>(b) * count + count / (2 * bands)) / bands);
       legend_shapes.push_back(Polygon{{{lx + legend_pad, y0},
                                        {lx + legend_pad + bar_w, y0},
@@ -290,7 +290,7 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
     else
       ids.back() = count - 1;
     for (double id : ids) {
-      const double py = y + bar_h * (id + 0.5) / count;
+      const double py = y + bar_h - bar_h * (id + 0.5) / count;
       legend_labels.push_back({std::to_string(static_cast<long>(id)),
                                {lx + legend_pad + bar_w + gap, py},
                                style.legend_px,

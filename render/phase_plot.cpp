@@ -5,16 +5,18 @@
 #include <string>
 
 #include "render/figure.hpp"
+#include "render/simplify.hpp"
 #include "sim/errors.hpp"
 
 namespace swarmbox::render {
 
 namespace {
 
-// Points closer than this to the last kept one (output px) are dropped: invisible, and it keeps
-// the draw list of 10,000 robots x thousands of samples small.
-constexpr double kDecimationPx = 0.35;
-// Footprints are drawn to scale but never smaller than this radius, px, so they stay visible.
+// Path points within this distance (output px) of the simplified line are dropped: invisible,
+// and it keeps the draw list of 10,000 robots x thousands of samples small.
+constexpr double kSimplifyPx = 0.25;
+// Footprints are drawn to scale but never smaller than this radius, px, so they stay visible
+// (half of it for swarms, where they would otherwise cover the paths).
 constexpr double kMinFootprintPx = 4.0;
 
 double marker_radius_px(int robot_count) {
@@ -59,32 +61,29 @@ struct ModeRun {
   std::vector<Point> points;
 };
 
-std::vector<ModeRun> mode_runs(const Recording& recording, int robot, double min_step) {
+std::vector<ModeRun> mode_runs(const Recording& recording, int robot, double tolerance) {
   std::vector<ModeRun> runs;
-  Point last_kept{};
   for (int k = 0; k < recording.sample_count(); ++k) {
     const RobotSample& s = recording.at(k, robot);
     if (!std::isfinite(s.x) || !std::isfinite(s.y)) continue;
     const Point p{s.x, s.y};
     if (runs.empty()) {
       runs.push_back({s.mode, {p}});
-      last_kept = p;
-      continue;
-    }
-    if (runs.back().mode != s.mode) {
+    } else if (runs.back().mode != s.mode) {
       runs.back().points.push_back(p);  // the previous run ends where this one starts
       runs.push_back({s.mode, {p}});
-      last_kept = p;
-      continue;
-    }
-    const bool final_sample = k == recording.sample_count() - 1;
-    if (final_sample || std::hypot(p.x - last_kept.x, p.y - last_kept.y) >= min_step) {
+    } else {
       runs.back().points.push_back(p);
-      last_kept = p;
     }
   }
   // A mode switch at the last step leaves a one-point run; it has nothing to draw.
   if (!runs.empty() && runs.back().points.size() < 2) runs.pop_back();
+  for (ModeRun& run : runs) {
+    std::vector<Point> simplified;
+    for (std::size_t index : simplify_polyline(run.points, tolerance))
+      simplified.push_back(run.points[index]);
+    run.points = std::move(simplified);
+  }
   return runs;
 }
 
@@ -99,9 +98,9 @@ Stroke halo_stroke(Colour colour, double width) {
 
 /// A footprint (circle or polygon) at a pose with its heading tick, world units.
 void add_footprint(std::vector<Shape>& out, const RenderScene& scene, Point at, double theta,
-                   double scale, Colour colour, double line_px) {
+                   double scale, double min_radius_px, Colour colour, double line_px) {
   const double extent = footprint_extent(scene);
-  const double grow = std::max(1.0, kMinFootprintPx / std::max(extent * scale, 1e-12));
+  const double grow = std::max(1.0, min_radius_px / std::max(extent * scale, 1e-12));
   const Colour fill = mix(colour, palette::kBackground, 0.55);
   const Stroke outline{colour, line_px, std::nullopt};
   if (scene.footprint.empty()) {
@@ -229,20 +228,21 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
 
   const Viewport viewport = add_frame(list, frame, style, text);
   const double scale = viewport.scale_x();
-  const double min_step = kDecimationPx / scale;
+  const double tolerance = kSimplifyPx / scale;
 
-  // Obstacles.
-  const Stroke obstacle_edge{palette::kObstacleEdge, style.grid_width_px, std::nullopt};
+  // Obstacles, filled, under the paths.
+  const Stroke obstacle_edge{palette::kObstacleEdge, 1.2 * style.grid_width_px, std::nullopt};
   for (const RenderObstacle& o : scene.obstacles) {
     if (o.kind == RenderObstacle::Kind::circle)
-      list.data.push_back(Circle{o.center, o.radius, false, palette::kObstacleFill, obstacle_edge});
+      list.data.push_back(Circle{o.center, o.radius, false, palette::kObstacleFill, std::nullopt});
     else if (o.vertices.size() >= 3)
-      list.data.push_back(Polygon{o.vertices, palette::kObstacleFill, obstacle_edge});
+      list.data.push_back(Polygon{o.vertices, palette::kObstacleFill, std::nullopt});
   }
 
   // Paths: all halos first, so no robot's halo hides another robot's line.
   std::vector<std::vector<ModeRun>> runs(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) runs[static_cast<std::size_t>(i)] = mode_runs(recording, i, min_step);
+  for (int i = 0; i < n; ++i)
+    runs[static_cast<std::size_t>(i)] = mode_runs(recording, i, tolerance);
   for (int i = 0; i < n; ++i)
     for (const ModeRun& run : runs[static_cast<std::size_t>(i)])
       if (run.mode == Mode::avoid)
@@ -258,6 +258,15 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
   }
   runs.clear();
 
+  // Obstacle outlines again over the paths: a dense swarm must not hide an obstacle, and a path
+  // that runs through one (kinematic physics has no contacts) must stay visible.
+  for (const RenderObstacle& o : scene.obstacles) {
+    if (o.kind == RenderObstacle::Kind::circle)
+      list.data.push_back(Circle{o.center, o.radius, false, std::nullopt, obstacle_edge});
+    else if (o.vertices.size() >= 3)
+      list.data.push_back(Polygon{o.vertices, std::nullopt, obstacle_edge});
+  }
+
   // Start markers "o", then final footprints on top.
   const double marker_line = std::max(1.0, 0.85 * line_px * (n <= 20 ? 1.0 : 1.3));
   for (int i = 0; i < n; ++i) {
@@ -271,8 +280,9 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
   const int last = recording.sample_count() - 1;
   for (int i = 0; i < n; ++i) {
     const RobotSample& s = recording.at(last, i);
-    add_footprint(list.data, scene, {s.x, s.y}, s.theta, scale, robot_colour(i, n),
-                  std::max(1.0, 0.8 * line_px));
+    add_footprint(list.data, scene, {s.x, s.y}, s.theta, scale,
+                  (n <= 200 ? kMinFootprintPx : 0.5 * kMinFootprintPx) * style.ui,
+                  robot_colour(i, n), std::max(1.0, 0.8 * line_px));
   }
   return list;
 }

@@ -8,13 +8,14 @@
 
 #include "render/figure.hpp"
 #include "render/phase_plot.hpp"
+#include "render/simplify.hpp"
 #include "sim/errors.hpp"
 
 namespace swarmbox::render {
 
 namespace {
 
-constexpr double kDecimationPx = 0.35;
+constexpr double kSimplifyPx = 0.25;  ///< output px, see simplify.hpp
 
 std::string format_number(double value, const char* unit) {
   char buffer[64];
@@ -47,19 +48,14 @@ LegendItem convergence_legend(double t) {
           }};
 }
 
-/// Appends `points` (world) as a polyline, dropping points within kDecimationPx of the last.
-void add_decimated(DrawList& list, const std::vector<Point>& points, const Stroke& stroke) {
+/// Appends `points` (world) as a polyline, simplified to kSimplifyPx on screen.
+void add_simplified(DrawList& list, const std::vector<Point>& points, const Stroke& stroke) {
   if (points.size() < 2) return;
+  std::vector<Point> px;
+  px.reserve(points.size());
+  for (Point p : points) px.push_back(list.viewport.to_pixel(p));
   Polyline line{{}, stroke, false};
-  Point last_px{};
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Point px = list.viewport.to_pixel(points[k]);
-    if (k == 0 || k + 1 == points.size() ||
-        std::hypot(px.x - last_px.x, px.y - last_px.y) >= kDecimationPx) {
-      line.points.push_back(points[k]);
-      last_px = px;
-    }
-  }
+  for (std::size_t index : simplify_polyline(px, kSimplifyPx)) line.points.push_back(points[index]);
   list.data.push_back(std::move(line));
 }
 
@@ -149,7 +145,7 @@ DrawList build_formation_error_plot(const Recording& recording, const RenderScen
   }
   if (scene.convergence_time)
     add_time_marker(list, *scene.convergence_time, convergence_stroke(style.ui));
-  add_decimated(list, series, Stroke{series_colour, line_px, std::nullopt});
+  add_simplified(list, series, Stroke{series_colour, line_px, std::nullopt});
   return list;
 }
 
@@ -212,13 +208,13 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
       if (!std::isfinite(theta)) continue;
       const double wrapped = wrap_angle(theta);
       if (!piece.empty() && std::abs(wrapped - previous) > std::numbers::pi) {
-        add_decimated(list, piece, stroke);
+        add_simplified(list, piece, stroke);
         piece.clear();
       }
       piece.push_back({recording.time[static_cast<std::size_t>(k)], wrapped});
       previous = wrapped;
     }
-    add_decimated(list, piece, stroke);
+    add_simplified(list, piece, stroke);
   }
   return list;
 }
