@@ -18,6 +18,7 @@ struct TickText {
 struct AxisTicks {
   std::vector<double> values;  ///< world units of the axis
   std::vector<TickText> texts;
+  std::vector<double> minor;  ///< unlabelled short ticks (2..9 x 10^k on a log axis)
 };
 
 constexpr double kSuperscriptScale = 0.72;
@@ -59,6 +60,12 @@ AxisTicks make_ticks(TickFormat format, double lo, double hi, double units_per_p
         ticks.values = ticks_in(lo, hi, step);
         for (double v : ticks.values)
           ticks.texts.push_back({"10", with_minus(static_cast<int>(std::lround(v)))});
+        if (step == 1.0 && hi - lo <= 12.0)
+          for (int k = static_cast<int>(std::floor(lo)); k <= static_cast<int>(std::ceil(hi)); ++k)
+            for (int m = 2; m <= 9; ++m) {
+              const double v = k + std::log10(m);
+              if (v >= lo && v <= hi) ticks.minor.push_back(v);
+            }
       } else {  // less than a decade: 1, 2, 5 x 10^k as plain numbers
         for (int k = static_cast<int>(std::floor(lo)) - 1; k <= static_cast<int>(std::ceil(hi));
              ++k)
@@ -220,6 +227,18 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
                                    palette::kAxes, style.axis_width_px));
     add_tick_text(list, y_ticks.texts[k], {plot.left - style.tick_length_px - 0.75 * gap, py},
                   HAlign::right, VAlign::middle, style.tick_px, text);
+  }
+
+  for (double x : x_ticks.minor) {
+    const double px = viewport.to_pixel({x, 0.0}).x;
+    list.overlay.push_back(segment({px, plot.bottom},
+                                   {px, plot.bottom + 0.55 * style.tick_length_px}, palette::kAxes,
+                                   style.axis_width_px));
+  }
+  for (double y : y_ticks.minor) {
+    const double py = viewport.to_pixel({0.0, y}).y;
+    list.overlay.push_back(segment({plot.left - 0.55 * style.tick_length_px, py}, {plot.left, py},
+                                   palette::kAxes, style.axis_width_px));
   }
 
   // Axis labels and title.

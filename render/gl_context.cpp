@@ -4,7 +4,6 @@
 #include <GL/osmesa.h>
 
 #include <cmath>
-#include <cstring>
 
 #include "render/render_error.hpp"
 
@@ -76,14 +75,9 @@ void OffscreenGl::fill_triangles(std::span<const float> xy, Colour colour) {
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xy.size() / 2));
 }
 
-std::vector<std::uint8_t> OffscreenGl::read_rgba() {
+std::span<const std::uint8_t> OffscreenGl::finish_and_read() {
   glFinish();
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  std::vector<std::uint8_t> image(buffer_.size());
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(image.data() + static_cast<std::size_t>(y) * row,
-                buffer_.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
-  return image;
+  return buffer_;
 }
 
 }  // namespace swarmbox::render

@@ -35,8 +35,9 @@ class OffscreenGl {
   void clip(const std::optional<PixelRect>& rect);
   /// Triangles in pixel coordinates (x right, y down; 6 floats per triangle).
   void fill_triangles(std::span<const float> xy, Colour colour);
-  /// RGBA8, top row first, width * height * 4 bytes.
-  std::vector<std::uint8_t> read_rgba();
+  /// Finishes drawing and returns the pixels: RGBA8, width * height * 4 bytes, BOTTOM row
+  /// first (GL's order; no copy). Valid until the next draw call or the context's end.
+  std::span<const std::uint8_t> finish_and_read();
 
  private:
   int width_ = 0;

@@ -45,7 +45,7 @@ Box data_bounds(const Recording& recording, const RenderScene& scene,
   const double extent = footprint_extent(scene);
   for (int i = 0; i < recording.robot_count; ++i) {
     const RobotSample& s = recording.at(last, i);
-    if (std::isfinite(s.x) && std::isfinite(s.y)) box.include({s.x, s.y}, 1.5 * extent);
+    if (std::isfinite(s.x) && std::isfinite(s.y)) box.include({s.x, s.y}, 1.8 * extent);
   }
   if (options.fit_robots_only && !box.empty()) return box;
   for (const RenderObstacle& o : scene.obstacles) {
@@ -113,9 +113,11 @@ void add_footprint(std::vector<Shape>& out, const RenderScene& scene, Point at, 
     }
     out.push_back(std::move(body));
   }
-  const Point tip = rotate({1.5 * extent * grow, 0.0}, theta);
-  out.push_back(
-      Polyline{{at, {at.x + tip.x, at.y + tip.y}}, Stroke{colour, line_px, std::nullopt}, false});
+  // The heading tick, darker than the body so it reads against a path arriving from behind.
+  const Point tip = rotate({1.7 * extent * grow, 0.0}, theta);
+  out.push_back(Polyline{{at, {at.x + tip.x, at.y + tip.y}},
+                         Stroke{mix(colour, Colour{0, 0, 0}, 0.45), 1.3 * line_px, std::nullopt},
+                         false});
 }
 
 }  // namespace
@@ -271,6 +273,7 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
   const double marker_line = std::max(1.0, 0.85 * line_px * (n <= 20 ? 1.0 : 1.3));
   for (int i = 0; i < n; ++i) {
     const RobotSample& s = recording.at(0, i);
+    if (!std::isfinite(s.x) || !std::isfinite(s.y)) continue;
     list.data.push_back(Circle{{s.x, s.y},
                                marker_px,
                                true,
@@ -280,6 +283,7 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
   const int last = recording.sample_count() - 1;
   for (int i = 0; i < n; ++i) {
     const RobotSample& s = recording.at(last, i);
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.theta)) continue;
     add_footprint(list.data, scene, {s.x, s.y}, s.theta, scale,
                   (n <= 200 ? kMinFootprintPx : 0.5 * kMinFootprintPx) * style.ui,
                   robot_colour(i, n), std::max(1.0, 0.8 * line_px));

@@ -71,7 +71,13 @@ void draw_shape(const Shape& shape, const ToBuffer& to, TriangleBatch& batch,
     const double radius =
         circle->radius_in_pixels ? circle->radius * s : circle->radius * to.length_scale;
     if (circle->fill) fill_disc(centre, radius, batch.for_colour(*circle->fill));
-    if (circle->outline) stroke(circle_points(centre, radius), true, *circle->outline);
+    if (circle->outline) {
+      if (circle->outline->dash)
+        stroke(circle_points(centre, radius), true, *circle->outline);
+      else
+        stroke_ring(centre, radius, circle->outline->width_px * s,
+                    batch.for_colour(circle->outline->colour));
+    }
   }
 }
 
@@ -104,7 +110,7 @@ Image rasterize(const DrawList& list, const Font& font, int supersample) {
     const ToBuffer to{nullptr, static_cast<double>(s), static_cast<double>(s)};
     for (const Shape& shape : list.overlay) draw_shape(shape, to, batch, scratch);
   }
-  const std::vector<std::uint8_t> rgba = gl.read_rgba();
+  const std::span<const std::uint8_t> rgba = gl.finish_and_read();  // bottom row first
 
   // Box filter: each output pixel is the mean of its s x s buffer pixels.
   Image image(list.width, list.height, list.background);
@@ -115,9 +121,10 @@ Image rasterize(const DrawList& list, const Font& font, int supersample) {
       int sum[3] = {0, 0, 0};
       for (int dy = 0; dy < s; ++dy) {
         const std::uint8_t* row =
-            rgba.data() + ((static_cast<std::size_t>(y) * s + dy) * buffer_width +
-                           static_cast<std::size_t>(x) * s) *
-                              4;
+            rgba.data() +
+            ((static_cast<std::size_t>(list.height - 1 - y) * s + (s - 1 - dy)) * buffer_width +
+             static_cast<std::size_t>(x) * s) *
+                4;
         for (int dx = 0; dx < s; ++dx)
           for (int c = 0; c < 3; ++c) sum[c] += row[dx * 4 + c];
       }

@@ -1,6 +1,7 @@
 // swarmbox_render_demo OUT_DIR [ROBOTS] [WIDTH HEIGHT]: draws the renderer's figures for a
 // synthetic run (unicycles pursuing a travelling square formation past a circular obstacle),
 // so the figure style can be looked at without the simulator.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "render/png.hpp"
 #include "render/render.hpp"
 
 using namespace swarmbox;
@@ -102,6 +104,20 @@ int main(int argc, char** argv) {
         if (stays) scene.convergence_time = rec.time[k];
       }
     render_trajectory_png(rec, scene, options, out + "/trajectory.png");
+    if (const char* crop = std::getenv("SWARMBOX_DEMO_CROP")) {  // "x y w h": a 4x zoom
+      int cx = 0, cy = 0, cw = 0, ch = 0;
+      if (std::sscanf(crop, "%d %d %d %d", &cx, &cy, &cw, &ch) == 4) {
+        const Image full = read_png(out + "/trajectory.png");
+        Image zoom(cw * 4, ch * 4, {255, 255, 255});
+        for (int y = 0; y < ch * 4; ++y)
+          for (int x = 0; x < cw * 4; ++x) {
+            const Colour c = full.at(std::min(full.width - 1, cx + x / 4),
+                                     std::min(full.height - 1, cy + y / 4));
+            zoom.blend(x, y, c, 255);
+          }
+        write_png(zoom, out + "/crop.png");
+      }
+    }
     const TimeSeriesFiles files = render_time_series_pngs(rec, scene, options, out);
     for (const std::string& s : files.skipped) std::printf("%s\n", s.c_str());
     std::printf("wrote %s/trajectory.png and %zu time series\n", out.c_str(), files.written.size());

@@ -58,6 +58,20 @@ void fill_disc(Point centre, double radius, std::vector<float>& out) {
   for (std::size_t k = 0; k < rim.size(); ++k) push(out, centre, rim[k], rim[(k + 1) % rim.size()]);
 }
 
+void stroke_ring(Point centre, double radius, double width, std::vector<float>& out) {
+  const double inner = std::max(0.0, radius - 0.5 * width), outer = radius + 0.5 * width;
+  const int n = circle_segments(outer);
+  for (int k = 0; k < n; ++k) {
+    const double a0 = 2 * std::numbers::pi * k / n, a1 = 2 * std::numbers::pi * (k + 1) / n;
+    const Point i0{centre.x + inner * std::cos(a0), centre.y + inner * std::sin(a0)};
+    const Point i1{centre.x + inner * std::cos(a1), centre.y + inner * std::sin(a1)};
+    const Point o0{centre.x + outer * std::cos(a0), centre.y + outer * std::sin(a0)};
+    const Point o1{centre.x + outer * std::cos(a1), centre.y + outer * std::sin(a1)};
+    push(out, i0, o0, o1);
+    push(out, i0, o1, i1);
+  }
+}
+
 void stroke_polyline(std::span<const Point> points, bool closed, double width,
                      const std::optional<Dash>& dash, std::vector<float>& out) {
   const std::size_t n = points.size();

@@ -20,6 +20,9 @@ void stroke_polyline(std::span<const Point> points, bool closed, double width,
 
 void fill_disc(Point centre, double radius, std::vector<float>& out);
 
+/// A circle's outline of `width` px centred on `radius`: an annulus, two triangles a segment.
+void stroke_ring(Point centre, double radius, double width, std::vector<float>& out);
+
 /// A simple polygon (either orientation, convex or not) by ear clipping.
 void fill_polygon(std::span<const Point> vertices, std::vector<float>& out);
 

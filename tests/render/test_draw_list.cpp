@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <variant>
 
@@ -105,6 +106,23 @@ TEST(PhasePlot, RejectsEmptyRecordingsAndUnusableSizes) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("width"), std::string::npos) << e.what();
   }
+}
+
+TEST(PhasePlot, NonFiniteSamplesAreLeftOutNotDrawnAtInfinity) {
+  Recording rec = testing::three_robots_past_an_obstacle();
+  rec.samples[0].x = std::numeric_limits<double>::quiet_NaN();  // robot 0's start
+  const DrawList list = build_phase_plot(rec, {}, {}, FixedWidthText{});
+  int markers = 0;
+  for (const Shape& shape : list.data) {
+    if (const auto* c = std::get_if<Circle>(&shape); c && c->radius_in_pixels) ++markers;
+    if (const auto* l = std::get_if<Polyline>(&shape)) {
+      for (Point p : l->points) {
+        EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+      }
+    }
+  }
+  EXPECT_EQ(markers, 2);
+  EXPECT_TRUE(std::isfinite(list.viewport.scale_x()));
 }
 
 TEST(TimeSeries, FormationErrorIsOnALogAxisWithPowerOfTenTicks) {
