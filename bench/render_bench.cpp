@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "render/gl_context.hpp"
 #include "render/render.hpp"
 
 using namespace swarmbox;
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
     const int robots = argc > 1 ? std::atoi(argv[1]) : 10'000;
     const double seconds = argc > 2 ? std::atof(argv[2]) : 60.0;
     const std::string out = argc > 3 ? argv[3] : "render_bench.png";
+    std::printf("GL: %s\n", OffscreenGl(16, 16).renderer().c_str());
     auto start = std::chrono::steady_clock::now();
     const Recording rec = synthetic(robots, seconds, 0.05);
     std::printf("recording: %d robots x %d samples (%.0f MiB of samples), built in %.2f s\n",

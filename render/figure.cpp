@@ -256,14 +256,20 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
                          HAlign::left,
                          VAlign::middle,
                          true});
-  if (!spec.title.empty())
+  if (!spec.title.empty()) {
+    // A long title shrinks to the figure's width (never below 10 px) rather than being cut.
+    const double room = width - 2 * style.margin_px;
+    const double natural = text.width_px(spec.title, style.title_px);
+    const double title_px =
+        natural > room ? std::max(10.0, style.title_px * room / natural) : style.title_px;
     list.labels.push_back({spec.title,
                            {0.5 * width, style.margin_px},
-                           style.title_px,
+                           title_px,
                            palette::kText,
                            HAlign::centre,
                            VAlign::top,
                            false});
+  }
 
   if (!has_legend) return viewport;
 

@@ -50,3 +50,19 @@ TEST(Tessellate, DiscApproachesItsArea) {
 
 }  // namespace
 }  // namespace swarmbox::render
+
+#include "render/raster.hpp"
+
+namespace swarmbox::render {
+namespace {
+
+TEST(Supersample, IsLoweredOnlyWhenTheBufferWouldBeTooLarge) {
+  EXPECT_EQ(effective_supersample(1200, 900, 3), 3);
+  EXPECT_EQ(effective_supersample(1200, 900, 1), 1);
+  EXPECT_EQ(effective_supersample(3000, 2000, 3), 2);  // 9000 px would exceed the side limit
+  EXPECT_EQ(effective_supersample(16000, 9000, 3), 1);
+  EXPECT_EQ(effective_supersample(1200, 900, 0), 1);
+}
+
+}  // namespace
+}  // namespace swarmbox::render
