@@ -34,7 +34,10 @@ OffscreenGl::OffscreenGl(int width, int height) : width_(width), height_(height)
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);
   glDisable(GL_CULL_FACE);
+  glShadeModel(GL_FLAT);
+  // One draw call holds many colours (per-vertex colour): a colour change costs no GL call.
   glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
 }
 
 OffscreenGl::~OffscreenGl() {
@@ -68,10 +71,10 @@ void OffscreenGl::clip(const std::optional<PixelRect>& rect) {
   glScissor(left, height_ - bottom, right - left, bottom - top);  // GL's y grows upwards
 }
 
-void OffscreenGl::fill_triangles(std::span<const float> xy, Colour colour) {
-  if (xy.size() < 6) return;
-  glColor3ub(colour.r, colour.g, colour.b);
+void OffscreenGl::fill_triangles(std::span<const float> xy, std::span<const std::uint8_t> rgba) {
+  if (xy.size() < 6 || rgba.size() * 2 != xy.size() * 4) return;
   glVertexPointer(2, GL_FLOAT, 0, xy.data());
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba.data());
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xy.size() / 2));
 }
 

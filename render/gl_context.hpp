@@ -33,8 +33,10 @@ class OffscreenGl {
   void clear(Colour colour);
   /// Later triangles only touch pixels inside `rect` (px, y down); nullopt = whole image.
   void clip(const std::optional<PixelRect>& rect);
-  /// Triangles in pixel coordinates (x right, y down; 6 floats per triangle).
-  void fill_triangles(std::span<const float> xy, Colour colour);
+  /// Triangles in pixel coordinates (x right, y down; 6 floats per triangle), each vertex with
+  /// its RGBA colour (4 bytes; a triangle's three are equal). Drawn in order: later triangles
+  /// cover earlier ones.
+  void fill_triangles(std::span<const float> xy, std::span<const std::uint8_t> rgba);
   /// Finishes drawing and returns the pixels: RGBA8, width * height * 4 bytes, BOTTOM row
   /// first (GL's order; no copy). Valid until the next draw call or the context's end.
   std::span<const std::uint8_t> finish_and_read();

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "render/figure.hpp"
+#include "render/robot_series.hpp"
 #include "render/simplify.hpp"
 #include "sim/errors.hpp"
 
@@ -61,10 +63,9 @@ struct ModeRun {
   std::vector<Point> points;
 };
 
-std::vector<ModeRun> mode_runs(const Recording& recording, int robot, double tolerance) {
+std::vector<ModeRun> mode_runs(std::span<const RobotSample> samples, double tolerance) {
   std::vector<ModeRun> runs;
-  for (int k = 0; k < recording.sample_count(); ++k) {
-    const RobotSample& s = recording.at(k, robot);
+  for (const RobotSample& s : samples) {
     if (!std::isfinite(s.x) || !std::isfinite(s.y)) continue;
     const Point p{s.x, s.y};
     if (runs.empty()) {
@@ -243,8 +244,9 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
 
   // Paths: all halos first, so no robot's halo hides another robot's line.
   std::vector<std::vector<ModeRun>> runs(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    runs[static_cast<std::size_t>(i)] = mode_runs(recording, i, tolerance);
+  for_each_robot_series(recording, [&](int robot, std::span<const RobotSample> samples) {
+    runs[static_cast<std::size_t>(robot)] = mode_runs(samples, tolerance);
+  });
   for (int i = 0; i < n; ++i)
     for (const ModeRun& run : runs[static_cast<std::size_t>(i)])
       if (run.mode == Mode::avoid)

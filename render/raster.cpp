@@ -14,27 +14,31 @@ namespace {
 constexpr long kMaxBufferSide = 8192;          // px
 constexpr long kMaxBufferPixels = 40'000'000;  // 160 MB of RGBA
 
-/// Collects triangles of one colour and hands them to GL when the colour changes.
+/// Collects coloured triangles and hands them to GL in large draw calls (order kept).
 class TriangleBatch {
  public:
   explicit TriangleBatch(OffscreenGl& gl) : gl_(gl) {}
   ~TriangleBatch() { flush(); }
-  std::vector<float>& for_colour(Colour colour) {
-    if (colour != colour_ || xy_.size() > 3'000'000) {
-      flush();
-      colour_ = colour;
-    }
-    return xy_;
+  /// Runs tessellate(xy) to append triangles, then colours the new vertices.
+  template <class Tessellate>
+  void add(Colour colour, Tessellate&& tessellate) {
+    const std::size_t before = xy_.size();
+    tessellate(xy_);
+    for (std::size_t v = before / 2; v < xy_.size() / 2; ++v)
+      rgba_.insert(rgba_.end(), {colour.r, colour.g, colour.b, 255});
+    if (xy_.size() > kFlushFloats) flush();
   }
   void flush() {
-    gl_.fill_triangles(xy_, colour_);
+    gl_.fill_triangles(xy_, rgba_);
     xy_.clear();
+    rgba_.clear();
   }
 
  private:
+  static constexpr std::size_t kFlushFloats = 4'000'000;  // 2 M vertices, 24 MB
   OffscreenGl& gl_;
-  Colour colour_;
   std::vector<float> xy_;
+  std::vector<std::uint8_t> rgba_;
 };
 
 /// Maps a layer's coordinates to buffer pixels: world via the viewport, or output px; then x s.
@@ -55,7 +59,9 @@ void draw_shape(const Shape& shape, const ToBuffer& to, TriangleBatch& batch,
   const auto stroke = [&](const std::vector<Point>& points, bool closed, const Stroke& st) {
     std::optional<Dash> dash;
     if (st.dash) dash = Dash{st.dash->on_px * s, st.dash->off_px * s};
-    stroke_polyline(points, closed, st.width_px * s, dash, batch.for_colour(st.colour));
+    batch.add(st.colour, [&](std::vector<float>& xy) {
+      stroke_polyline(points, closed, st.width_px * s, dash, xy);
+    });
   };
   if (const auto* line = std::get_if<Polyline>(&shape)) {
     scratch.clear();
@@ -64,19 +70,23 @@ void draw_shape(const Shape& shape, const ToBuffer& to, TriangleBatch& batch,
   } else if (const auto* polygon = std::get_if<Polygon>(&shape)) {
     scratch.clear();
     for (Point p : polygon->vertices) scratch.push_back(to(p));
-    if (polygon->fill) fill_polygon(scratch, batch.for_colour(*polygon->fill));
+    if (polygon->fill)
+      batch.add(*polygon->fill, [&](std::vector<float>& xy) { fill_polygon(scratch, xy); });
     if (polygon->outline) stroke(scratch, true, *polygon->outline);
   } else if (const auto* circle = std::get_if<Circle>(&shape)) {
     const Point centre = to(circle->centre);
     const double radius =
         circle->radius_in_pixels ? circle->radius * s : circle->radius * to.length_scale;
-    if (circle->fill) fill_disc(centre, radius, batch.for_colour(*circle->fill));
+    if (circle->fill)
+      batch.add(*circle->fill, [&](std::vector<float>& xy) { fill_disc(centre, radius, xy); });
     if (circle->outline) {
-      if (circle->outline->dash)
+      if (circle->outline->dash) {
         stroke(circle_points(centre, radius), true, *circle->outline);
-      else
-        stroke_ring(centre, radius, circle->outline->width_px * s,
-                    batch.for_colour(circle->outline->colour));
+      } else {
+        const double width = circle->outline->width_px * s;
+        batch.add(circle->outline->colour,
+                  [&](std::vector<float>& xy) { stroke_ring(centre, radius, width, xy); });
+      }
     }
   }
 }

@@ -8,6 +8,7 @@
 
 #include "render/figure.hpp"
 #include "render/phase_plot.hpp"
+#include "render/robot_series.hpp"
 #include "render/simplify.hpp"
 #include "sim/errors.hpp"
 
@@ -199,23 +200,23 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
     add_time_marker(list, *scene.convergence_time, convergence_stroke(style.ui));
   // Each robot's wrapped heading; the line breaks where it wraps around +-pi.
   std::vector<Point> piece;
-  for (int i = 0; i < n; ++i) {
-    const Stroke stroke{robot_colour(i, n), line_px, std::nullopt};
+  for_each_robot_series(recording, [&](int robot, std::span<const RobotSample> samples) {
+    const Stroke stroke{robot_colour(robot, n), line_px, std::nullopt};
     piece.clear();
     double previous = 0.0;
-    for (int k = 0; k < recording.sample_count(); ++k) {
-      const double theta = recording.at(k, i).theta;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const double theta = samples[k].theta;
       if (!std::isfinite(theta)) continue;
       const double wrapped = wrap_angle(theta);
       if (!piece.empty() && std::abs(wrapped - previous) > std::numbers::pi) {
         add_simplified(list, piece, stroke);
         piece.clear();
       }
-      piece.push_back({recording.time[static_cast<std::size_t>(k)], wrapped});
+      piece.push_back({recording.time[k], wrapped});
       previous = wrapped;
     }
     add_simplified(list, piece, stroke);
-  }
+  });
   return list;
 }
 
