@@ -191,13 +191,6 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
   if (scene.convergence_time) frame.legend.push_back(convergence_legend(*scene.convergence_time));
   const Viewport viewport = add_frame(list, frame, style, text);
 
-  if (scene.heading_reference) {
-    const Box& w = viewport.world();
-    const double ref = wrap_angle(*scene.heading_reference);
-    list.data.push_back(Polyline{{{w.x_min, ref}, {w.x_max, ref}}, reference_stroke, false});
-  }
-  if (scene.convergence_time)
-    add_time_marker(list, *scene.convergence_time, convergence_stroke(style.ui));
   // Each robot's wrapped heading; the line breaks where it wraps around +-pi.
   std::vector<Point> piece;
   for_each_robot_series(recording, [&](int robot, std::span<const RobotSample> samples) {
@@ -217,6 +210,14 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
     }
     add_simplified(list, piece, stroke);
   });
+  // Reference and convergence time over the robots' lines: thin dashes hide little.
+  if (scene.heading_reference) {
+    const Box& w = viewport.world();
+    const double ref = wrap_angle(*scene.heading_reference);
+    list.data.push_back(Polyline{{{w.x_min, ref}, {w.x_max, ref}}, reference_stroke, false});
+  }
+  if (scene.convergence_time)
+    add_time_marker(list, *scene.convergence_time, convergence_stroke(style.ui));
   return list;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <thread>
 
 #include <unistd.h>
 
@@ -119,6 +120,18 @@ TEST_F(RenderImage, TwoRendersGiveIdenticalPixels) {
   const Image first = render_trajectory_image(recording_, scene_, {});
   const Image second = render_trajectory_image(recording_, scene_, {});
   EXPECT_TRUE(first.rgb == second.rgb);
+}
+
+TEST_F(RenderImage, TwoThreadsCanRenderAtOnce) {
+  // Each render owns its OSMesa context, current on its own thread (sweep workers may render).
+  const Image reference = render_trajectory_image(recording_, scene_, {});
+  Image first, second;
+  std::thread a([&] { first = render_trajectory_image(recording_, scene_, {}); });
+  std::thread b([&] { second = render_trajectory_image(recording_, scene_, {}); });
+  a.join();
+  b.join();
+  EXPECT_TRUE(first.rgb == reference.rgb);
+  EXPECT_TRUE(second.rgb == reference.rgb);
 }
 
 TEST_F(RenderImage, PngHoldsTheRenderedPixelsAndNoTemporaryIsLeft) {
