@@ -121,6 +121,62 @@ void add_footprint(std::vector<Shape>& out, const RenderScene& scene, Point at, 
                          false});
 }
 
+/// Legend rows: one per robot (small groups; large ones get a colour bar instead), then the
+/// marker and mode styles that appear in the figure.
+std::vector<LegendItem> phase_plot_legend(int n, bool any_avoid, bool has_obstacles, double line_px,
+                                          double marker_px) {
+  std::vector<LegendItem> legend;
+  const Colour neutral = palette::kNeutral;
+  if (n <= kMaxDiscreteRobotColours) {
+    for (int i = 0; i < n; ++i) {
+      const Colour colour = robot_colour(i, n);
+      legend.push_back({"robot " + std::to_string(i),
+                        [colour, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
+                          swatch::line(l, b, Stroke{colour, 1.4 * line_px, std::nullopt});
+                        }});
+    }
+  }
+  legend.push_back(
+      {"start", [neutral, marker_px, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
+         l.overlay.push_back(Circle{{0.5 * (b.left + b.right), 0.5 * (b.top + b.bottom)},
+                                    std::max(marker_px, 4.5),
+                                    true,
+                                    std::nullopt,
+                                    Stroke{neutral, std::max(line_px, 1.4), std::nullopt}});
+       }});
+  legend.push_back(
+      {"final pose", [neutral, line_px](DrawList& l, const PixelRect& b, const FigureStyle& st) {
+         const Point c{b.left + 0.38 * b.width(), 0.5 * (b.top + b.bottom)};
+         const double r = 0.3 * b.height();
+         l.overlay.push_back(Circle{c, r, true, mix(neutral, palette::kBackground, 0.55),
+                                    Stroke{neutral, std::max(line_px, 1.2 * st.ui), std::nullopt}});
+         l.overlay.push_back(Polyline{{c, {c.x + 1.6 * r, c.y}},
+                                      Stroke{neutral, std::max(line_px, 1.2 * st.ui), std::nullopt},
+                                      false});
+       }});
+  if (any_avoid) {
+    legend.push_back(
+        {"formation mode", [neutral, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
+           swatch::line(l, b, Stroke{neutral, std::max(line_px, 1.4), std::nullopt});
+         }});
+    legend.push_back(
+        {"avoidance mode", [neutral, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
+           const double w = std::max(line_px, 1.4);
+           swatch::line(l, b, halo_stroke(neutral, w));
+           swatch::line(l, b, avoid_stroke(neutral, w));
+         }});
+  }
+  if (has_obstacles) {
+    legend.push_back({"obstacle", [](DrawList& l, const PixelRect& b, const FigureStyle& st) {
+                        swatch::patch(
+                            l, b, palette::kObstacleFill,
+                            Stroke{palette::kObstacleEdge, st.grid_width_px, std::nullopt});
+                      }});
+  }
+
+  return legend;
+}
+
 }  // namespace
 
 double path_width_px(int robot_count) {
@@ -178,56 +234,8 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
   frame.padding_px = std::max(18.0 * style.ui, marker_px + 6.0 * style.ui);
   frame.min_extent = std::max(1.0, 8 * footprint_extent(scene));
 
-  const Colour neutral = palette::kNeutral;
-  if (n <= kMaxDiscreteRobotColours) {
-    for (int i = 0; i < n; ++i) {
-      const Colour colour = robot_colour(i, n);
-      frame.legend.push_back(
-          {"robot " + std::to_string(i),
-           [colour, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
-             swatch::line(l, b, Stroke{colour, 1.4 * line_px, std::nullopt});
-           }});
-    }
-  } else {
-    frame.colour_bar = ColourBar{n, "robot id"};
-  }
-  frame.legend.push_back(
-      {"start", [neutral, marker_px, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
-         l.overlay.push_back(Circle{{0.5 * (b.left + b.right), 0.5 * (b.top + b.bottom)},
-                                    std::max(marker_px, 4.5),
-                                    true,
-                                    std::nullopt,
-                                    Stroke{neutral, std::max(line_px, 1.4), std::nullopt}});
-       }});
-  frame.legend.push_back(
-      {"final pose", [neutral, line_px](DrawList& l, const PixelRect& b, const FigureStyle& st) {
-         const Point c{b.left + 0.38 * b.width(), 0.5 * (b.top + b.bottom)};
-         const double r = 0.3 * b.height();
-         l.overlay.push_back(Circle{c, r, true, mix(neutral, palette::kBackground, 0.55),
-                                    Stroke{neutral, std::max(line_px, 1.2 * st.ui), std::nullopt}});
-         l.overlay.push_back(Polyline{{c, {c.x + 1.6 * r, c.y}},
-                                      Stroke{neutral, std::max(line_px, 1.2 * st.ui), std::nullopt},
-                                      false});
-       }});
-  if (any_avoid) {
-    frame.legend.push_back(
-        {"formation mode", [neutral, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
-           swatch::line(l, b, Stroke{neutral, std::max(line_px, 1.4), std::nullopt});
-         }});
-    frame.legend.push_back(
-        {"avoidance mode", [neutral, line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
-           const double w = std::max(line_px, 1.4);
-           swatch::line(l, b, halo_stroke(neutral, w));
-           swatch::line(l, b, avoid_stroke(neutral, w));
-         }});
-  }
-  if (!scene.obstacles.empty()) {
-    frame.legend.push_back({"obstacle", [](DrawList& l, const PixelRect& b, const FigureStyle& st) {
-                              swatch::patch(
-                                  l, b, palette::kObstacleFill,
-                                  Stroke{palette::kObstacleEdge, st.grid_width_px, std::nullopt});
-                            }});
-  }
+  frame.legend = phase_plot_legend(n, any_avoid, !scene.obstacles.empty(), line_px, marker_px);
+  if (n > kMaxDiscreteRobotColours) frame.colour_bar = ColourBar{n, "robot id"};
 
   const Viewport viewport = add_frame(list, frame, style, text);
   const double scale = viewport.scale_x();

@@ -80,6 +80,32 @@ TEST(PhasePlot, LabelsTheAxesTitleAndRobots) {
   EXPECT_TRUE(has_label(list, "0"));  // a tick at the origin
 }
 
+TEST(PhasePlot, TheLegendSitsRightOfTheAxesNeverOverTheData) {
+  const DrawList list = build_phase_plot(testing::three_robots_past_an_obstacle(),
+                                         testing::scene_with_obstacles(), {}, FixedWidthText{});
+  const PixelRect& plot = list.viewport.pixels();
+  for (const std::string text : {"robot 0", "robot 2", "start", "final pose", "obstacle"}) {
+    const auto label = std::find_if(list.labels.begin(), list.labels.end(),
+                                    [&](const Label& l) { return l.text == text; });
+    ASSERT_NE(label, list.labels.end()) << text;
+    EXPECT_GT(label->at.x, plot.right) << text;
+    EXPECT_LT(label->at.x + FixedWidthText{}.width_px(text, label->size_px), 1200.0) << text;
+  }
+}
+
+TEST(PhasePlot, OneSampleStillShowsStartsAndFinalPoses) {
+  Recording rec;
+  rec.robot_count = 2;
+  rec.time = {0.0};
+  rec.samples = {{1.0, 2.0, 0.0}, {3.0, 2.0, 1.0}};
+  const DrawList list = build_phase_plot(rec, {}, {}, FixedWidthText{});
+  int markers = 0, footprints = 0;
+  for (const Shape& shape : list.data)
+    if (const auto* c = std::get_if<Circle>(&shape)) (c->radius_in_pixels ? markers : footprints)++;
+  EXPECT_EQ(markers, 2);
+  EXPECT_EQ(footprints, 2);
+}
+
 TEST(PhasePlot, ManyRobotsGetAColourBarInsteadOfAList) {
   Recording rec;
   rec.robot_count = 50;
