@@ -36,7 +36,8 @@ struct RenderScene {
 struct RenderOptions {
   int width = 1200;  ///< output image width, px
   int height = 900;  ///< output image height, px
-  /// Also write formation_error.png and headings.png (render_time_series_pngs).
+  /// The app's `--plots` switch: whether to call render_time_series_pngs as well (the render
+  /// functions themselves do not read it).
   bool plots = false;
   /// Each output pixel is the mean of supersample x supersample rendered pixels (anti-aliasing),
   /// lowered automatically when the off-screen buffer would exceed the GL size limit.
