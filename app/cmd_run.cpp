@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/figures.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_lookup.hpp"
 #include "sim/errors.hpp"
@@ -52,6 +53,12 @@ void run_command(const RunCommandOptions& options) {
   bar.finish();
 
   write_run_outputs(dir, scenario, result);
+  std::string files = "trajectory.csv,summary.json,scenario.yaml";
+  if (!options.no_png) {
+    render::RenderOptions render_options;
+    render_options.plots = options.plots;
+    files += "," + write_figures(dir, scenario, result.metrics, result.recording, render_options);
+  }
   if (options.quiet) return;
   const Metrics& m = result.metrics;
   std::printf("%s: %d robots, %s, %s, %.1f s simulated in %.3f s\n", scenario.name.c_str(),
@@ -60,7 +67,7 @@ void run_command(const RunCommandOptions& options) {
   std::printf("  formation_error %.4g m (tolerance %.3g m), %s", m.formation_error, m.tolerance,
               m.converged ? "converged" : "not converged");
   if (m.convergence_time) std::printf(" at t = %.2f s", *m.convergence_time);
-  std::printf("\n  wrote %s/{trajectory.csv,summary.json,scenario.yaml}\n", dir.c_str());
+  std::printf("\n  wrote %s/{%s}\n", dir.c_str(), files.c_str());
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   swarmbox::app::setup_run(app);
   swarmbox::app::setup_check(app);
+  swarmbox::app::setup_render(app);
   swarmbox::app::setup_list(app);
   try {
     app.parse(argc, argv);

@@ -94,6 +94,27 @@ std::optional<double> convergence_time(std::span<const double> times,
   return since;
 }
 
+std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording) {
+  CommunicationGraph graph(scenario);
+  const int n = recording.robot_count;
+  std::vector<Eigen::Vector2d> positions(n);
+  std::vector<int> nearest(n, -1);
+  SpatialGrid grid;
+  std::vector<double> series;
+  for (int k = 0; k < recording.sample_count(); ++k) {
+    for (int i = 0; i < n; ++i) positions[i] = {recording.at(k, i).x, recording.at(k, i).y};
+    graph.update(positions);
+    if (scenario.controller.law == Law::invariant &&
+        scenario.controller.sensing == Sensing::nearest) {
+      grid.build(positions);
+      for (int i = 0; i < n; ++i)
+        if (grid.nearest(i, 1, {&nearest[i], 1}) == 0) nearest[i] = -1;
+    }
+    series.push_back(formation_error(scenario, graph, positions, nearest));
+  }
+  return series;
+}
+
 double lyapunov_V(const CommunicationGraph& graph, std::span<const Eigen::Vector2d> positions) {
   double v = 0.0;
   for (int i = 0; i < graph.robot_count(); ++i)

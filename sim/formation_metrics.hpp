@@ -11,6 +11,7 @@
 
 #include "sim/backend.hpp"
 #include "sim/graph.hpp"
+#include "sim/recording.hpp"
 #include "sim/scenario.hpp"
 
 namespace swarmbox {
@@ -36,6 +37,10 @@ double default_tolerance(const Scenario& scenario);
 /// Earliest sample time after which errors[k] <= tolerance up to the end; absent if never.
 std::optional<double> convergence_time(std::span<const double> times,
                                        std::span<const double> errors, double tolerance);
+
+/// formation_error at every sample of a finished run (as the run's record stage computed it),
+/// for redrawing a run from its trajectory.csv.
+std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording);
 
 /// Section III-B: V = sum_i sum_{j in N_i} 1/2 ||d_i||^2 (d_i = r_i - r_j).
 double lyapunov_V(const CommunicationGraph& graph, std::span<const Eigen::Vector2d> positions);

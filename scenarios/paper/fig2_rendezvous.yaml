@@ -9,7 +9,9 @@ dt: 0.01
 seed: 1
 physics: kinematic
 robots:
-  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 2.0}
+  # 3 m/s wheels: with 2 m/s the box2d run of this group settles in another equilibrium
+  # of the law (see README, "Box2D and the paper's figures").
+  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0}
   poses:
     - [-10, 12, 45deg]
     - [12, -12, -90deg]

@@ -1,0 +1,89 @@
+// swarmbox render: redraw a finished run from its folder (trajectory.csv + scenario.yaml).
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "app/commands.hpp"
+#include "app/figures.hpp"
+#include "render/render.hpp"
+#include "sim/errors.hpp"
+#include "sim/formation_metrics.hpp"
+#include "sim/scenario_yaml.hpp"
+
+namespace fs = std::filesystem;
+
+namespace swarmbox::app {
+
+struct RenderCommandOptions {
+  std::string run_dir;
+  std::string output;  ///< empty = RUN_DIR/trajectory.png
+  int width = 1200;
+  int height = 900;
+  bool plots = false;
+};
+
+namespace {
+
+void render_command(const RenderCommandOptions& options) {
+  const fs::path dir(options.run_dir);
+  if (!fs::is_directory(dir))
+    throw InputError(options.run_dir + ": no such run folder (expected the output folder of "
+                                       "`swarmbox run`, with trajectory.csv and scenario.yaml)");
+  for (const char* file : {"trajectory.csv", "scenario.yaml"})
+    if (!fs::is_regular_file(dir / file))
+      throw InputError((dir / file).string() + ": missing; is " + options.run_dir +
+                       " the output folder of `swarmbox run`?");
+  const Scenario scenario = load_scenario_file((dir / "scenario.yaml").string());
+  Recording recording = read_trajectory_csv((dir / "trajectory.csv").string());
+  if (recording.robot_count != scenario.robot_count())
+    throw InputError((dir / "trajectory.csv").string() + ": has " +
+                     std::to_string(recording.robot_count) + " robots but scenario.yaml has " +
+                     std::to_string(scenario.robot_count()));
+  recording.formation_error = formation_error_series(scenario, recording);
+  Metrics metrics;
+  metrics.tolerance = default_tolerance(scenario);
+  metrics.convergence_time =
+      convergence_time(recording.time, recording.formation_error, metrics.tolerance);
+
+  render::RenderOptions render_options;
+  render_options.width = options.width;
+  render_options.height = options.height;
+  render_options.plots = options.plots;
+  const render::RenderScene scene = render_scene_of(scenario, metrics);
+  const std::string out =
+      options.output.empty() ? (dir / "trajectory.png").string() : options.output;
+  render::render_trajectory_png(recording, scene, render_options, out);
+  std::printf("wrote %s\n", out.c_str());
+  if (options.plots) {
+    const std::string folder = fs::path(out).parent_path().empty()
+                                   ? std::string(".")
+                                   : fs::path(out).parent_path().string();
+    const render::TimeSeriesFiles files =
+        render::render_time_series_pngs(recording, scene, render_options, folder);
+    for (const std::string& path : files.written) std::printf("wrote %s\n", path.c_str());
+    for (const std::string& why : files.skipped) std::fprintf(stderr, "note: %s\n", why.c_str());
+  }
+}
+
+}  // namespace
+
+void setup_render(CLI::App& app) {
+  auto options = std::make_shared<RenderCommandOptions>();
+  CLI::App* render = app.add_subcommand(
+      "render", "Redraw a finished run's trajectory.png (and with --plots the time series) from "
+                "its folder, e.g. after changing the image size.");
+  render->add_option("run_dir", options->run_dir, "Output folder of `swarmbox run`")->required();
+  render->add_option("-o,--output", options->output,
+                     "PNG file to write (default: RUN_DIR/trajectory.png)");
+  render->add_option("--width", options->width, "Image width, px")
+      ->check(CLI::Range(64, 16384))
+      ->capture_default_str();
+  render->add_option("--height", options->height, "Image height, px")
+      ->check(CLI::Range(64, 16384))
+      ->capture_default_str();
+  render->add_flag("--plots", options->plots,
+                   "Also write formation_error.png and headings.png next to the output");
+  render->callback([options] { render_command(*options); });
+}
+
+}  // namespace swarmbox::app

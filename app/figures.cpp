@@ -1,0 +1,96 @@
+#include "app/figures.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "render/render.hpp"
+
+namespace swarmbox::app {
+
+namespace {
+
+const char* equation_of(Law law) {
+  switch (law) {
+    case Law::rendezvous: return "(6)";
+    case Law::formation: return "(9)";
+    case Law::formation_travel: return "(11)";
+    case Law::invariant: return "(13)";
+  }
+  return "";
+}
+
+render::Point point(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
+render::RenderObstacle box_polygon(Eigen::Vector2d center, Eigen::Vector2d size, double angle) {
+  render::RenderObstacle box;
+  box.kind = render::RenderObstacle::Kind::polygon;
+  const Eigen::Vector2d u(std::cos(angle), std::sin(angle)), v(-std::sin(angle), std::cos(angle));
+  for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+    box.vertices.push_back(point(center + 0.5 * (a * size.x() * u + b * size.y() * v)));
+  return box;
+}
+
+}  // namespace
+
+render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& metrics) {
+  render::RenderScene scene;
+  scene.title = scenario.name + " \xe2\x80\x94 " + to_string(scenario.controller.law) + " " +
+                equation_of(scenario.controller.law) + ", " + to_string(scenario.physics) +
+                (scenario.avoidance.enabled ? ", avoidance (14)" : "");
+  scene.robot_radius = scenario.model.radius;
+  for (const Eigen::Vector2d& v : scenario.model.footprint) scene.footprint.push_back(point(v));
+  for (const Obstacle& o : scenario.obstacles) {
+    switch (o.shape) {
+      case ObstacleShape::circle: {
+        render::RenderObstacle circle;
+        circle.center = point(o.center);
+        circle.radius = o.radius;
+        scene.obstacles.push_back(circle);
+        break;
+      }
+      case ObstacleShape::box: scene.obstacles.push_back(box_polygon(o.center, o.size, o.angle)); break;
+      case ObstacleShape::polygon: {
+        render::RenderObstacle polygon;
+        polygon.kind = render::RenderObstacle::Kind::polygon;
+        for (const Eigen::Vector2d& v : o.vertices) polygon.vertices.push_back(point(v));
+        scene.obstacles.push_back(polygon);
+        break;
+      }
+    }
+  }
+  if (scenario.arena.enabled) {
+    const ArenaSpec& a = scenario.arena;
+    const double t = a.wall_thickness;
+    const Eigen::Vector2d mid = 0.5 * (a.min + a.max), span = a.max - a.min;
+    scene.obstacles.push_back(box_polygon({mid.x(), a.min.y() - t / 2}, {span.x() + 2 * t, t}, 0));
+    scene.obstacles.push_back(box_polygon({mid.x(), a.max.y() + t / 2}, {span.x() + 2 * t, t}, 0));
+    scene.obstacles.push_back(box_polygon({a.min.x() - t / 2, mid.y()}, {t, span.y()}, 0));
+    scene.obstacles.push_back(box_polygon({a.max.x() + t / 2, mid.y()}, {t, span.y()}, 0));
+  }
+  scene.tolerance = metrics.tolerance;
+  scene.convergence_time = metrics.convergence_time;
+  if (scenario.controller.law == Law::formation_travel) scene.heading_reference = scenario.controller.theta_d;
+  else if (scenario.controller.law != Law::invariant) scene.heading_reference = 0.0;
+  return scene;
+}
+
+std::string write_figures(const std::string& dir, const Scenario& scenario, const Metrics& metrics,
+                          const Recording& recording, const render::RenderOptions& options) {
+  const render::RenderScene scene = render_scene_of(scenario, metrics);
+  const std::filesystem::path folder(dir);
+  render::render_trajectory_png(recording, scene, options, (folder / "trajectory.png").string());
+  std::string written = "trajectory.png";
+  if (options.plots) {
+    const render::TimeSeriesFiles files =
+        render::render_time_series_pngs(recording, scene, options, dir);
+    for (const std::string& path : files.written) {
+      written += ',';
+      written += std::filesystem::path(path).filename().string();
+    }
+    for (const std::string& why : files.skipped) std::fprintf(stderr, "note: %s\n", why.c_str());
+  }
+  return written;
+}
+
+}  // namespace swarmbox::app

@@ -1,0 +1,150 @@
+#include "render/raster.hpp"
+
+#include <algorithm>
+#include <variant>
+
+#include "render/gl_context.hpp"
+#include "render/tessellate.hpp"
+
+namespace swarmbox::render {
+
+namespace {
+
+// Off-screen buffers stay within what llvmpipe accepts and a modest amount of memory.
+constexpr long kMaxBufferSide = 8192;          // px
+constexpr long kMaxBufferPixels = 40'000'000;  // 160 MB of RGBA
+
+/// Collects coloured triangles and hands them to GL in large draw calls (order kept).
+class TriangleBatch {
+ public:
+  explicit TriangleBatch(OffscreenGl& gl) : gl_(gl) {}
+  ~TriangleBatch() { flush(); }
+  /// Runs tessellate(xy) to append triangles, then colours the new vertices.
+  template <class Tessellate>
+  void add(Colour colour, Tessellate&& tessellate) {
+    const std::size_t before = xy_.size();
+    tessellate(xy_);
+    for (std::size_t v = before / 2; v < xy_.size() / 2; ++v)
+      rgba_.insert(rgba_.end(), {colour.r, colour.g, colour.b, 255});
+    if (xy_.size() > kFlushFloats) flush();
+  }
+  void flush() {
+    gl_.fill_triangles(xy_, rgba_);
+    xy_.clear();
+    rgba_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kFlushFloats = 4'000'000;  // 2 M vertices, 24 MB
+  OffscreenGl& gl_;
+  std::vector<float> xy_;
+  std::vector<std::uint8_t> rgba_;
+};
+
+/// Maps a layer's coordinates to buffer pixels: world via the viewport, or output px; then x s.
+struct ToBuffer {
+  const Viewport* viewport;  ///< nullptr = already output px
+  double s;
+  double length_scale;  ///< world length -> buffer px (for world radii)
+
+  Point operator()(Point p) const {
+    if (viewport) p = viewport->to_pixel(p);
+    return {p.x * s, p.y * s};
+  }
+};
+
+void draw_shape(const Shape& shape, const ToBuffer& to, TriangleBatch& batch,
+                std::vector<Point>& scratch) {
+  const double s = to.s;
+  const auto stroke = [&](const std::vector<Point>& points, bool closed, const Stroke& st) {
+    std::optional<Dash> dash;
+    if (st.dash) dash = Dash{st.dash->on_px * s, st.dash->off_px * s};
+    batch.add(st.colour, [&](std::vector<float>& xy) {
+      stroke_polyline(points, closed, st.width_px * s, dash, xy);
+    });
+  };
+  if (const auto* line = std::get_if<Polyline>(&shape)) {
+    scratch.clear();
+    for (Point p : line->points) scratch.push_back(to(p));
+    stroke(scratch, line->closed, line->stroke);
+  } else if (const auto* polygon = std::get_if<Polygon>(&shape)) {
+    scratch.clear();
+    for (Point p : polygon->vertices) scratch.push_back(to(p));
+    if (polygon->fill)
+      batch.add(*polygon->fill, [&](std::vector<float>& xy) { fill_polygon(scratch, xy); });
+    if (polygon->outline) stroke(scratch, true, *polygon->outline);
+  } else if (const auto* circle = std::get_if<Circle>(&shape)) {
+    const Point centre = to(circle->centre);
+    const double radius =
+        circle->radius_in_pixels ? circle->radius * s : circle->radius * to.length_scale;
+    if (circle->fill)
+      batch.add(*circle->fill, [&](std::vector<float>& xy) { fill_disc(centre, radius, xy); });
+    if (circle->outline) {
+      if (circle->outline->dash) {
+        stroke(circle_points(centre, radius), true, *circle->outline);
+      } else {
+        const double width = circle->outline->width_px * s;
+        batch.add(circle->outline->colour,
+                  [&](std::vector<float>& xy) { stroke_ring(centre, radius, width, xy); });
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int effective_supersample(int width, int height, int requested) {
+  int s = std::max(1, requested);
+  while (s > 1 && (static_cast<long>(width) * s > kMaxBufferSide ||
+                   static_cast<long>(height) * s > kMaxBufferSide ||
+                   static_cast<long>(width) * height * s * s > kMaxBufferPixels))
+    --s;
+  return s;
+}
+
+Image rasterize(const DrawList& list, const Font& font, int supersample) {
+  const int s = effective_supersample(list.width, list.height, supersample);
+  OffscreenGl gl(list.width * s, list.height * s);
+  gl.clear(list.background);
+  std::vector<Point> scratch;
+  {
+    const PixelRect& plot = list.viewport.pixels();
+    gl.clip(PixelRect{plot.left * s, plot.top * s, plot.right * s, plot.bottom * s});
+    TriangleBatch batch(gl);
+    const ToBuffer to{&list.viewport, static_cast<double>(s), list.viewport.scale_x() * s};
+    for (const Shape& shape : list.data) draw_shape(shape, to, batch, scratch);
+  }
+  {
+    gl.clip(std::nullopt);
+    TriangleBatch batch(gl);
+    const ToBuffer to{nullptr, static_cast<double>(s), static_cast<double>(s)};
+    for (const Shape& shape : list.overlay) draw_shape(shape, to, batch, scratch);
+  }
+  const std::span<const std::uint8_t> rgba = gl.finish_and_read();  // bottom row first
+
+  // Box filter: each output pixel is the mean of its s x s buffer pixels.
+  Image image(list.width, list.height, list.background);
+  const std::size_t buffer_width = static_cast<std::size_t>(list.width) * s;
+  const int n = s * s;
+  for (int y = 0; y < list.height; ++y)
+    for (int x = 0; x < list.width; ++x) {
+      int sum[3] = {0, 0, 0};
+      for (int dy = 0; dy < s; ++dy) {
+        const std::uint8_t* row =
+            rgba.data() +
+            ((static_cast<std::size_t>(list.height - 1 - y) * s + (s - 1 - dy)) * buffer_width +
+             static_cast<std::size_t>(x) * s) *
+                4;
+        for (int dx = 0; dx < s; ++dx)
+          for (int c = 0; c < 3; ++c) sum[c] += row[dx * 4 + c];
+      }
+      const std::size_t k = (static_cast<std::size_t>(y) * list.width + x) * 3;
+      for (int c = 0; c < 3; ++c)
+        image.rgb[k + c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+    }
+
+  for (const Label& label : list.labels) font.draw(image, label);
+  return image;
+}
+
+}  // namespace swarmbox::render
