@@ -8,6 +8,12 @@ target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
 add_library(swarmbox_sim STATIC
   scenario.cpp
   metrics.cpp
+  sweep.cpp
+  sweep_plan.cpp
+  sweep_results.cpp
+  sweep_runner.cpp
+  sweep_summary.cpp
+  sweep_text.cpp
 )
 target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarmbox_sim

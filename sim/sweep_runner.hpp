@@ -1,0 +1,18 @@
+// The real SweepRunner: each run loads the scenario file with its overrides and runs it in its
+// own world on the calling worker thread.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "sim/sweep.hpp"
+
+namespace swarmbox {
+
+/// `scenario_file` is the resolved path of the plan's scenario. With `save_runs_dir`, each run's
+/// outputs (write_run_outputs) go to `<save_runs_dir>/<run id>/`. Warms Box2D up on the calling
+/// (main) thread, so call it before the workers start.
+SweepRunner scenario_runner(const std::string& scenario_file,
+                            const std::optional<std::string>& save_runs_dir = std::nullopt);
+
+}  // namespace swarmbox
