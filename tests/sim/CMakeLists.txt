@@ -1,1 +1,2 @@
 # tests of sim/
+swarmbox_add_test(test_sweep SOURCES test_sweep.cpp LIBS swarmbox_sim)
