@@ -11,5 +11,6 @@ namespace swarmbox::app {
 void setup_run(CLI::App& app);
 void setup_check(CLI::App& app);
 void setup_list(CLI::App& app);
+void setup_sweep(CLI::App& app);
 
 }  // namespace swarmbox::app

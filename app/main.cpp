@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   swarmbox::app::setup_run(app);
   swarmbox::app::setup_check(app);
   swarmbox::app::setup_list(app);
+  swarmbox::app::setup_sweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,306 @@
+// swarmbox sweep: a grid of `--param` values x seeds on -j workers into DIR/results.csv, and
+// `swarmbox sweep --merge DIR... -o OUT` to join shard folders. See docs/sweeps.md.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "sim/errors.hpp"
+#include "sim/sweep.hpp"
+#include "sim/sweep_runner.hpp"
+#include "sim/sweep_summary.hpp"
+
+namespace swarmbox::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepOptions {
+  std::string scenario;             ///< path or shipped name; empty with --merge
+  std::vector<std::string> params;  ///< key.path=SPEC
+  std::vector<std::string> sets;    ///< key.path=value, applied to every run
+  int seeds = 1;
+  int jobs = 0;        ///< 0 = all cores
+  std::string output;  ///< -o; empty = out/sweep-<scenario name>[-shard<I>of<N>]
+  bool resume = false;
+  std::string shard;  ///< "I/N"; empty = the whole plan
+  bool save_runs = false;
+  bool quiet = false;
+  std::vector<std::string> plots{"formation_error", "convergence_time"};
+  std::vector<std::string> merge;  ///< shard folders to join into -o
+};
+
+/// Every rule that involves more than one option.
+void check_options(const SweepOptions& options) {
+  std::vector<std::string> problems;
+  if (!options.merge.empty()) {
+    if (options.output.empty())
+      problems.emplace_back("sweep --merge: give the merged folder with -o OUT");
+    if (!options.scenario.empty() || !options.params.empty() || !options.sets.empty() ||
+        options.resume || !options.shard.empty() || options.save_runs)
+      problems.emplace_back(
+          "sweep --merge DIR... -o OUT only joins finished shard folders: drop SCENARIO, --param, "
+          "--set, --resume, --shard and --save-runs");
+  } else {
+    if (options.scenario.empty())
+      problems.emplace_back("sweep: give a SCENARIO (a file or a shipped name, see swarmbox list)");
+  }
+  if (options.seeds < 1)
+    problems.push_back("--seeds " + std::to_string(options.seeds) + ": must be at least 1");
+  if (options.jobs < 0)
+    problems.push_back("-j " + std::to_string(options.jobs) +
+                       ": must be at least 1 (0 = all cores)");
+  for (const auto& metric : options.plots)
+    if (!metric_index(metric)) {
+      std::string known;
+      for (const auto& name : metric_names()) known += (known.empty() ? "" : ", ") + name;
+      problems.push_back("--plot " + metric + ": not a metric (one of " + known + ")");
+    }
+  if (!problems.empty()) throw InputError(problems);
+}
+
+/// SCENARIO as a file, or as a shipped scenario's name (`paper/fig3`).
+std::string resolve_scenario(const std::string& scenario) {
+  // TODO(lead): share this with `run` (one resolver for every subcommand).
+  if (fs::is_regular_file(scenario)) return scenario;
+  for (const std::string& suffix : {std::string(".yaml"), std::string()}) {
+    const fs::path shipped = fs::path(SWARMBOX_SCENARIO_DIR) / (scenario + suffix);
+    if (fs::is_regular_file(shipped)) return shipped.string();
+  }
+  throw InputError(scenario + ": no such scenario file or shipped scenario (see swarmbox list)");
+}
+
+std::string quote_argument(const std::string& word) {
+  if (!word.empty() && word.find_first_of(" \t\n'\"\\$`*?;&|<>()[]{}!#~") == std::string::npos)
+    return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string resume_command(const SweepOptions& options, const std::string& dir) {
+  std::string command = "swarmbox sweep " + quote_argument(options.scenario);
+  for (const auto& param : options.params) command += " --param " + quote_argument(param);
+  for (const auto& set : options.sets) command += " --set " + quote_argument(set);
+  command += " --seeds " + std::to_string(options.seeds);
+  if (!options.shard.empty()) command += " --shard " + options.shard;
+  return command + " -o " + quote_argument(dir) + " --resume";
+}
+
+// SIGINT / SIGTERM: stop dispatching, cancel the running runs, keep the finished rows. A second
+// signal gets the default action (the handler resets it), so a stuck sweep still dies.
+std::atomic<bool> stop_requested{false};
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void on_stop_signal(int signal_number) {
+  stop_signal = signal_number;
+  stop_requested.store(true);
+  std::signal(signal_number, SIG_DFL);
+}
+
+/// One redrawn line on stderr: runs done / total, failures, ETA.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+  void update(const SweepProgress& progress) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (progress.done < progress.total && now - last_draw_ < std::chrono::milliseconds(100)) return;
+    last_draw_ = now;
+    const std::size_t ran = progress.done - progress.resumed;
+    const std::size_t left = progress.total - progress.done;
+    std::string eta = "--";
+    if (ran > 0)
+      eta =
+          duration(progress.elapsed_seconds / static_cast<double>(ran) * static_cast<double>(left));
+    constexpr int width = 30;
+    const int filled =
+        progress.total ? static_cast<int>(width * progress.done / progress.total) : width;
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu runs, %zu failed, ETA %s   ",
+                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                 progress.done, progress.total, progress.failed, eta.c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void finish() {
+    if (drawn_) std::fputc('\n', stderr);
+  }
+
+ private:
+  static std::string duration(double seconds) {
+    const long total = std::lround(seconds);
+    char buffer[32];
+    if (total >= 3600)
+      std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", total / 3600, total / 60 % 60);
+    else if (total >= 60)
+      std::snprintf(buffer, sizeof buffer, "%ldm%02lds", total / 60, total % 60);
+    else
+      std::snprintf(buffer, sizeof buffer, "%lds", total);
+    return buffer;
+  }
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point last_draw_{};
+};
+
+int run_merge(const SweepOptions& options) {
+  const auto outcome = merge_sweeps(options.merge, options.output);
+  if (!options.quiet) {
+    std::cerr << "sweep: merged " << outcome.rows << " of " << outcome.planned << " runs into "
+              << (fs::path(options.output) / "results.csv").string() << '\n';
+  }
+  if (!outcome.missing.empty()) {
+    std::cerr << "sweep: warning: " << outcome.missing.size()
+              << " runs have no row yet (first: " << outcome.missing.front()
+              << "); resume their shards, then merge again\n";
+  }
+  return 0;
+}
+
+int run_sweep_command(const SweepOptions& options) {
+  check_options(options);
+  if (!options.merge.empty()) return run_merge(options);
+  if (!simulation_core_linked())
+    throw RuntimeFailure(
+        "this swarmbox was built without the simulation core (sim/simulation.cpp)");
+
+  // Everything the plan needs is checked before anything is written.
+  const std::string scenario_file = resolve_scenario(options.scenario);
+  SweepRequest request;
+  request.scenario = options.scenario;
+  for (const auto& set : options.sets) request.sets.push_back(parse_override(set));
+  std::vector<std::string> problems;
+  for (const auto& param : options.params) {
+    try {
+      request.params.push_back(parse_param(param));
+    } catch (const InputError& error) {
+      problems.insert(problems.end(), error.messages().begin(), error.messages().end());
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+  const Scenario base = load_scenario_file(scenario_file, request.sets);
+  request.seeds = options.seeds;
+  request.base_seed = base.seed;
+  const SweepPlan plan = make_sweep_plan(request);
+  std::optional<Shard> shard;
+  if (!options.shard.empty()) shard = parse_shard(options.shard);
+
+  SweepSettings settings;
+  settings.dir = options.output;
+  if (settings.dir.empty()) {
+    settings.dir = "out/sweep-" + base.name;
+    if (shard)
+      settings.dir += "-shard" + std::to_string(shard->index) + "of" + std::to_string(shard->count);
+  }
+  settings.jobs = options.jobs;
+  settings.resume = options.resume;
+  settings.shard = shard;
+  settings.stop = &stop_requested;
+  ProgressBar bar(!options.quiet && ::isatty(STDERR_FILENO));
+  settings.progress = [&bar](const SweepProgress& progress) { bar.update(progress); };
+  std::optional<std::string> save_runs;
+  if (options.save_runs) save_runs = (fs::path(settings.dir) / "runs").string();
+
+  const SweepRunner runner = scenario_runner(scenario_file, save_runs);  // warms Box2D up here
+  stop_requested = false;
+  stop_signal = 0;
+  auto previous_int = std::signal(SIGINT, on_stop_signal);
+  auto previous_term = std::signal(SIGTERM, on_stop_signal);
+  SweepOutcome outcome;
+  try {
+    outcome = run_sweep(plan, settings, runner);
+  } catch (...) {
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+    bar.finish();
+    throw;
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  bar.finish();
+
+  const auto rows = read_sweep_rows(settings.dir, plan);
+  {
+    std::ofstream summary(fs::path(settings.dir) / "sweep_summary.csv", std::ios::trunc);
+    summary << sweep_summary_csv(summarize_sweep(plan, rows));
+  }
+  // TODO(lead): sweep plots. render/ is not in main yet: for sweep_plot_kind(plan) == heatmap
+  // draw one PNG per options.plots metric from summarize_sweep() (mean over seeds, colour bar);
+  // for line, mean with min/max spread. Write them to DIR/plot_<metric>.png.
+
+  const auto& progress = outcome.progress;
+  const std::string results = (fs::path(settings.dir) / "results.csv").string();
+  if (outcome.interrupted) {
+    std::cerr << "sweep: interrupted after " << progress.done << " of " << progress.total
+              << " runs; finished rows are in " << results << ". Resume with:\n  "
+              << resume_command(options, settings.dir) << '\n';
+    return stop_signal == SIGTERM ? 143 : 130;
+  }
+  if (!options.quiet)
+    std::cerr << "sweep: " << progress.total << " runs (" << progress.failed << " failed, "
+              << progress.resumed << " resumed) in "
+              << std::lround(progress.elapsed_seconds * 10) / 10.0 << " s -> " << results << '\n';
+  return 0;
+}
+
+}  // namespace
+
+void setup_sweep(CLI::App& app) {
+  auto options = std::make_shared<SweepOptions>();
+  auto* command = app.add_subcommand("sweep",
+                                     "Run a grid of --param values x seeds on all cores into "
+                                     "DIR/results.csv (see docs/sweeps.md)");
+  command->add_option("scenario", options->scenario, "Scenario file or shipped name (paper/fig3)");
+  command
+      ->add_option("--param", options->params,
+                   "key.path=SPEC to sweep; SPEC is a,b,c or lo:hi:step (inclusive); repeatable")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
+  command->add_option("--set", options->sets, "key.path=value applied to every run; repeatable")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
+  command->add_option("--seeds", options->seeds,
+                      "Seeds per grid point: scenario seed S gives seeds S, S+1, ..., S+N-1");
+  command->add_option("-j,--jobs", options->jobs, "Worker threads (default: all cores)");
+  command->add_option("-o,--output", options->output,
+                      "Output folder (default out/sweep-<scenario name>[-shard<I>of<N>])");
+  command->add_flag("--resume", options->resume,
+                    "Keep DIR's finished rows and run only the missing runs");
+  command->add_option("--shard", options->shard,
+                      "I/N: run the runs with index % N == I-1 (I in 1..N)");
+  command->add_flag("--save-runs", options->save_runs,
+                    "Keep each run's outputs in DIR/runs/<run id>/");
+  command->add_flag("-q,--quiet", options->quiet, "No progress bar or summary line");
+  command
+      ->add_option("--plot", options->plots,
+                   "Metric to plot over the grid (default formation_error, convergence_time)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
+  command->add_option("--merge", options->merge, "Join these shard folders into -o OUT")
+      ->take_all();
+  command->callback([options] {
+    const int code = run_sweep_command(*options);
+    if (code != 0) {
+      std::cout.flush();
+      std::exit(code);
+    }
+  });
+}
+
+}  // namespace swarmbox::app
