@@ -1,0 +1,270 @@
+// `swarmbox sweep` end to end: the real binary on paper/fig3 with the kinematic backend. Skipped
+// while the binary lacks the simulation core or the shipped scenario.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/sweep_text.hpp"
+
+namespace fs = std::filesystem;
+using Strings = std::vector<std::string>;
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string err;
+};
+
+fs::path temp_root() {
+  static const fs::path root = [] {
+    fs::path path =
+        fs::temp_directory_path() / ("swarmbox_sweep_cli_" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+    return path;
+  }();
+  return root;
+}
+
+pid_t spawn(const Strings& args, const fs::path& err_file) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    std::string exe = SWARMBOX_EXE;
+    argv.push_back(exe.data());
+    Strings copy = args;
+    for (auto& arg : copy) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    std::freopen(err_file.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+/// Waits at most `timeout` for `pid`; kills it when the time is up (exit code -1).
+int wait_for(pid_t pid, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Result run_swarmbox(const Strings& args) {
+  static int counter = 0;
+  const fs::path err = temp_root() / ("stderr_" + std::to_string(counter++));
+  const pid_t pid = spawn(args, err);
+  Result result;
+  result.exit_code = wait_for(pid, std::chrono::seconds(300));
+  result.err = read_file(err);
+  return result;
+}
+
+struct Table {
+  Strings header;
+  std::vector<Strings> rows;
+  std::string column(const Strings& row, const std::string& name) const {
+    const auto at = std::find(header.begin(), header.end(), name);
+    return at == header.end() ? "<no column " + name + ">"
+                              : row[static_cast<std::size_t>(at - header.begin())];
+  }
+};
+
+/// results.csv with every record checked for its field count.
+Table read_results(const fs::path& dir) {
+  std::ifstream in(dir / "results.csv", std::ios::binary);
+  Table table;
+  auto header = swarmbox::read_csv_record(in);
+  if (!header) return table;
+  table.header = *header;
+  while (auto row = swarmbox::read_csv_record(in)) {
+    EXPECT_EQ(row->size(), table.header.size());
+    table.rows.push_back(*row);
+  }
+  return table;
+}
+
+/// Run id -> the row without wall_seconds: what must not depend on -j, shards or resume.
+std::map<std::string, Strings> by_run(const Table& table) {
+  std::map<std::string, Strings> runs;
+  const auto wall =
+      std::find(table.header.begin(), table.header.end(), "wall_seconds") - table.header.begin();
+  for (auto row : table.rows) {
+    row.erase(row.begin() + wall);
+    EXPECT_TRUE(runs.emplace(row.front(), row).second) << "duplicate " << row.front();
+  }
+  return runs;
+}
+
+const Strings kGrid{"sweep",   "paper/fig3",
+                    "--set",   "physics=kinematic",
+                    "--param", "controller.c=4,8",
+                    "--param", "controller.u_d=0.25:0.75:0.25",
+                    "--seeds", "2",
+                    "-q"};
+
+Strings with(Strings base, const Strings& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+
+class SweepCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(fs::path(SWARMBOX_SCENARIO_DIR) / "paper/fig3.yaml"))
+      GTEST_SKIP() << "scenarios/paper/fig3.yaml is not there yet";
+    static const Result probe = run_swarmbox(with(kGrid, {"-o", (temp_root() / "probe").string()}));
+    if (probe.err.find("without the simulation core") != std::string::npos)
+      GTEST_SKIP() << "this swarmbox lacks the simulation core";
+  }
+  fs::path dir(const std::string& name) const { return temp_root() / name; }
+};
+
+}  // namespace
+
+TEST_F(SweepCli, Fig3GridGivesTwelveOkRowsWithTheSweptColumns) {
+  const auto result = run_swarmbox(with(kGrid, {"-j", "2", "-o", dir("grid").string()}));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto table = read_results(dir("grid"));
+  ASSERT_GE(table.header.size(), 4u);
+  EXPECT_EQ((Strings{table.header[0], table.header[1], table.header[2], table.header[3]}),
+            (Strings{"run_id", "controller.c", "controller.u_d", "seed"}));
+  ASSERT_EQ(table.rows.size(), 12u);
+  std::set<Strings> points;
+  for (const auto& row : table.rows) {
+    EXPECT_EQ(table.column(row, "status"), "ok") << table.column(row, "error");
+    EXPECT_NE(table.column(row, "formation_error"), "");
+    points.insert({row[1], row[2]});
+  }
+  EXPECT_EQ(points.size(), 6u);
+  EXPECT_TRUE(points.count({"8", "0.75"}));
+  EXPECT_TRUE(fs::exists(dir("grid") / "sweep.json"));
+  EXPECT_TRUE(fs::exists(dir("grid") / "sweep_summary.csv"));
+}
+
+TEST_F(SweepCli, OneAndTwoJobsGiveIdenticalMetrics) {
+  ASSERT_EQ(run_swarmbox(with(kGrid, {"-j", "1", "-o", dir("j1").string()})).exit_code, 0);
+  ASSERT_EQ(run_swarmbox(with(kGrid, {"-j", "2", "-o", dir("j2").string()})).exit_code, 0);
+  const auto one = by_run(read_results(dir("j1")));
+  EXPECT_EQ(one.size(), 12u);
+  EXPECT_EQ(one, by_run(read_results(dir("j2"))));
+}
+
+TEST_F(SweepCli, ShardsPartitionThePlanAndMergeToTheUnshardedSweep) {
+  ASSERT_EQ(run_swarmbox(with(kGrid, {"-o", dir("whole").string()})).exit_code, 0);
+  ASSERT_EQ(run_swarmbox(with(kGrid, {"--shard", "1/2", "-o", dir("s1").string()})).exit_code, 0);
+  ASSERT_EQ(run_swarmbox(with(kGrid, {"--shard", "2/2", "-o", dir("s2").string()})).exit_code, 0);
+  const auto first = by_run(read_results(dir("s1")));
+  const auto second = by_run(read_results(dir("s2")));
+  EXPECT_EQ(first.size(), 6u);
+  EXPECT_EQ(second.size(), 6u);
+  for (const auto& [id, row] : first) EXPECT_FALSE(second.count(id)) << id;
+  const auto merge = run_swarmbox({"sweep", "--merge", dir("s1").string(), dir("s2").string(), "-o",
+                                   dir("merged").string(), "-q"});
+  ASSERT_EQ(merge.exit_code, 0) << merge.err;
+  EXPECT_EQ(by_run(read_results(dir("merged"))), by_run(read_results(dir("whole"))));
+  // Merging a shard with the whole sweep would duplicate runs.
+  EXPECT_EQ(run_swarmbox({"sweep", "--merge", dir("s1").string(), dir("whole").string(), "-o",
+                          dir("bad_merge").string()})
+                .exit_code,
+            2);
+}
+
+TEST_F(SweepCli, ResumeAfterDeletingRowsRestoresExactlyTheFullSet) {
+  ASSERT_EQ(run_swarmbox(with(kGrid, {"-o", dir("resume").string()})).exit_code, 0);
+  const auto full = by_run(read_results(dir("resume")));
+  std::istringstream text(read_file(dir("resume") / "results.csv"));
+  std::string kept, line;
+  for (int i = 0; i < 5 && std::getline(text, line); ++i) kept += line + "\n";
+  std::getline(text, line);
+  kept += line.substr(0, 7);  // a torn last line
+  std::ofstream(dir("resume") / "results.csv", std::ios::trunc) << kept;
+  EXPECT_EQ(run_swarmbox(with(kGrid, {"-o", dir("resume").string()})).exit_code, 2);  // no --resume
+  const auto resumed = run_swarmbox(with(kGrid, {"-o", dir("resume").string(), "--resume"}));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(by_run(read_results(dir("resume"))), full);
+}
+
+TEST_F(SweepCli, InvalidValueGivesErrorRowsWhileTheOthersSucceed) {
+  const auto result =
+      run_swarmbox({"sweep", "paper/fig3", "--set", "physics=kinematic", "--param",
+                    "controller.c=-1,4", "--seeds", "2", "-q", "-o", dir("invalid").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto table = read_results(dir("invalid"));
+  ASSERT_EQ(table.rows.size(), 4u);
+  for (const auto& row : table.rows) {
+    if (table.column(row, "controller.c") == "-1") {
+      EXPECT_EQ(table.column(row, "status"), "error");
+      EXPECT_NE(table.column(row, "error").find("controller.c"), std::string::npos);
+    } else {
+      EXPECT_EQ(table.column(row, "status"), "ok") << table.column(row, "error");
+    }
+  }
+}
+
+TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
+  // Enough runs on one worker that the sweep is still going when the signal arrives.
+  const Strings long_sweep{"sweep",
+                           "paper/fig3",
+                           "--set",
+                           "physics=kinematic",
+                           "--param",
+                           "controller.u_d=0.1:2:0.1",
+                           "--seeds",
+                           "20",
+                           "-j",
+                           "1",
+                           "-q",
+                           "-o",
+                           dir("sigint").string()};
+  const fs::path err = dir("sigint_stderr");
+  const pid_t pid = spawn(long_sweep, err);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (read_results(dir("sigint")).rows.size() < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(pid, SIGINT);
+  const int code = wait_for(pid, std::chrono::seconds(120));
+  const auto table = read_results(dir("sigint"));
+  if (code == 0) GTEST_SKIP() << "the sweep finished before the signal (a faster machine)";
+  EXPECT_EQ(code, 130) << read_file(err);
+  EXPECT_NE(read_file(err).find("--resume"), std::string::npos);
+  EXPECT_GE(table.rows.size(), 2u);
+  EXPECT_LT(table.rows.size(), 200u);
+  for (const auto& row : table.rows) EXPECT_EQ(table.column(row, "status"), "ok");
+  // The file ends with a whole line: nothing torn.
+  const auto text = read_file(dir("sigint") / "results.csv");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const auto resumed = run_swarmbox(with(long_sweep, {"--resume"}));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(by_run(read_results(dir("sigint"))).size(), 200u);
+}
