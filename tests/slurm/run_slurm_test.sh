@@ -1,0 +1,164 @@
+#!/usr/bin/env bash
+# A sweep split over a real Slurm job array must equal the same sweep run in one piece.
+#
+# Starts a private one-node Slurm cluster on this machine (no systemd: munged as user munge,
+# slurmctld and slurmd in the foreground, every state file in a temporary folder), submits a
+# 3-shard job array with `sbatch --wait`, merges the shards with `swarmbox sweep --merge`, and
+# compares the merged results.csv run by run with an unsharded sweep. Stops the daemons it
+# started, by pid, on every exit. Every wait is bounded.
+#
+#   tests/slurm/run_slurm_test.sh [path/to/swarmbox]
+#
+# Exit 0 = pass, 1 = fail, 77 = skipped (Slurm/munge not installed, not root, or the binary cannot
+# run sweeps yet). Installs nothing: `SWARMBOX_WITH_SLURM=1 scripts/install-deps.sh` does.
+set -euo pipefail
+
+exe=$(readlink -f "${1:-build/app/swarmbox}")
+skip() { echo "slurm test: SKIP: $*"; exit 77; }
+fail() { echo "slurm test: FAIL: $*" >&2; exit 1; }
+log() { echo "slurm test: $*"; }
+
+for tool in munged mungekey slurmctld slurmd sbatch sinfo scontrol setpriv; do
+  command -v "$tool" >/dev/null || skip "$tool not installed (SWARMBOX_WITH_SLURM=1 scripts/install-deps.sh)"
+done
+[ "$(id -u)" -eq 0 ] || skip "needs root (SlurmUser=root, munged started as user munge)"
+[ -x "$exe" ] || fail "no swarmbox binary at $exe"
+
+sweep_args=(paper/fig3 --set physics=kinematic --param controller.c=4,8
+  --param controller.u_d=0.25:0.75:0.25 --seeds 2 -q)
+
+work=$(mktemp -d /tmp/swarmbox-slurm.XXXXXX)
+chmod 0711 "$work"  # munged (user munge) must reach its own folder inside
+pids=()
+cleanup() {
+  local status=$?
+  set +e
+  for ((i = ${#pids[@]} - 1; i >= 0; i--)); do kill -TERM "${pids[i]}" 2>/dev/null; done
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+  done
+  if [ "$status" -ne 0 ] && [ "$status" -ne 77 ]; then
+    for f in "$work"/*.log "$work"/shard-*.out; do
+      [ -f "$f" ] && { echo "---- $f"; tail -n 30 "$f"; }
+    done
+  fi
+  rm -rf "$work"
+  exit "$status"
+}
+trap cleanup EXIT
+
+# Can this binary sweep at all (simulation core and scenario present)?
+if ! probe=$("$exe" sweep "${sweep_args[@]}" -j 1 -o "$work/probe" 2>&1); then
+  case "$probe" in
+    *"without the simulation core"*|*"no such scenario"*) skip "swarmbox cannot sweep paper/fig3 yet: $probe" ;;
+    *) fail "swarmbox sweep failed: $probe" ;;
+  esac
+fi
+
+# 1. munge: the key (created if missing) and a private munged, run as user munge.
+key=/etc/munge/munge.key
+if [ ! -s "$key" ]; then
+  log "creating $key"
+  mkdir -p /etc/munge
+  mungekey --create --keyfile="$key"
+  chown munge:munge /etc/munge "$key"
+  chmod 0700 /etc/munge
+  chmod 0400 "$key"
+fi
+mkdir -p "$work/munge"
+chown munge:munge "$work/munge"
+chmod 0711 "$work/munge"  # clients need to reach the socket
+socket="$work/munge/munge.socket"
+setpriv --reuid=munge --regid=munge --init-groups \
+  munged --foreground --force --socket="$socket" --key-file="$key" \
+  --log-file="$work/munge/munged.log" --pid-file="$work/munge/munged.pid" \
+  --seed-file="$work/munge/munged.seed" >"$work/munged.out" 2>&1 &
+pids+=($!)
+for _ in $(seq 100); do [ -S "$socket" ] && break; sleep 0.1; done
+[ -S "$socket" ] || fail "munged did not create $socket within 10 s"
+
+# 2. slurm.conf for this host, private ports and state folders.
+host=$(hostname -s)
+memory=$(free -m | awk '/^Mem:/ {print int($2 * 0.9)}')
+mkdir -p "$work/state" "$work/spool"
+export SLURM_CONF="$work/slurm.conf"
+cat >"$SLURM_CONF" <<EOF
+ClusterName=swarmbox-ci
+SlurmctldHost=$host
+SlurmUser=root
+SlurmdUser=root
+SlurmctldPort=16817
+SlurmdPort=16818
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$socket
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+SchedulerType=sched/backfill
+MpiDefault=none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+ReturnToService=2
+StateSaveLocation=$work/state
+SlurmdSpoolDir=$work/spool
+SlurmctldPidFile=$work/slurmctld.pid
+SlurmdPidFile=$work/slurmd.pid
+SlurmctldLogFile=$work/slurmctld.log
+SlurmdLogFile=$work/slurmd.log
+NodeName=$host CPUs=2 RealMemory=$memory State=UNKNOWN
+PartitionName=swarmbox Nodes=$host Default=YES MaxTime=30 State=UP
+EOF
+
+slurmctld -D -c -f "$SLURM_CONF" >"$work/slurmctld.out" 2>&1 &
+pids+=($!)
+slurmd -D -f "$SLURM_CONF" >"$work/slurmd.out" 2>&1 &
+pids+=($!)
+
+state=""
+for _ in $(seq 120); do
+  state=$(timeout 5 sinfo -h -n "$host" -o %t 2>/dev/null || true)
+  [ "$state" = idle ] && break
+  case "$state" in
+    down*|drain*) timeout 5 scontrol update nodename="$host" state=resume >/dev/null 2>&1 || true ;;
+  esac
+  sleep 0.5
+done
+[ "$state" = idle ] || fail "node $host not idle within 60 s (sinfo says '${state:-nothing}')"
+log "one-node cluster up on $host"
+
+# 3. The same sweep as a 3-task job array, one shard per task.
+cat >"$work/shard.sbatch" <<EOF
+#!/usr/bin/env bash
+#SBATCH --job-name=swarmbox-sweep
+#SBATCH --cpus-per-task=1
+#SBATCH --time=10
+#SBATCH --output=$work/shard-%a.out
+set -euo pipefail
+exec "$exe" sweep $(printf '%q ' "${sweep_args[@]}") -j 1 \\
+  --shard "\$SLURM_ARRAY_TASK_ID/3" -o "$work/shards/\$SLURM_ARRAY_TASK_ID"
+EOF
+timeout 600 sbatch --wait --array=1-3 --chdir="$work" "$work/shard.sbatch" \
+  || fail "the job array failed or timed out (sbatch --wait)"
+log "job array done"
+
+# 4. Merge, and compare with the unsharded sweep run by run (wall_seconds aside).
+"$exe" sweep --merge "$work/shards/1" "$work/shards/2" "$work/shards/3" -o "$work/merged" -q
+"$exe" sweep "${sweep_args[@]}" -j 2 -o "$work/whole"
+
+comparable() {  # results.csv without its wall_seconds column, sorted by run id
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "wall_seconds") wall = i; next }
+           { line = ""; for (i = 1; i <= NF; i++) if (i != wall) line = line (i > 1 ? "," : "") $i; print line }' \
+    "$1/results.csv" | sort
+}
+comparable "$work/merged" >"$work/merged.rows"
+comparable "$work/whole" >"$work/whole.rows"
+rows=$(wc -l <"$work/merged.rows")
+[ "$rows" -eq 12 ] || fail "merged results.csv has $rows rows, expected 12"
+ok=$(grep -c ',ok,$' "$work/merged.rows" || true)
+[ "$ok" -eq 12 ] || fail "only $ok of 12 merged rows are ok"
+diff -u "$work/whole.rows" "$work/merged.rows" || fail "merged shards differ from the unsharded sweep"
+log "PASS: 3 Slurm shards merged = unsharded sweep (12 runs)"
