@@ -143,8 +143,10 @@ class SweepCli : public ::testing::Test {
     if (!fs::exists(fs::path(SWARMBOX_SCENARIO_DIR) / "paper/fig3.yaml"))
       GTEST_SKIP() << "scenarios/paper/fig3.yaml is not there yet";
     static const Result probe = run_swarmbox(with(kGrid, {"-o", (temp_root() / "probe").string()}));
-    if (probe.err.find("without the simulation core") != std::string::npos)
-      GTEST_SKIP() << "this swarmbox lacks the simulation core";
+    // Main links placeholders ("... not available in this build yet") until the loader lands.
+    for (const char* missing : {"without the simulation core", "not available"})
+      if (probe.exit_code != 0 && probe.err.find(missing) != std::string::npos)
+        GTEST_SKIP() << "this swarmbox cannot sweep paper/fig3 yet: " << probe.err;
   }
   fs::path dir(const std::string& name) const { return temp_root() / name; }
 };

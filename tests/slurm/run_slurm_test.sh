@@ -52,7 +52,7 @@ trap cleanup EXIT
 # Can this binary sweep at all (simulation core and scenario present)?
 if ! probe=$("$exe" sweep "${sweep_args[@]}" -j 1 -o "$work/probe" 2>&1); then
   case "$probe" in
-    *"without the simulation core"*|*"no such scenario"*) skip "swarmbox cannot sweep paper/fig3 yet: $probe" ;;
+    *"without the simulation core"*|*"not available"*|*"no such scenario"*) skip "swarmbox cannot sweep paper/fig3 yet: $probe" ;;
     *) fail "swarmbox sweep failed: $probe" ;;
   esac
 fi
