@@ -8,6 +8,14 @@ target_link_libraries(swarmbox_recording PRIVATE swarmbox_warnings)
 add_library(swarmbox_sim STATIC
   scenario.cpp
   metrics.cpp
+)
+target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(swarmbox_sim
+  PUBLIC swarmbox_controllers swarmbox_recording Eigen3::Eigen
+  PRIVATE box2d::box2d yaml-cpp Threads::Threads swarmbox_warnings)
+
+# Parameter sweeps (plan, results.csv, workers, shards, merge): sweep*.cpp.
+target_sources(swarmbox_sim PRIVATE
   sweep.cpp
   sweep_plan.cpp
   sweep_results.cpp
@@ -15,7 +23,3 @@ add_library(swarmbox_sim STATIC
   sweep_summary.cpp
   sweep_text.cpp
 )
-target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swarmbox_sim
-  PUBLIC swarmbox_controllers swarmbox_recording Eigen3::Eigen
-  PRIVATE box2d::box2d yaml-cpp Threads::Threads swarmbox_warnings)
