@@ -181,7 +181,7 @@ int run_sweep_command(const SweepOptions& options) {
   const std::string scenario_file = resolve_scenario(options.scenario);
   SweepRequest request;
   request.scenario = options.scenario;
-  for (const auto& set : options.sets) request.sets.push_back(parse_override(set));
+  request.sets = parse_sets(options.sets);
   std::vector<std::string> problems;
   for (const auto& param : options.params) {
     try {
@@ -191,7 +191,7 @@ int run_sweep_command(const SweepOptions& options) {
     }
   }
   if (!problems.empty()) throw InputError(problems);
-  const Scenario base = load_scenario_file(scenario_file, request.sets);
+  const Scenario base = load_base_scenario(scenario_file, request.sets);
   request.seeds = options.seeds;
   request.base_seed = base.seed;
   const SweepPlan plan = make_sweep_plan(request);

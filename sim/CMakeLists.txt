@@ -23,3 +23,7 @@ target_sources(swarmbox_sim PRIVATE
   sweep_summary.cpp
   sweep_text.cpp
 )
+# TODO(lead): remove once merged (sweep_runner.cpp calls the core unconditionally then).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/simulation.cpp)
+  set_source_files_properties(sweep_runner.cpp PROPERTIES COMPILE_DEFINITIONS SWARMBOX_SWEEP_HAS_CORE=1)
+endif()

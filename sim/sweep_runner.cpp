@@ -6,11 +6,51 @@
 #include "sim/scenario_yaml.hpp"
 #include "sim/simulation.hpp"
 
+// TODO(lead): once merged, delete SWARMBOX_SWEEP_HAS_CORE (sim/CMakeLists.txt sets it when
+// simulation.cpp exists) and keep the first branch of each #if. It lets the sweep branch build
+// before the simulation core was in main. Weak references would not do: a weak undefined
+// symbol never pulls its object out of the static library.
+namespace swarmbox {
+// TODO(lead): include the Box2D engineer's header for this instead, and call it plainly.
+[[gnu::weak]] void box2d_warm_up();
+}  // namespace swarmbox
+
 namespace swarmbox {
 
+namespace {
+
+[[noreturn]] void no_core() {
+  throw RuntimeFailure("this swarmbox was built without the simulation core (sim/simulation.cpp)");
+}
+
+}  // namespace
+
 bool simulation_core_linked() {
-  return &parse_override != nullptr && &load_scenario_file != nullptr && &run_scenario != nullptr &&
-         &write_run_outputs != nullptr;
+#if SWARMBOX_SWEEP_HAS_CORE
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::vector<Override> parse_sets(const std::vector<std::string>& texts) {
+#if SWARMBOX_SWEEP_HAS_CORE
+  std::vector<Override> overrides;
+  for (const auto& text : texts) overrides.push_back(parse_override(text));
+  return overrides;
+#else
+  (void)texts;
+  no_core();
+#endif
+}
+
+Scenario load_base_scenario(const std::string& scenario_file, const std::vector<Override>& sets) {
+#if SWARMBOX_SWEEP_HAS_CORE
+  return load_scenario_file(scenario_file, sets);
+#else
+  (void)scenario_file, (void)sets;
+  no_core();
+#endif
 }
 
 SweepRunner scenario_runner(const std::string& scenario_file,
@@ -19,8 +59,7 @@ SweepRunner scenario_runner(const std::string& scenario_file,
   // on this thread first, so the workers never race on them (DESIGN.md, Box2D notes).
   if (&box2d_warm_up != nullptr) box2d_warm_up();
   return [scenario_file, save_runs_dir](const PlannedRun& run, const std::atomic<bool>& cancel) {
-    if (!simulation_core_linked())
-      throw RuntimeFailure("this swarmbox was built without the simulation core");
+#if SWARMBOX_SWEEP_HAS_CORE
     const Scenario scenario = load_scenario_file(scenario_file, run.overrides);
     RunOptions options;
     options.cancel = &cancel;
@@ -29,6 +68,11 @@ SweepRunner scenario_runner(const std::string& scenario_file,
       write_run_outputs((std::filesystem::path(*save_runs_dir) / run.id).string(), scenario,
                         result);
     return result.metrics;
+#else
+    (void)run, (void)cancel, (void)scenario_file, (void)save_runs_dir;
+    no_core();
+    return Metrics{};
+#endif
   };
 }
 
