@@ -17,6 +17,7 @@ namespace swarmbox {
 
 namespace swarmbox {
 
+#if !SWARMBOX_SWEEP_HAS_CORE
 namespace {
 
 [[noreturn]] void no_core() {
@@ -24,6 +25,7 @@ namespace {
 }
 
 }  // namespace
+#endif
 
 bool simulation_core_linked() {
 #if SWARMBOX_SWEEP_HAS_CORE
