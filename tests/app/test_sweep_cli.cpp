@@ -235,6 +235,7 @@ TEST_F(SweepCli, InvalidValueGivesErrorRowsWhileTheOthersSucceed) {
 
 TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
   // Enough runs on one worker that the sweep is still going when the signal arrives.
+  constexpr std::size_t runs = 20 * 20;  // u_d values x seeds
   const Strings long_sweep{"sweep",
                            "paper/fig3",
                            "--set",
@@ -260,7 +261,7 @@ TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
   EXPECT_EQ(code, 130) << read_file(err);
   EXPECT_NE(read_file(err).find("--resume"), std::string::npos);
   EXPECT_GE(table.rows.size(), 2u);
-  EXPECT_LT(table.rows.size(), 200u);
+  EXPECT_LT(table.rows.size(), runs);
   for (const auto& row : table.rows) EXPECT_EQ(table.column(row, "status"), "ok");
   // The file ends with a whole line: nothing torn.
   const auto text = read_file(dir("sigint") / "results.csv");
@@ -268,5 +269,5 @@ TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
   EXPECT_EQ(text.back(), '\n');
   const auto resumed = run_swarmbox(with(long_sweep, {"--resume"}));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_EQ(by_run(read_results(dir("sigint"))).size(), 200u);
+  EXPECT_EQ(by_run(read_results(dir("sigint"))).size(), runs);
 }
