@@ -23,7 +23,12 @@ target_sources(swarmbox_sim PRIVATE
   sweep_summary.cpp
   sweep_text.cpp
 )
-# TODO(lead): remove once merged (sweep_runner.cpp calls the core unconditionally then).
+# TODO(lead): remove once merged (sweep_runner.cpp calls the core and box2d_warm_up() plainly then).
+set(sweep_runner_definitions "")
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/simulation.cpp)
-  set_source_files_properties(sweep_runner.cpp PROPERTIES COMPILE_DEFINITIONS SWARMBOX_SWEEP_HAS_CORE=1)
+  list(APPEND sweep_runner_definitions SWARMBOX_SWEEP_HAS_CORE=1)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/box2d_world.cpp)
+  list(APPEND sweep_runner_definitions SWARMBOX_SWEEP_HAS_BOX2D=1)
+endif()
+set_source_files_properties(sweep_runner.cpp PROPERTIES COMPILE_DEFINITIONS "${sweep_runner_definitions}")

@@ -6,14 +6,14 @@
 #include "sim/scenario_yaml.hpp"
 #include "sim/simulation.hpp"
 
-// TODO(lead): once merged, delete SWARMBOX_SWEEP_HAS_CORE (sim/CMakeLists.txt sets it when
-// simulation.cpp exists) and keep the first branch of each #if. It lets the sweep branch build
-// before the simulation core was in main. Weak references would not do: a weak undefined
-// symbol never pulls its object out of the static library.
-namespace swarmbox {
-// TODO(lead): include the Box2D engineer's header for this instead, and call it plainly.
-[[gnu::weak]] void box2d_warm_up();
-}  // namespace swarmbox
+// TODO(lead): once merged, delete SWARMBOX_SWEEP_HAS_CORE and SWARMBOX_SWEEP_HAS_BOX2D
+// (sim/CMakeLists.txt sets them when simulation.cpp / box2d_world.cpp exist) and keep the first
+// branch of each #if. They let the sweep branch build before the simulation core and the Box2D
+// backend were in main. Weak references would not do: a weak undefined symbol never pulls its
+// object out of the static library.
+#if SWARMBOX_SWEEP_HAS_BOX2D
+#include "sim/box2d_world.hpp"
+#endif
 
 namespace swarmbox {
 
@@ -59,7 +59,9 @@ SweepRunner scenario_runner(const std::string& scenario_file,
                             const std::optional<std::string>& save_runs_dir) {
   // Box2D registers contact types and bumps global counters lazily: one throw-away world step
   // on this thread first, so the workers never race on them (DESIGN.md, Box2D notes).
-  if (&box2d_warm_up != nullptr) box2d_warm_up();
+#if SWARMBOX_SWEEP_HAS_BOX2D
+  box2d_warm_up();
+#endif
   return [scenario_file, save_runs_dir](const PlannedRun& run, const std::atomic<bool>& cancel) {
 #if SWARMBOX_SWEEP_HAS_CORE
     const Scenario scenario = load_scenario_file(scenario_file, run.overrides);
