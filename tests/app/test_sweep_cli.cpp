@@ -271,3 +271,19 @@ TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(by_run(read_results(dir("sigint"))).size(), runs);
 }
+
+TEST_F(SweepCli, SaveRunsKeepsEachRunsOutputsUnderItsId) {
+  const auto result =
+      run_swarmbox({"sweep", "paper/fig3", "--set", "physics=kinematic", "--param",
+                    "controller.c=4,8", "--save-runs", "-q", "-o", dir("saved").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* id : {"r0000", "r0001"})
+    for (const char* file : {"summary.json", "trajectory.csv", "scenario.yaml"})
+      EXPECT_TRUE(fs::exists(dir("saved") / "runs" / id / file)) << id << "/" << file;
+  // The replay command of each run is in sweep.json.
+  EXPECT_NE(
+      read_file(dir("saved") / "sweep.json")
+          .find(
+              "swarmbox run paper/fig3 --set physics=kinematic --set controller.c=8 --set seed=1"),
+      std::string::npos);
+}
