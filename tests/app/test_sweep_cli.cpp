@@ -29,15 +29,22 @@ struct Result {
   std::string err;
 };
 
-fs::path temp_root() {
-  static const fs::path root = [] {
-    fs::path path =
-        fs::temp_directory_path() / ("swarmbox_sweep_cli_" + std::to_string(::getpid()));
+/// A scratch folder per test process, removed when the process ends.
+struct ScratchFolder {
+  fs::path path = fs::temp_directory_path() / ("swarmbox_sweep_cli_" + std::to_string(::getpid()));
+  ScratchFolder() {
     fs::remove_all(path);
     fs::create_directories(path);
-    return path;
-  }();
-  return root;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+fs::path temp_root() {
+  static const ScratchFolder scratch;
+  return scratch.path;
 }
 
 pid_t spawn(const Strings& args, const fs::path& err_file) {
