@@ -1,5 +1,7 @@
 // Sweep plan, results.csv, resume, shards and merge, with a fake runner (no simulation): the
 // metrics are a pure function of the run's overrides, so equal plans must give equal rows.
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
