@@ -12,5 +12,6 @@ void setup_run(CLI::App& app);
 void setup_check(CLI::App& app);
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);
+void setup_sweep(CLI::App& app);
 
 }  // namespace swarmbox::app

@@ -30,3 +30,13 @@ target_include_directories(swarmbox_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(swarmbox_sim
   PUBLIC swarmbox_controllers swarmbox_recording Eigen3::Eigen
   PRIVATE box2d::box2d yaml-cpp Threads::Threads swarmbox_warnings)
+
+# Parameter sweeps (plan, results.csv, workers, shards, merge): sweep*.cpp.
+target_sources(swarmbox_sim PRIVATE
+  sweep.cpp
+  sweep_plan.cpp
+  sweep_results.cpp
+  sweep_runner.cpp
+  sweep_summary.cpp
+  sweep_text.cpp
+)

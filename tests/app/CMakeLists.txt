@@ -1,1 +1,11 @@
 # tests of app/
+# Spawns the real binary, so it must exist before the test runs.
+swarmbox_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS swarmbox_sim)
+add_dependencies(test_sweep_cli swarmbox)
+
+# Sweep shards on a real one-node Slurm cluster (issue 5). Skipped (exit 77) where Slurm is not
+# installed or not root; CI installs it and sets SWARMBOX_REQUIRE_SLURM=1 so it must pass there.
+add_test(NAME SlurmShardedSweep
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/run_slurm_test.sh $<TARGET_FILE:swarmbox>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmShardedSweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
