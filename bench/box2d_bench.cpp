@@ -13,6 +13,7 @@
 
 #include "sim/box2d_backend.hpp"
 #include "sim/box2d_convert.hpp"
+#include "sim/simulation.hpp"
 #include "sim/random.hpp"
 #include "sim/ray_sensor.hpp"
 
@@ -155,7 +156,29 @@ void run(int robots, double scale) {
   int detected = 0;
   for (const auto& reading : readings) detected += reading.detected;
 
+  // 4. The whole step (sense, control, act, physics, record) through run_scenario: k-nearest
+  // (k = 4) formation law at the grid spacing, 36-ray sensor, avoidance on.
+  Scenario whole = scenario;
+  whole.physics = Physics::box2d;
+  whole.graph.kind = GraphKind::k_nearest;
+  whole.graph.k = 4;
+  whole.controller.law = Law::formation;
+  whole.controller.c = 1.5 * 1.5;
+  whole.avoidance.enabled = true;
+  whole.avoidance.r_detection = 1.0;
+  whole.sensor.rays = 36;
+  whole.sensor.range = 2.0;
+  whole.dt = kDt;
+  whole.duration = steps * kDt;
+  whole.record.every = 0.1;
+  const double whole_start = cpu_seconds();
+  const RunResult whole_run = run_scenario(whole);
+  const double whole_step = (cpu_seconds() - whole_start) / static_cast<double>(whole_run.steps);
+
   auto rate = [&](double seconds) { return n / seconds / 1e6; };
+  std::printf("%6d robots | CPU: whole step (k-nearest formation law + 36-ray sensor + avoidance) "
+              "%5.2f M robot-steps/s = %.2fx the bare Step\n",
+              n, rate(whole_step), whole_step / bare_step);
   std::printf(
       "%6d robots %4zu obstacles %5d steps | CPU: bare Step %5.2f, advance %5.2f, scan36 %5.2f, "
       "advance+scan %5.2f | wall: scan36 1 thread %5.2f, 2 threads %5.2f  [M robot-steps/s] | "

@@ -187,6 +187,8 @@ class Simulation {
                            scenario.avoidance.r_exit.value_or(scenario.avoidance.r_detection),
                            scenario.avoidance.min_dwell},
         tolerance_(default_tolerance(scenario)),
+        sensor_stride_(std::max<std::int64_t>(
+            1, std::llround(scenario.sensor.period / scenario.dt))),
         positions_(n_),
         headings_(n_),
         nearest_(n_, -1),
@@ -216,7 +218,8 @@ class Simulation {
       for (int i = 0; i < n_; ++i)
         if (grid_.nearest(i, 1, {&nearest_[i], 1}) == 0) nearest_[i] = -1;
     }
-    if (sensor_) sensor_->scan(states, step_, readings_);
+    // A sensor slower than the control rate (sensor.period) keeps its last scan in between.
+    if (sensor_ && step_ % sensor_stride_ == 0) sensor_->scan(states, step_, readings_);
 
     // 2. control: the supervisor of Section V chooses the law, then each robot's command.
     if (sensor_) {
@@ -357,6 +360,7 @@ class Simulation {
   std::unique_ptr<RaySensor> sensor_;
   const SupervisorParameters supervisor_params_;
   const double tolerance_;
+  const std::int64_t sensor_stride_;  // control steps between two scans
 
   // The run's mutable state.
   std::int64_t step_ = 0;
