@@ -203,7 +203,6 @@ class Simulation {
     recording_.formation_error.reserve(samples);
     recording_.samples.reserve(static_cast<std::size_t>(samples) * n_);
     read_positions();
-    track_separation();
     record(0.0);
   }
 
@@ -213,6 +212,8 @@ class Simulation {
 
     // 1. sense: neighbours over the graph, the nearest robot, the obstacle scan.
     graph_.update(positions_);
+    graph_positions_current_ = true;
+    track_separation();  // of the state every robot senses
     if (needs_nearest()) {
       grid_.build(positions_);
       for (int i = 0; i < n_; ++i)
@@ -249,12 +250,13 @@ class Simulation {
 
     // 5. record.
     read_positions();
-    track_separation();
+    graph_positions_current_ = false;
     if (step_ % scenario_.record_stride() == 0 || step_ == scenario_.step_count())
       record(static_cast<double>(step_) * dt);
   }
 
   RunResult finish(double wall_seconds) {
+    track_separation();  // the final state, which no sense stage saw
     RunResult result;
     result.steps = step_;
     result.wall_seconds = wall_seconds;
@@ -296,14 +298,25 @@ class Simulation {
     }
   }
 
-  /// min_separation every step, and for the kinematic backend the overlap contacts.
+  /// min_separation every step, and for the kinematic backend the overlap contacts. A k-nearest
+  /// graph has just found every robot's nearest robot (its first neighbour, for these same
+  /// positions), so then no second search is made.
   void track_separation() {
     if (n_ < 2) return;
+    const bool graph_knows =
+        scenario_.graph.kind == GraphKind::k_nearest && graph_positions_current_;
+    if (graph_knows) {
+      for (int i = 0; i < n_; ++i)
+        min_separation_ =
+            std::min(min_separation_, (positions_[i] - positions_[graph_.neighbours(i)[0]]).norm());
+    }
+    if (graph_knows && scenario_.physics != Physics::kinematic) return;
     separation_grid_.build(positions_);
     int nearest = -1;
-    for (int i = 0; i < n_; ++i)
-      if (separation_grid_.nearest(i, 1, {&nearest, 1}) == 1)
-        min_separation_ = std::min(min_separation_, (positions_[i] - positions_[nearest]).norm());
+    if (!graph_knows)
+      for (int i = 0; i < n_; ++i)
+        if (separation_grid_.nearest(i, 1, {&nearest, 1}) == 1)
+          min_separation_ = std::min(min_separation_, (positions_[i] - positions_[nearest]).norm());
     if (scenario_.physics == Physics::kinematic)
       overlaps_.update(separation_grid_, positions_, 2.0 * scenario_.model.radius,
                        overlap_contacts_);
@@ -374,6 +387,7 @@ class Simulation {
   SpatialGrid grid_, separation_grid_;
   OverlapCounter overlaps_;
   double min_separation_ = std::numeric_limits<double>::infinity();
+  bool graph_positions_current_ = false;  // graph_ was built from positions_ as they are now
   std::int64_t overlap_contacts_ = 0;
   std::int64_t avoidance_switches_ = 0;
   double time_in_avoidance_ = 0.0;
