@@ -85,8 +85,11 @@ struct ControllerSpec {
 };
 
 enum class AlphaConvention {
-  heading_to_obstacle,  ///< alpha_o = angle(d_o) - theta_i: from t_i to d_o (default)
-  obstacle_to_heading,  ///< alpha_o = theta_i - angle(d_o)
+  heading_to_obstacle,  ///< alpha_o = angle(d_o) - theta_i: from t_i to d_o (REPRODUCTION.md #6)
+  /// alpha_o = theta_i - angle(d_o) (default): law (14) then settles with the obstacle on the
+  /// right and u = +k_u, i.e. the robot drives forwards around it; with heading_to_obstacle it
+  /// settles with u = -k_u and reverses around it (scenarios/README.md, avoidance.alpha).
+  obstacle_to_heading,
 };
 
 /// Section V, eq. (14). Absent in the file = disabled.
@@ -98,8 +101,9 @@ struct AvoidanceSpec {
   /// min_dwell; r_exit defaults to r_detection (no distance hysteresis). m
   std::optional<double> r_exit;
   double min_dwell = 0.5;  ///< minimum time in avoidance before switching back, s
-  /// Sign convention of alpha_o (REPRODUCTION.md #6 fixes heading_to_obstacle).
-  AlphaConvention alpha = AlphaConvention::heading_to_obstacle;
+  /// Sign convention of alpha_o fed to law (14) and the predicate (REPRODUCTION.md #6 defines
+  /// alpha_o as heading_to_obstacle; the default flips it so the robot drives forwards around).
+  AlphaConvention alpha = AlphaConvention::obstacle_to_heading;
 };
 
 struct SensorSpec {
@@ -109,6 +113,9 @@ struct SensorSpec {
   double noise_std = 0.0;          ///< Gaussian range noise, m
   bool detect_robots = false;      ///< rays also hit other robots
   double period = 0.0;             ///< update period, s; 0 = every control step
+  /// Worker threads casting one step's rays (RaySensor::set_thread_count). Not a file key:
+  /// results never depend on it (tests/sim/test_paper_box2d.cpp checks 1 against 2).
+  int threads = 2;
 };
 
 enum class ObstacleShape { circle, box, polygon };

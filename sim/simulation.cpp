@@ -194,7 +194,10 @@ class Simulation {
         supervisors_(n_),
         avoiding_(n_, 0),
         commands_(n_) {
-    if (scenario.avoidance.enabled) sensor_ = std::make_unique<RaySensor>(scenario);
+    if (scenario.avoidance.enabled) {
+      sensor_ = std::make_unique<RaySensor>(scenario);
+      sensor_->set_thread_count(scenario.sensor.threads);
+    }
     const std::int64_t samples = scenario.step_count() / scenario.record_stride() + 1;
     recording_.robot_count = n_;
     recording_.time.reserve(samples);
