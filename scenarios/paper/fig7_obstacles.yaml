@@ -1,9 +1,11 @@
-# Fig. 7: the Fig. 3 formation travels through a circle, a box and a polygon; every robot avoids (eq. 14), then re-forms.
-# Same robots, ring graph, c = 8, u_d = 0.5 and theta_d = 45deg as paper/fig3 (Section IV-A).
-# The obstacles sit on the box2d fig3 group's path (the 45 deg line y = x + 6.9 beyond
-# (9.4, 16.3), where fig3 is at t = 40 s): a circle on the centre line, then a box on the
-# left lane and a polygon on the right lane, so the front, rear and both flank robots all
-# switch to avoidance at least once. See scenarios/README.md for the avoidance defaults.
+# Fig. 7: the Fig. 3 formation meets a circle, a box and a polygon on box2d; every robot avoids (law 14), then re-forms.
+# Same robots, poses, ring graph, c = 8, u_d = 0.5 and theta_d = 45deg as paper/fig3 (Section IV-A).
+# The box2d group has closed its formation by t = 19 s and travels along y = x + 6.9.
+# The circle sits on that centre line (the front robot 2, then the rear robot 0 avoid it), the
+# box 2.3 m to the left (robot 1, then 0), and the polygon on the centre line the re-formed group
+# takes after the box (robots 1, 3 and 2). The group re-forms at t = 122 s.
+# avoidance.alpha is the default obstacle_to_heading (robots drive forwards around obstacles);
+# r_detection 0.8 keeps the flank robots from reacting to the centre circle (scenarios/README.md).
 name: fig7-obstacles
 duration: 160.0
 dt: 0.01
@@ -25,7 +27,7 @@ controller:
   bearing: atan2
   theta_d_sign: corrected
 avoidance:
-  r_detection: 0.8
+  r_detection: 0.8       # m; the default 2.0 stalls the group in front of the circle
   k_u: 0.5
 sensor: {rays: 36, range: 3.0}
 obstacles:
