@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 namespace swarmbox::render {
@@ -118,6 +119,70 @@ Polyline segment(Point a, Point b, Colour colour, double width) {
   return Polyline{{a, b}, Stroke{colour, width, std::nullopt}, false};
 }
 
+/// Fixed ticks, every `stride`-th labelled so that neighbouring texts keep `gap` between them.
+AxisTicks fixed_ticks(const FixedTicks& fixed, double px_per_unit, bool along_x, double size_px,
+                      double gap, const TextMeasure& text) {
+  std::vector<std::size_t> order(fixed.values.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return fixed.values[a] < fixed.values[b]; });
+  double spacing = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < order.size(); ++k)
+    spacing =
+        std::min(spacing, (fixed.values[order[k]] - fixed.values[order[k - 1]]) * px_per_unit);
+  double needed = size_px * 1.4;
+  if (along_x)
+    for (const std::string& label : fixed.labels)
+      needed = std::max(needed, text.width_px(label, size_px) + 2 * gap);
+  const std::size_t stride =
+      spacing > 0 && std::isfinite(spacing)
+          ? std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(needed / spacing - 1e-9)))
+          : 1;
+  AxisTicks ticks;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const double value = fixed.values[order[k]];
+    if (k % stride == 0) {
+      ticks.values.push_back(value);
+      ticks.texts.push_back({order[k] < fixed.labels.size() ? fixed.labels[order[k]] : "", ""});
+    } else {
+      ticks.minor.push_back(value);
+    }
+  }
+  return ticks;
+}
+
+/// Height of a value colour bar next to a plot of `plot_h` px.
+double value_bar_height(double plot_h, double ui) {
+  return std::clamp(plot_h * 0.6, 100.0 * ui, 480.0 * ui);
+}
+
+/// The bar's axis: lo..hi, or log10(lo)..log10(hi).
+struct BarAxis {
+  double lo = 0.0;
+  double hi = 1.0;
+};
+
+BarAxis bar_axis(const ValueScale& scale) {
+  if (scale.log10) return {std::log10(scale.lo), std::log10(scale.hi)};
+  return {scale.lo, scale.hi};
+}
+
+AxisTicks value_bar_ticks(const ValueScale& scale, double bar_h, double ui) {
+  const BarAxis axis = bar_axis(scale);
+  AxisTicks ticks = make_ticks(scale.log10 ? TickFormat::power_of_ten : TickFormat::decimal,
+                               axis.lo, axis.hi, (axis.hi - axis.lo) / bar_h, 40.0 * ui);
+  if (ticks.values.size() < 2) {  // a narrow log range: name both ends
+    ticks = {};
+    for (double v : {axis.lo, axis.hi}) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.3g", scale.log10 ? std::pow(10.0, v) : v);
+      ticks.values.push_back(v);
+      ticks.texts.push_back({buffer, ""});
+    }
+  }
+  return ticks;
+}
+
 }  // namespace
 
 FigureStyle FigureStyle::for_size(int width, int height) {
@@ -156,13 +221,24 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
     legend_w = std::max(legend_w, bar_w + gap + text.width_px(widest, style.legend_px));
     legend_w = std::max(legend_w, text.width_px(spec.colour_bar->title, style.legend_px));
   }
+  const double top = style.margin_px + (spec.title.empty() ? 0.0 : style.title_px * 1.9);
+  const double bottom = height - style.margin_px - style.label_px * 1.25 - gap -
+                        style.tick_px * 1.2 - style.tick_length_px - 0.5 * gap;
+  // The value bar's ticks depend only on its height, which depends only on the plot's height.
+  const double value_bar_h = value_bar_height(bottom - top, ui);
+  AxisTicks value_ticks;
+  if (spec.value_bar) {
+    value_ticks = value_bar_ticks(spec.value_bar->scale, value_bar_h, ui);
+    double widest = 0.0;
+    for (const TickText& t : value_ticks.texts)
+      widest = std::max(widest, text_width(t, style.legend_px, text));
+    legend_w = std::max(legend_w, bar_w + gap + widest);
+    legend_w = std::max(legend_w, text.width_px(spec.value_bar->title, style.legend_px));
+  }
   const bool has_legend = legend_w > 0;
   if (has_legend) legend_w += 2 * legend_pad;
 
-  const double top = style.margin_px + (spec.title.empty() ? 0.0 : style.title_px * 1.9);
   const double right = width - style.margin_px - (has_legend ? legend_w + 2.0 * gap : 0.0);
-  const double bottom = height - style.margin_px - style.label_px * 1.25 - gap -
-                        style.tick_px * 1.2 - style.tick_length_px - 0.5 * gap;
   const double ticks_left_of_label = style.margin_px + style.label_px * 1.25 + gap;
 
   // Two passes: the y tick labels' width decides the left edge, which moves the ticks.
@@ -188,6 +264,10 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
       y_ticks = make_ticks(spec.y_format, w.y_min, w.y_max, 1.0 / viewport.scale_x(),
                            std::max(x_spacing, y_spacing));
     }
+    if (spec.x_ticks)
+      x_ticks = fixed_ticks(*spec.x_ticks, viewport.scale_x(), true, style.tick_px, gap, text);
+    if (spec.y_ticks)
+      y_ticks = fixed_ticks(*spec.y_ticks, viewport.scale_y(), false, style.tick_px, gap, text);
     double widest = 0.0;
     for (const TickText& t : y_ticks.texts)
       widest = std::max(widest, text_width(t, style.tick_px, text));
@@ -199,12 +279,14 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
 
   // Grid, under everything the data layer draws.
   std::vector<Shape> grid;
-  for (double x : x_ticks.values)
-    grid.push_back(
-        segment({x, world.y_min}, {x, world.y_max}, palette::kGrid, style.grid_width_px));
-  for (double y : y_ticks.values)
-    grid.push_back(
-        segment({world.x_min, y}, {world.x_max, y}, palette::kGrid, style.grid_width_px));
+  if (spec.grid) {
+    for (double x : x_ticks.values)
+      grid.push_back(
+          segment({x, world.y_min}, {x, world.y_max}, palette::kGrid, style.grid_width_px));
+    for (double y : y_ticks.values)
+      grid.push_back(
+          segment({world.x_min, y}, {world.x_max, y}, palette::kGrid, style.grid_width_px));
+  }
   list.data.insert(list.data.begin(), grid.begin(), grid.end());
 
   // Axes box and ticks.
@@ -278,6 +360,48 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
   double y = plot.top + legend_pad;
   std::vector<Shape> legend_shapes;
   std::vector<Label> legend_labels;
+  if (spec.value_bar) {
+    const double bx = lx + legend_pad;
+    legend_labels.push_back({spec.value_bar->title,
+                             {bx, y},
+                             style.legend_px,
+                             palette::kText,
+                             HAlign::left,
+                             VAlign::top,
+                             false});
+    y += style.legend_px * 1.6;
+    const double bar_h = value_bar_h;
+    constexpr int bands = 128;
+    for (int b = 0; b < bands; ++b) {
+      // The dark end at the bottom, like a y axis; bands overlap a little so no seam shows.
+      const double y1 = y + bar_h - bar_h * b / bands;
+      const double y0 = std::max(y, y + bar_h - bar_h * (b + 1) / bands - 0.5);
+      legend_shapes.push_back(Polygon{{{bx, y0}, {bx + bar_w, y0}, {bx + bar_w, y1}, {bx, y1}},
+                                      viridis((b + 0.5) / bands),
+                                      std::nullopt});
+    }
+    legend_shapes.push_back(
+        Polyline{{{bx, y}, {bx + bar_w, y}, {bx + bar_w, y + bar_h}, {bx, y + bar_h}},
+                 Stroke{palette::kAxes, style.grid_width_px, std::nullopt},
+                 true});
+    const BarAxis axis = bar_axis(spec.value_bar->scale);
+    const auto bar_y = [&](double v) {
+      return y + bar_h * (1.0 - (v - axis.lo) / (axis.hi - axis.lo));
+    };
+    for (std::size_t k = 0; k < value_ticks.values.size(); ++k) {
+      const double py = bar_y(value_ticks.values[k]);
+      legend_shapes.push_back(segment({bx + bar_w - 5 * ui, py}, {bx + bar_w, py}, palette::kAxes,
+                                      style.grid_width_px));
+      add_tick_text(list, value_ticks.texts[k], {bx + bar_w + gap, py}, HAlign::left,
+                    VAlign::middle, style.legend_px, text);
+    }
+    for (double v : value_ticks.minor) {
+      const double py = bar_y(v);
+      legend_shapes.push_back(segment({bx + bar_w - 3 * ui, py}, {bx + bar_w, py}, palette::kAxes,
+                                      style.grid_width_px));
+    }
+    y += bar_h + 0.8 * row_h;
+  }
   if (spec.colour_bar) {
     const int count = std::max(1, spec.colour_bar->count);
     legend_labels.push_back({spec.colour_bar->title,
@@ -371,6 +495,28 @@ void patch(DrawList& list, const PixelRect& box, Colour fill, std::optional<Stro
                                  outline});
 }
 
+void line_with_marker(DrawList& list, const PixelRect& box, Stroke stroke, double radius_px) {
+  line(list, box, stroke);
+  list.overlay.push_back(Circle{{0.5 * (box.left + box.right), 0.5 * (box.top + box.bottom)},
+                                radius_px,
+                                true,
+                                stroke.colour,
+                                Stroke{palette::kBackground, 0.8 * stroke.width_px, std::nullopt}});
+}
+
 }  // namespace swatch
+
+double ValueScale::fraction(double value) const {
+  if (log10) {
+    if (!(value > 0)) return 0.0;
+    return std::clamp((std::log10(value) - std::log10(lo)) / (std::log10(hi) - std::log10(lo)), 0.0,
+                      1.0);
+  }
+  return std::clamp((value - lo) / (hi - lo), 0.0, 1.0);
+}
+
+Colour ValueScale::colour(double value) const {
+  return viridis(fraction(value));
+}
 
 }  // namespace swarmbox::render

@@ -45,6 +45,32 @@ struct ColourBar {
   std::string title = "robot id";
 };
 
+/// A continuous colour scale: viridis from `lo` (bottom of the bar, darkest) to `hi` (top,
+/// brightest), linear or logarithmic in the value. A heatmap colours its cells with it.
+struct ValueScale {
+  double lo = 0.0;  ///< value at the dark end (> 0 when log10)
+  double hi = 1.0;  ///< value at the bright end (> lo)
+  bool log10 = false;
+  /// 0 at lo, 1 at hi, clamped; along log10(value) when log10.
+  double fraction(double value) const;
+  /// viridis(fraction(value)), the full map (bright yellow at hi).
+  Colour colour(double value) const;
+};
+
+/// The legend's continuous colour bar: `scale` with nice ticks (10^k on a log scale).
+struct ValueColourBar {
+  ValueScale scale;
+  std::string title;  ///< what the colour means, e.g. "formation_error [m]"
+};
+
+/// Ticks at given world values with given texts (a heatmap's swept values), in place of the
+/// automatic ones. Texts that would overlap are thinned to every k-th; the others keep a short
+/// unlabelled tick.
+struct FixedTicks {
+  std::vector<double> values;
+  std::vector<std::string> labels;  ///< one per value
+};
+
 struct FrameSpec {
   std::string title;
   std::string x_label;
@@ -56,6 +82,10 @@ struct FrameSpec {
   TickFormat x_format = TickFormat::decimal;
   TickFormat y_format = TickFormat::decimal;
   std::optional<ColourBar> colour_bar;
+  std::optional<ValueColourBar> value_bar;  ///< drawn first in the legend column when set
+  std::optional<FixedTicks> x_ticks;        ///< absent = automatic ticks along x_format
+  std::optional<FixedTicks> y_ticks;
+  bool grid = true;  ///< light grid lines at the ticks, under the data
   std::vector<LegendItem> legend;
 };
 
@@ -68,6 +98,8 @@ Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& sty
 namespace swatch {
 void line(DrawList& list, const PixelRect& box, Stroke stroke);
 void patch(DrawList& list, const PixelRect& box, Colour fill, std::optional<Stroke> outline);
+/// A marker (filled circle of `radius_px`) on a line, centred in `box`.
+void line_with_marker(DrawList& list, const PixelRect& box, Stroke stroke, double radius_px);
 }  // namespace swatch
 
 }  // namespace swarmbox::render
