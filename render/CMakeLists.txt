@@ -13,6 +13,7 @@ add_library(swarmbox_render STATIC
   gl_context.cpp
   raster.cpp
   png.cpp
+  sweep_plot.cpp
   render.cpp
 )
 target_include_directories(swarmbox_render PUBLIC ${PROJECT_SOURCE_DIR})
