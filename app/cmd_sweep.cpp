@@ -18,6 +18,7 @@
 
 #include "app/commands.hpp"
 #include "app/scenario_lookup.hpp"
+#include "app/sweep_figures.hpp"
 #include "sim/errors.hpp"
 #include "sim/sweep.hpp"
 #include "sim/sweep_runner.hpp"
@@ -148,6 +149,13 @@ class ProgressBar {
 
 int run_merge(const SweepOptions& options) {
   const auto outcome = merge_sweeps(options.merge, options.output);
+  {
+    const auto manifest = read_sweep_manifest((fs::path(options.output) / "sweep.json").string());
+    const SweepPlan plan = make_sweep_plan(manifest.request);
+    const auto summary = summarize_sweep(plan, read_sweep_rows(options.output, plan));
+    const auto plots = write_sweep_plots(options.output, plan, summary, options.plots);
+    if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
+  }
   if (!options.quiet) {
     std::cerr << "sweep: merged " << outcome.rows << " of " << outcome.planned << " runs into "
               << (fs::path(options.output) / "results.csv").string() << '\n';
@@ -220,13 +228,19 @@ int run_sweep_command(const SweepOptions& options) {
   bar.finish();
 
   const auto rows = read_sweep_rows(settings.dir, plan);
+  const SweepSummary summary = summarize_sweep(plan, rows);
   {
-    std::ofstream summary(fs::path(settings.dir) / "sweep_summary.csv", std::ios::trunc);
-    summary << sweep_summary_csv(summarize_sweep(plan, rows));
+    std::ofstream summary_file(fs::path(settings.dir) / "sweep_summary.csv", std::ios::trunc);
+    summary_file << sweep_summary_csv(summary);
   }
-  // TODO(lead): sweep plots. render/ is not in main yet: for sweep_plot_kind(plan) == heatmap
-  // draw one PNG per options.plots metric from summarize_sweep() (mean over seeds, colour bar);
-  // for line, mean with min/max spread. Write them to DIR/plot_<metric>.png.
+  // Sweep plots (DIR/plot_<metric>.png) of a whole, finished plan: a shard's plots would miss
+  // the other shards' cells (--merge draws them), an interrupted sweep's its unfinished ones.
+  if (shard && shard->count > 1) {
+    if (!options.quiet) std::cerr << "sweep: no plots for a shard; --merge draws them\n";
+  } else if (!outcome.interrupted) {
+    const auto plots = write_sweep_plots(settings.dir, plan, summary, options.plots);
+    if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
+  }
 
   const auto& progress = outcome.progress;
   const std::string results = (fs::path(settings.dir) / "results.csv").string();

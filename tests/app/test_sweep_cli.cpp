@@ -284,3 +284,32 @@ TEST_F(SweepCli, SaveRunsKeepsEachRunsOutputsUnderItsId) {
               "swarmbox run paper/fig3 --set physics=kinematic --set controller.c=8 --set seed=1"),
       std::string::npos);
 }
+
+TEST_F(SweepCli, TwoNumericKeysWriteAHeatmapPngPerPlottedMetric) {
+  const auto result = run_swarmbox({"sweep", "paper/fig3", "--set", "physics=kinematic", "--set",
+                                    "duration=10", "--param", "controller.c=4,8", "--param",
+                                    "controller.u_d=0.25,0.5", "-q", "-o", dir("plots").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* file : {"plot_formation_error.png", "plot_convergence_time.png"}) {
+    const std::string png = read_file(dir("plots") / file);
+    ASSERT_GE(png.size(), 8u) << file;
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << file;
+  }
+  // --plot replaces the default list.
+  const auto one = run_swarmbox({"sweep", "paper/fig3", "--set", "physics=kinematic", "--set",
+                                 "duration=10", "--param", "controller.c=4,8", "--plot",
+                                 "min_separation", "-q", "-o", dir("line_plot").string()});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_TRUE(fs::exists(dir("line_plot") / "plot_min_separation.png"));
+  EXPECT_FALSE(fs::exists(dir("line_plot") / "plot_formation_error.png"));
+}
+
+TEST_F(SweepCli, ANonNumericKeyGetsNoPlotAndANoteSayingWhy) {
+  const auto result = run_swarmbox({"sweep", "paper/fig3", "--set", "duration=10", "--param",
+                                    "physics=kinematic", "-q", "-o", dir("no_plot").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("no plots: physics takes the non-numeric value \"kinematic\""),
+            std::string::npos)
+      << result.err;
+  EXPECT_FALSE(fs::exists(dir("no_plot") / "plot_formation_error.png"));
+}

@@ -1,0 +1,44 @@
+// The app's bridge from a sweep's SweepSummary to the renderer's sweep plots (render/ never
+// sees the plan or the results): DIR/plot_<metric>.png per chosen metric.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "render/render_scene.hpp"
+#include "render/sweep_plot.hpp"
+#include "sim/sweep_plan.hpp"
+#include "sim/sweep_summary.hpp"
+
+namespace swarmbox::app {
+
+/// "formation_error [m]": the metric with its unit (none for counts and flags).
+std::string metric_axis_label(const std::string& metric);
+
+/// Two swept numeric keys: the first along x, the second along y, each cell the mean over
+/// seeds of metric `metric` (an index into summary.metric_names).
+render::HeatmapData sweep_heatmap(const SweepPlan& plan, const SweepSummary& summary,
+                                  std::size_t metric, const std::string& title);
+
+/// One swept numeric key: the mean over seeds and its min..max.
+render::LineData sweep_line_plot(const SweepPlan& plan, const SweepSummary& summary,
+                                 std::size_t metric, const std::string& title);
+
+struct SweepPlotFiles {
+  std::vector<std::string> written;  ///< paths of the PNGs written
+  std::string skipped;               ///< empty, or one line saying why no plot was drawn
+};
+
+/// Writes DIR/plot_<metric>.png for each of `metrics` (names from metric_names()) as the plan's
+/// sweep_plot_kind() says, titled by sweep_plot_title(). Throws RenderError.
+SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
+                                 const SweepSummary& summary,
+                                 const std::vector<std::string>& metrics,
+                                 const render::RenderOptions& options = {});
+
+/// "paper/fig3 (physics=kinematic) — formation_error, mean over 2 seeds": the scenario as given
+/// (a file by its stem), the --set overrides shared by every run, the metric and the seeds.
+std::string sweep_plot_title(const SweepPlan& plan, const std::string& metric);
+
+}  // namespace swarmbox::app
