@@ -147,18 +147,28 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_draw_{};
 };
 
+/// ", plot_formation_error.png, plot_convergence_time.png" for the summary line.
+std::string plot_list(const std::vector<std::string>& paths) {
+  std::string list;
+  for (const auto& path : paths) list += ", " + fs::path(path).filename().string();
+  return list;
+}
+
 int run_merge(const SweepOptions& options) {
   const auto outcome = merge_sweeps(options.merge, options.output);
+  std::vector<std::string> plot_files;
   {
     const auto manifest = read_sweep_manifest((fs::path(options.output) / "sweep.json").string());
     const SweepPlan plan = make_sweep_plan(manifest.request);
     const auto summary = summarize_sweep(plan, read_sweep_rows(options.output, plan));
     const auto plots = write_sweep_plots(options.output, plan, summary, options.plots);
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
+    plot_files = plots.written;
   }
   if (!options.quiet) {
     std::cerr << "sweep: merged " << outcome.rows << " of " << outcome.planned << " runs into "
-              << (fs::path(options.output) / "results.csv").string() << '\n';
+              << (fs::path(options.output) / "results.csv").string() << plot_list(plot_files)
+              << '\n';
   }
   if (!outcome.missing.empty()) {
     std::cerr << "sweep: warning: " << outcome.missing.size()
@@ -235,11 +245,13 @@ int run_sweep_command(const SweepOptions& options) {
   }
   // Sweep plots (DIR/plot_<metric>.png) of a whole, finished plan: a shard's plots would miss
   // the other shards' cells (--merge draws them), an interrupted sweep's its unfinished ones.
+  std::vector<std::string> plot_files;
   if (shard && shard->count > 1) {
     if (!options.quiet) std::cerr << "sweep: no plots for a shard; --merge draws them\n";
   } else if (!outcome.interrupted) {
     const auto plots = write_sweep_plots(settings.dir, plan, summary, options.plots);
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
+    plot_files = plots.written;
   }
 
   const auto& progress = outcome.progress;
@@ -253,7 +265,8 @@ int run_sweep_command(const SweepOptions& options) {
   if (!options.quiet)
     std::cerr << "sweep: " << progress.total << " runs (" << progress.failed << " failed, "
               << progress.resumed << " resumed) in "
-              << std::lround(progress.elapsed_seconds * 10) / 10.0 << " s -> " << results << '\n';
+              << std::lround(progress.elapsed_seconds * 10) / 10.0 << " s -> " << results
+              << plot_list(plot_files) << '\n';
   return 0;
 }
 

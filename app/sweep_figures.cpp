@@ -56,7 +56,9 @@ std::string sweep_plot_title(const SweepPlan& plan, const std::string& metric) {
   std::string sets;
   for (const auto& set : plan.request.sets) sets += (sets.empty() ? "" : ", ") + override_text(set);
   if (!sets.empty()) title += " (" + sets + ")";
-  return title + " \xE2\x80\x94 " + metric + ", mean over " + seeds_text(plan.request.seeds);
+  const int seeds = plan.request.seeds;
+  return title + " \xE2\x80\x94 " + metric +
+         (seeds == 1 ? std::string(" (1 seed)") : ", mean over " + seeds_text(seeds));
 }
 
 std::string metric_axis_label(const std::string& metric) {

@@ -38,7 +38,8 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
                                  const render::RenderOptions& options = {});
 
 /// "paper/fig3 (physics=kinematic) — formation_error, mean over 2 seeds": the scenario as given
-/// (a file by its stem), the --set overrides shared by every run, the metric and the seeds.
+/// (a file by its stem), the --set overrides shared by every run, the metric and the seeds
+/// ("formation_error (1 seed)" for one).
 std::string sweep_plot_title(const SweepPlan& plan, const std::string& metric);
 
 }  // namespace swarmbox::app
