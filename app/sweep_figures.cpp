@@ -67,6 +67,7 @@ std::string metric_axis_label(const std::string& metric) {
       {"tolerance", "m"},        {"min_separation", "m"},  {"time_in_avoidance", "robot\xC2\xB7s"},
       {"centroid_speed", "m/s"}, {"max_slip", "m/s"},
   };
+  if (metric == "converged") return "converged (fraction of runs)";
   const auto unit = units.find(metric);
   return unit == units.end() ? metric : metric + " [" + unit->second + "]";
 }

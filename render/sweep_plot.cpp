@@ -209,7 +209,9 @@ DrawList build_heatmap(const HeatmapData& data, const RenderOptions& options,
   frame.grid = false;
   frame.x_ticks = rank_ticks(sorted_by(data.xs, x_order));
   frame.y_ticks = rank_ticks(sorted_by(data.ys, y_order));
-  frame.value_bar = ValueColourBar{scale, data.value_label};
+  const bool any_value =
+      std::any_of(data.values.begin(), data.values.end(), [](const auto& v) { return present(v); });
+  if (any_value) frame.value_bar = ValueColourBar{scale, data.value_label};  // else nothing to read
   if (any_missing) frame.legend.push_back(missing_legend(data.missing_label));
   const Viewport viewport = add_frame(list, frame, style, text);
 

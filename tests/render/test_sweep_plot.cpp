@@ -126,6 +126,18 @@ TEST_F(SweepPlot, AxisLabelsNameTheKeysAndTicksSitAtTheSweptValues) {
   EXPECT_TRUE(has_label(list, "0.9"));  // a cell's printed value
 }
 
+TEST_F(SweepPlot, AGridWithoutAnyValueIsAllHatchedAndHasNoColourBar) {
+  HeatmapData data = three_by_two();
+  for (auto& value : data.values) value.reset();
+  const DrawList list = build_heatmap(data, small(), font_);
+  EXPECT_FALSE(has_label(list, data.value_label));
+  EXPECT_TRUE(has_label(list, data.missing_label));
+  const Image image = render_heatmap_image(data, small());
+  const Colour centre = pixel_at(image, list.viewport.to_pixel({0.8, 0.2}));
+  EXPECT_EQ(centre.r, centre.g);
+  EXPECT_EQ(centre.g, centre.b);
+}
+
 TEST_F(SweepPlot, ValuesSpanningDecadesGetALogColourScale) {
   HeatmapData data = three_by_two();
   data.values = {1e-4, 1e-3, 1e-2, 1e-1, 1.0, std::nullopt};
