@@ -56,7 +56,8 @@ void setup_check(CLI::App& app) {
       "Parse and validate scenario files without running them; report whether the graph meets "
       "the paper's Assumption 1 (balanced, strongly connected) and warn about infeasible "
       "formations. Exit code 2 if any file is invalid.");
-  check->add_option("scenarios", options->scenarios, "Scenario files or shipped names")
+  check->add_option("SCENARIO", options->scenarios,
+                    "Scenario files or shipped names (see `swarmbox list`)")
       ->required();
   check->add_option("--set", options->sets, "Override a value before checking (KEY=VALUE)")
       ->type_name("KEY=VALUE")

@@ -72,7 +72,7 @@ void setup_render(CLI::App& app) {
   CLI::App* render = app.add_subcommand(
       "render", "Redraw a finished run's trajectory.png (and with --plots the time series) from "
                 "its folder, e.g. after changing the image size.");
-  render->add_option("run_dir", options->run_dir, "Output folder of `swarmbox run`")->required();
+  render->add_option("RUN_DIR", options->run_dir, "Output folder of `swarmbox run`")->required();
   render->add_option("-o,--output", options->output,
                      "PNG file to write (default: RUN_DIR/trajectory.png)");
   render->add_option("--width", options->width, "Image width, px")

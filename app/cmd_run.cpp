@@ -1,6 +1,7 @@
 // swarmbox run: one scenario -> trajectory.csv, summary.json, scenario.yaml, trajectory.png.
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "sim/errors.hpp"
 #include "sim/scenario_yaml.hpp"
 #include "sim/simulation.hpp"
+
+namespace fs = std::filesystem;
 
 namespace swarmbox::app {
 
@@ -37,6 +40,22 @@ std::string default_output_dir(const std::string& scenario_name) {
   return "out/" + safe;
 }
 
+/// Fails fast, before a possibly long run, when `dir` or one of its parents is an existing
+/// non-folder (the outputs could never be written).
+void require_creatable_folder(const std::string& dir) {
+  std::error_code error;
+  for (fs::path p = fs::path(dir); !p.empty(); p = p.parent_path()) {
+    const fs::file_status status = fs::status(p, error);
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status))
+        throw InputError(dir + ": cannot be the output folder: " + p.string() +
+                         " exists and is not a folder (choose another with -o)");
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
+
 void run_command(const RunCommandOptions& options) {
   std::vector<Override> overrides;
   for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
@@ -45,6 +64,7 @@ void run_command(const RunCommandOptions& options) {
   const Scenario scenario = load_scenario_file(path, overrides);
   const std::string dir =
       options.output_dir.empty() ? default_output_dir(scenario.name) : options.output_dir;
+  require_creatable_folder(dir);
 
   ProgressBar bar(scenario.name, options.quiet);
   RunOptions run_options;
@@ -78,7 +98,7 @@ void setup_run(CLI::App& app) {
       "run",
       "Run one scenario and write trajectory.csv, summary.json, scenario.yaml and "
       "trajectory.png into the output folder.");
-  run->add_option("scenario", options->scenario,
+  run->add_option("SCENARIO", options->scenario,
                   "Scenario file, or the name of a shipped one (see `swarmbox list`)")
       ->capture_default_str();
   run->add_option("-o,--output", options->output_dir,

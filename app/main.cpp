@@ -2,9 +2,31 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "sim/errors.hpp"
+
+namespace {
+
+/// One line for a command-line mistake, pointing at the help of the command it concerns.
+std::string usage_problem(CLI::App& app, const CLI::ParseError& error, int argc, char** argv) {
+  std::string commands;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+  const std::vector<CLI::App*> parsed = app.get_subcommands();
+  if (parsed.empty()) {
+    if (argc < 2) return "expected a command (" + commands + "); see swarmbox --help";
+    const std::string first = argv[1];
+    if (!first.empty() && first[0] != '-')
+      return "unknown command `" + first + "` (commands: " + commands + "); see swarmbox --help";
+    return std::string(error.what()) + " (see swarmbox --help)";
+  }
+  return std::string(error.what()) + " (see swarmbox " + parsed.front()->get_name() + " --help)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -12,6 +34,12 @@ int main(int argc, char** argv) {
       "Run `swarmbox <command> --help` for the options of one command."};
   app.set_version_flag("--version", "swarmbox 0.1.0");
   app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  swarmbox list                      the shipped scenarios\n"
+      "  swarmbox run paper/fig3            writes out/fig3-formation-travel/\n"
+      "  swarmbox run my.yaml --set controller.c=4 -o out/c4\n"
+      "Exit codes: 0 success, 1 the run failed, 2 bad input (usage or scenario file).");
   swarmbox::app::setup_run(app);
   swarmbox::app::setup_check(app);
   swarmbox::app::setup_render(app);
@@ -25,7 +53,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "swarmbox: " << e.what() << " (see swarmbox --help)\n";
+    std::cerr << "swarmbox: " << usage_problem(app, e, argc, argv) << '\n';
     return 2;
   } catch (const swarmbox::InputError& e) {
     for (const auto& message : e.messages()) std::cerr << message << '\n';

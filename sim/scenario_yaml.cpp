@@ -801,11 +801,11 @@ void apply_override(YAML::Node& root, const Override& override_, Problems& probl
     if (current.IsSequence()) {
       const auto index = parse_index(part);
       if (!index || *index > current.size()) {
-        problems.report_override(label, path,
-                                 "expected an item index from 0 to " +
-                                     std::to_string(current.size()) + " (the list has " +
-                                     std::to_string(current.size()) + " items), got " +
-                                     yaml::quoted(part));
+        problems.report_override(
+            label, path,
+            "expected an item index from 0 to " + std::to_string(current.size()) + " (" +
+                std::to_string(current.size()) + " appends an item to the list of " +
+                std::to_string(current.size()) + "), got " + yaml::quoted(part));
         return;
       }
       if (*index == current.size()) {

@@ -650,7 +650,7 @@ TEST(ScenarioYamlOverrides, InvalidOverridesNameTheOverride) {
   expect_single_error(
       kTwoRobots,
       "--set robots.poses.5.2=0: robots.poses.5: expected an item index from 0 to 2 "
-      "(the list has 2 items), got \"5\"",
+      "(2 appends an item to the list of 2), got \"5\"",
       {parse_override("robots.poses.5.2=0")});
   expect_single_error(kTwoRobots, "--set robots.poses.x=0: robots.poses.x: expected an item index",
                       {parse_override("robots.poses.x=0")});

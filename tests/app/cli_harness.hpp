@@ -1,0 +1,163 @@
+// Test harness for end-to-end tests of the real `swarmbox` binary: run it in a folder, capture
+// stdout, stderr and the exit code; small readers for the files a run writes.
+#pragma once
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace swarmbox::test {
+
+namespace fs = std::filesystem;
+
+/// What one invocation of the binary did.
+struct CliResult {
+  int exit_code = -1;  ///< the process's exit status; 128 + signal if it was killed
+  std::string out;     ///< everything written to stdout
+  std::string err;     ///< everything written to stderr
+
+  /// stderr split into lines (without the trailing newline).
+  std::vector<std::string> err_lines() const {
+    std::vector<std::string> lines;
+    std::istringstream in(err);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+};
+
+inline std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+/// Runs SWARMBOX_EXE with `args` in folder `cwd`, stdout/stderr captured through files in `cwd`,
+/// killed after `timeout_seconds` (a hang is a failure, reported as exit code 128 + SIGALRM).
+inline CliResult run_cli(const std::vector<std::string>& args, const fs::path& cwd,
+                         unsigned timeout_seconds = 60) {
+  const fs::path out_file = cwd / ".cli_stdout";
+  const fs::path err_file = cwd / ".cli_stderr";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    const int out = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0) _exit(127);
+    dup2(out, STDOUT_FILENO);
+    dup2(err, STDERR_FILENO);
+    close(out);
+    close(err);
+    alarm(timeout_seconds);  // survives exec: SIGALRM kills a hanging binary
+    std::vector<char*> argv;
+    std::string exe = SWARMBOX_EXE;
+    argv.push_back(exe.data());
+    std::vector<std::string> copies = args;
+    for (std::string& a : copies) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  CliResult result;
+  int status = 0;
+  if (pid > 0 && waitpid(pid, &status, 0) == pid) {
+    if (WIFEXITED(status))
+      result.exit_code = WEXITSTATUS(status);
+    else if (WIFSIGNALED(status))
+      result.exit_code = 128 + WTERMSIG(status);
+  }
+  result.out = read_text(out_file);
+  result.err = read_text(err_file);
+  std::error_code ignored;
+  fs::remove(out_file, ignored);
+  fs::remove(err_file, ignored);
+  return result;
+}
+
+/// The number after `"key":` in a JSON text, if the key is there with a number.
+inline std::optional<double> json_number(const std::string& json, const std::string& key) {
+  const std::string needle = "\"" + key + "\":";
+  const std::size_t at = json.find(needle);
+  if (at == std::string::npos) return std::nullopt;
+  const char* start = json.c_str() + at + needle.size();
+  char* end = nullptr;
+  const double value = std::strtod(start, &end);
+  if (end == start) return std::nullopt;
+  return value;
+}
+
+/// The raw token after `"key":` (a number, true/false/null, or a quoted string), trimmed.
+inline std::optional<std::string> json_token(const std::string& json, const std::string& key) {
+  const std::string needle = "\"" + key + "\":";
+  const std::size_t at = json.find(needle);
+  if (at == std::string::npos) return std::nullopt;
+  std::size_t begin = json.find_first_not_of(" \t", at + needle.size());
+  std::size_t end = json.find_first_of(",\n}", begin);
+  std::string token = json.substr(begin, end - begin);
+  while (!token.empty() && (token.back() == ' ' || token.back() == '\r')) token.pop_back();
+  return token;
+}
+
+/// summary.json without the two keys that measure the machine, not the simulation.
+inline std::string without_timing(const std::string& json) {
+  std::istringstream in(json);
+  std::string kept;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\"wall_seconds\"") == std::string::npos &&
+        line.find("\"real_time_factor\"") == std::string::npos)
+      kept += line + '\n';
+  return kept;
+}
+
+/// Width and height from a PNG's IHDR, or nullopt if the file is not a PNG.
+inline std::optional<std::pair<unsigned, unsigned>> png_size(const fs::path& path) {
+  const std::string bytes = read_text(path);
+  static const std::string signature = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() < 24 || bytes.compare(0, 8, signature) != 0 || bytes.compare(12, 4, "IHDR") != 0)
+    return std::nullopt;
+  auto be32 = [&](std::size_t at) {
+    unsigned v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+  };
+  return std::pair{be32(16), be32(20)};
+}
+
+/// A fresh, empty folder for one test, removed again when the test ends.
+class TempFolder {
+ public:
+  explicit TempFolder(const std::string& label) {
+    path_ = fs::temp_directory_path() / ("swarmbox_cli_" + label + "_" + std::to_string(getpid()) +
+                                         "_" + std::to_string(counter()++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  static int& counter() {
+    static int n = 0;
+    return n;
+  }
+  fs::path path_;
+};
+
+}  // namespace swarmbox::test

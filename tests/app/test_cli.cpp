@@ -1,0 +1,327 @@
+// End-to-end tests of the real `swarmbox` binary: run's outputs, determinism, the shipped
+// scenarios' outcomes, check, render, list and --help.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "tests/app/cli_harness.hpp"
+
+namespace swarmbox::test {
+namespace {
+
+const fs::path kScenarios = SWARMBOX_SCENARIO_DIR;
+
+/// `run` with -q into `dir` (relative to `cwd`); fails the test if the run fails.
+CliResult run_ok(const fs::path& cwd, std::vector<std::string> args) {
+  args.insert(args.begin(), "run");
+  const CliResult result = run_cli(args, cwd);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  return result;
+}
+
+std::string summary_of(const fs::path& dir) {
+  return read_text(dir / "summary.json");
+}
+
+double metric(const std::string& summary, const std::string& key) {
+  const auto value = json_number(summary, key);
+  EXPECT_TRUE(value.has_value()) << key << " missing or not a number in\n" << summary;
+  return value.value_or(std::nan(""));
+}
+
+// ---------------------------------------------------------------- run: what it writes
+
+TEST(CliRun, WritesEveryOutputWithTheDesignedContents) {
+  TempFolder folder("run_outputs");
+  const CliResult result = run_ok(folder.path(), {"paper/fig3", "-o", "o"});
+  const fs::path dir = folder.path() / "o";
+  EXPECT_NE(result.out.find("wrote o/"), std::string::npos) << result.out;
+
+  const std::string csv = read_text(dir / "trajectory.csv");
+  EXPECT_EQ(csv.rfind("t,robot,x,y,theta,u,omega,mode", 0), 0u) << csv.substr(0, 80);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_TRUE(header.size() == 30 || header[30] == ',') << header;  // extras may follow
+  // 40 s at record.every 0.05 -> 801 samples of 4 robots, plus the header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 801 * 4);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_EQ(csv.find("inf"), std::string::npos);
+
+  const std::string summary = summary_of(dir);
+  for (const char* key : {"scenario",
+                          "physics",
+                          "seed",
+                          "robots",
+                          "duration",
+                          "dt",
+                          "steps",
+                          "wall_seconds",
+                          "real_time_factor",
+                          "metrics",
+                          "formation_error",
+                          "heading_error",
+                          "converged",
+                          "convergence_time",
+                          "tolerance",
+                          "min_separation",
+                          "robot_contacts",
+                          "obstacle_contacts",
+                          "avoidance_switches",
+                          "time_in_avoidance",
+                          "centroid_speed"})
+    EXPECT_TRUE(json_token(summary, key).has_value()) << key;
+  EXPECT_EQ(summary.find("nan"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("inf"), std::string::npos) << summary;
+  EXPECT_EQ(json_token(summary, "scenario"), "\"fig3-formation-travel\"");
+  EXPECT_EQ(json_token(summary, "physics"), "\"kinematic\"");
+  EXPECT_EQ(metric(summary, "robots"), 4);
+  EXPECT_EQ(metric(summary, "steps"), 4000);
+  EXPECT_EQ(metric(summary, "duration"), 40);
+
+  EXPECT_TRUE(fs::is_regular_file(dir / "scenario.yaml"));
+  const auto size = png_size(dir / "trajectory.png");
+  ASSERT_TRUE(size.has_value()) << "trajectory.png is not a PNG";
+  EXPECT_EQ(size->first, 1200u);
+  EXPECT_EQ(size->second, 900u);
+  EXPECT_FALSE(fs::exists(dir / "formation_error.png"));
+}
+
+TEST(CliRun, ResolvedScenarioReproducesTheRunByteForByte) {
+  TempFolder folder("rerun");
+  run_ok(folder.path(), {"paper/fig3", "-o", "a", "--no-png", "-q", "--set", "controller.c=6"});
+  run_ok(folder.path(), {"a/scenario.yaml", "-o", "b", "--no-png", "-q"});
+  const std::string first = read_text(folder.path() / "a" / "trajectory.csv");
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(first, read_text(folder.path() / "b" / "trajectory.csv"));
+  EXPECT_EQ(without_timing(summary_of(folder.path() / "a")),
+            without_timing(summary_of(folder.path() / "b")));
+  // The --set is in the resolved file: spacing sqrt(6), not sqrt(8).
+  run_ok(folder.path(), {"paper/fig3", "-o", "c", "--no-png", "-q"});
+  EXPECT_NE(first, read_text(folder.path() / "c" / "trajectory.csv"));
+}
+
+TEST(CliRun, NoPngWritesNoImageAndPlotsAddTheTimeSeries) {
+  TempFolder folder("png_flags");
+  run_ok(folder.path(), {"paper/fig2", "-o", "bare", "--no-png", "-q"});
+  for (const auto& entry : fs::directory_iterator(folder.path() / "bare"))
+    EXPECT_NE(entry.path().extension(), ".png") << entry.path();
+  EXPECT_TRUE(fs::exists(folder.path() / "bare" / "trajectory.csv"));
+
+  run_ok(folder.path(), {"paper/fig2", "-o", "plots", "--plots", "-q"});
+  for (const char* png : {"trajectory.png", "formation_error.png", "headings.png"})
+    EXPECT_TRUE(png_size(folder.path() / "plots" / png).has_value()) << png;
+}
+
+TEST(CliRun, QuietPrintsNothingAndTheDefaultPrintsASummary) {
+  TempFolder folder("quiet");
+  const CliResult quiet = run_ok(folder.path(), {"paper/fig2", "-o", "q", "--no-png", "-q"});
+  EXPECT_EQ(quiet.out, "");
+  EXPECT_EQ(quiet.err, "");  // no progress bar either (stderr is not a TTY)
+  const CliResult loud = run_ok(folder.path(), {"paper/fig2", "-o", "l", "--no-png"});
+  EXPECT_NE(loud.out.find("formation_error"), std::string::npos) << loud.out;
+  EXPECT_NE(loud.out.find("converged"), std::string::npos) << loud.out;
+  EXPECT_EQ(loud.err, "");
+}
+
+TEST(CliRun, DefaultOutputFolderIsOutSlashScenarioNameInTheWorkingFolder) {
+  TempFolder folder("default_out");
+  run_ok(folder.path(), {"paper/fig3", "--no-png", "-q"});
+  EXPECT_TRUE(
+      fs::is_regular_file(folder.path() / "out" / "fig3-formation-travel" / "trajectory.csv"));
+}
+
+TEST(CliRun, PhysicsFlagOverridesTheFile) {
+  TempFolder folder("physics_flag");
+  run_ok(folder.path(), {"paper/fig3", "-o", "o", "--physics", "box2d", "--set", "duration=0.5",
+                         "--no-png", "-q"});
+  const std::string summary = summary_of(folder.path() / "o");
+  EXPECT_EQ(json_token(summary, "physics"), "\"box2d\"");
+  EXPECT_EQ(metric(summary, "steps"), 50);
+  EXPECT_NE(read_text(folder.path() / "o" / "scenario.yaml").find("box2d"), std::string::npos);
+}
+
+TEST(CliRun, RunsAScenarioFileGivenByPath) {
+  TempFolder folder("by_path");
+  run_ok(folder.path(),
+         {(kScenarios / "paper" / "fig2_rendezvous.yaml").string(), "-o", "o", "--no-png", "-q"});
+  EXPECT_EQ(json_token(summary_of(folder.path() / "o"), "scenario"), "\"fig2-rendezvous\"");
+}
+
+// ---------------------------------------------------------------- determinism
+
+std::vector<std::string> shipped_names() {
+  std::vector<std::string> names = {"paper/fig2", "paper/fig3", "paper/fig5"};
+  if (fs::exists(kScenarios / "paper" / "fig7_obstacles.yaml")) names.push_back("paper/fig7");
+  return names;
+}
+
+TEST(CliDeterminism, TwoRunsOfEveryShippedScenarioGiveIdenticalBytes) {
+  for (const std::string& name : shipped_names()) {
+    SCOPED_TRACE(name);
+    TempFolder folder("determinism");
+    run_ok(folder.path(), {name, "-o", "a", "--no-png", "-q"});
+    run_ok(folder.path(), {name, "-o", "b", "--no-png", "-q"});
+    const std::string a = read_text(folder.path() / "a" / "trajectory.csv");
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a == read_text(folder.path() / "b" / "trajectory.csv"));
+    EXPECT_EQ(without_timing(summary_of(folder.path() / "a")),
+              without_timing(summary_of(folder.path() / "b")));
+    EXPECT_EQ(read_text(folder.path() / "a" / "scenario.yaml"),
+              read_text(folder.path() / "b" / "scenario.yaml"));
+  }
+}
+
+// ---------------------------------------------------------------- shipped scenarios' outcomes
+
+std::string run_shipped(const TempFolder& folder, const std::string& name) {
+  run_ok(folder.path(), {name, "-o", "o", "--no-png", "-q"});
+  const std::string summary = summary_of(folder.path() / "o");
+  EXPECT_EQ(summary.find("nan"), std::string::npos) << summary;
+  return summary;
+}
+
+TEST(CliShipped, Fig2RendezvousConverges) {
+  TempFolder folder("fig2");
+  const std::string s = run_shipped(folder, "paper/fig2");
+  EXPECT_EQ(json_token(s, "physics"), "\"kinematic\"");
+  EXPECT_EQ(json_token(s, "converged"), "true");
+  EXPECT_LT(metric(s, "formation_error"), 0.01);
+}
+
+TEST(CliShipped, Fig3FormationTravelsAtUdAlongThetaD) {
+  TempFolder folder("fig3");
+  const std::string s = run_shipped(folder, "paper/fig3");
+  EXPECT_EQ(json_token(s, "physics"), "\"kinematic\"");
+  EXPECT_EQ(json_token(s, "converged"), "true");
+  EXPECT_NEAR(metric(s, "centroid_speed"), 0.5, 0.005);
+  EXPECT_LT(metric(s, "heading_error"), 0.005);
+  EXPECT_LT(metric(s, "formation_error"), 0.005 * std::sqrt(8.0));
+}
+
+TEST(CliShipped, Fig5InvariantLawHoldsTheSensedDistances) {
+  TempFolder folder("fig5");
+  const std::string s = run_shipped(folder, "paper/fig5");
+  EXPECT_EQ(json_token(s, "physics"), "\"kinematic\"");
+  EXPECT_EQ(json_token(s, "converged"), "true");
+  EXPECT_LT(metric(s, "formation_error"), 0.01);
+  EXPECT_EQ(json_token(s, "heading_error"), "null");  // no heading reference for (13)
+}
+
+TEST(CliShipped, Fig7AvoidsTheObstaclesAndConverges) {
+  if (!fs::exists(kScenarios / "paper" / "fig7_obstacles.yaml"))
+    GTEST_SKIP() << "scenarios/paper/fig7_obstacles.yaml not shipped yet";
+  TempFolder folder("fig7");
+  const std::string s = run_shipped(folder, "paper/fig7");
+  EXPECT_EQ(metric(s, "obstacle_contacts"), 0);
+  EXPECT_EQ(json_token(s, "converged"), "true");
+}
+
+TEST(CliShipped, RunWithoutAScenarioRunsTheDefaultFig7) {
+  TempFolder folder("default_scenario");
+  const CliResult result = run_cli({"run", "-o", "o", "--no-png", "-q"}, folder.path());
+  if (!fs::exists(kScenarios / "paper" / "fig7_obstacles.yaml")) {
+    EXPECT_EQ(result.exit_code, 2);
+    EXPECT_NE(result.err.find("paper/fig7"), std::string::npos) << result.err;
+    GTEST_SKIP() << "scenarios/paper/fig7_obstacles.yaml not shipped yet";
+  }
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(folder.path() / "o" / "trajectory.csv"));
+}
+
+// ---------------------------------------------------------------- check
+
+TEST(CliCheck, ShippedFilesAreValidBalancedAndStronglyConnected) {
+  TempFolder folder("check");
+  std::vector<std::string> args = {"check"};
+  for (const std::string& name : shipped_names()) args.push_back(name);
+  const CliResult result = run_cli(args, folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  std::size_t oks = 0;
+  for (std::size_t at = result.out.find(": ok:"); at != std::string::npos;
+       at = result.out.find(": ok:", at + 1))
+    ++oks;
+  EXPECT_EQ(oks, shipped_names().size()) << result.out;
+  EXPECT_NE(result.out.find("balanced yes, strongly connected yes"), std::string::npos)
+      << result.out;
+  EXPECT_TRUE(fs::is_empty(folder.path())) << "check must write nothing";
+}
+
+TEST(CliCheck, WarnsThatACompleteGraphOfFourCannotHoldOneSpacingButExitsZero) {
+  TempFolder folder("check_infeasible");
+  const CliResult result = run_cli(
+      {"check", "paper/fig3", "--set", "graph=complete", "--set", "controller.law=formation"},
+      folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("warning"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("complete graph of 4 robots"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("REPRODUCTION.md #4"), std::string::npos) << result.err;
+  EXPECT_NE(result.out.find("law formation"), std::string::npos) << "--set applied: " << result.out;
+}
+
+TEST(CliCheck, ReportsAGraphThatBreaksAssumptionOne) {
+  TempFolder folder("check_unbalanced");
+  // A directed path 0 <- 1 <- 2 <- 3: neither balanced nor strongly connected.
+  const CliResult result = run_cli(
+      {"check", "paper/fig3", "--set", "graph.edges=[[0, 1], [1, 2], [2, 3]]"}, folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("balanced no, strongly connected no"), std::string::npos) << result.out;
+}
+
+// ---------------------------------------------------------------- render and list
+
+TEST(CliRender, RedrawsARunAtTheAskedSize) {
+  TempFolder folder("render");
+  run_ok(folder.path(), {"paper/fig2", "-o", "o", "--no-png", "-q"});
+  ASSERT_FALSE(fs::exists(folder.path() / "o" / "trajectory.png"));
+  CliResult result = run_cli({"render", "o"}, folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  auto size = png_size(folder.path() / "o" / "trajectory.png");
+  ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(*size, (std::pair{1200u, 900u}));
+
+  result =
+      run_cli({"render", "o", "-o", "small.png", "--width", "320", "--height", "200", "--plots"},
+              folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  size = png_size(folder.path() / "small.png");
+  ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(*size, (std::pair{320u, 200u}));
+  EXPECT_TRUE(png_size(folder.path() / "formation_error.png").has_value());
+  EXPECT_TRUE(png_size(folder.path() / "headings.png").has_value());
+}
+
+TEST(CliList, ListsTheShippedNames) {
+  TempFolder folder("list");
+  const CliResult result = run_cli({"list"}, folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  for (const std::string& name : shipped_names())
+    EXPECT_NE(result.out.find(name + " "), std::string::npos) << name << " in\n" << result.out;
+}
+
+// ---------------------------------------------------------------- --help
+
+TEST(CliHelp, EverySubcommandExplainsItsOptions) {
+  TempFolder folder("help");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
+      {"", {"run", "check", "render", "list", "Exit codes"}},
+      {"run", {"SCENARIO", "--output", "--set", "--physics", "--no-png", "--plots", "--quiet"}},
+      {"check", {"SCENARIO", "--set"}},
+      {"render", {"RUN_DIR", "--output", "--width", "--height", "--plots"}},
+      {"list", {"shipped"}},
+  };
+  for (const auto& [command, words] : expected) {
+    SCOPED_TRACE(command);
+    std::vector<std::string> args;
+    if (!command.empty()) args.push_back(command);
+    args.push_back("--help");
+    const CliResult result = run_cli(args, folder.path());
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    for (const std::string& word : words)
+      EXPECT_NE(result.out.find(word), std::string::npos) << word << " in\n" << result.out;
+  }
+}
+
+}  // namespace
+}  // namespace swarmbox::test
