@@ -59,7 +59,9 @@ int main(int argc, char** argv) {
     for (const auto& message : e.messages()) std::cerr << message << '\n';
     return 2;
   } catch (const swarmbox::RuntimeFailure& e) {
-    std::cerr << "swarmbox: run failed: " << e.what() << '\n';
+    const std::vector<CLI::App*> parsed = app.get_subcommands();
+    std::cerr << "swarmbox: " << (parsed.empty() ? "run" : parsed.front()->get_name())
+              << " failed: " << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "swarmbox: internal error: " << e.what() << '\n';

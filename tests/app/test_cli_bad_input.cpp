@@ -280,6 +280,7 @@ TEST(CliBadInput, ARunThatBlowsUpIsARuntimeFailureAndWritesNothing) {
       run_cli({"run", "s.yaml", "-o", "out", "--set", "controller.c=1e12"}, folder.path());
   EXPECT_EQ(result.exit_code, 1) << result.err;
   ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
+  EXPECT_EQ(result.err.rfind("swarmbox: run failed: ", 0), 0u) << result.err;
   EXPECT_NE(result.err.find("non-finite"), std::string::npos) << result.err;
   EXPECT_FALSE(fs::exists(folder.path() / "out"));
 }
@@ -295,6 +296,66 @@ TEST(CliBadInput, AnOutputPathThroughAFileIsBadInputFoundBeforeTheRun) {
     EXPECT_NE(result.err.find(output), std::string::npos) << result.err;
     EXPECT_EQ(read_text(folder.path() / "taken"), "x");
   }
+}
+
+}  // namespace
+}  // namespace swarmbox::test
+
+namespace swarmbox::test {
+namespace {
+
+TEST(CliBadInput, BadInputLeavesAnExistingOutputFolderUntouched) {
+  TempFolder folder("existing_out");
+  write_text(folder.path() / "s.yaml", kValid);
+  ASSERT_EQ(run_cli({"run", "s.yaml", "-o", "o", "--no-png", "-q"}, folder.path()).exit_code, 0);
+  const std::string csv = read_text(folder.path() / "o" / "trajectory.csv");
+  const std::string summary = read_text(folder.path() / "o" / "summary.json");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", "s.yaml", "-o", "o", "--set", "dt=0"},
+        std::vector<std::string>{"run", "s.yaml", "-o", "o", "--set", "controller.c=1e12"}}) {
+    const CliResult result = run_cli(args, folder.path());
+    EXPECT_NE(result.exit_code, 0);
+    EXPECT_EQ(read_text(folder.path() / "o" / "trajectory.csv"), csv);
+    EXPECT_EQ(read_text(folder.path() / "o" / "summary.json"), summary);
+    EXPECT_FALSE(fs::exists(folder.path() / "o" / "trajectory.png"));
+  }
+}
+
+TEST(CliBadInput, RenderOfACorruptedRunNamesTheFileAndLine) {
+  TempFolder folder("render_corrupt");
+  write_text(folder.path() / "s.yaml", kValid);
+  ASSERT_EQ(run_cli({"run", "s.yaml", "-o", "o", "--no-png", "-q"}, folder.path()).exit_code, 0);
+  const fs::path csv = folder.path() / "o" / "trajectory.csv";
+  const std::string text = read_text(csv);
+  // Cut the file in the middle of its 6th line.
+  std::size_t at = 0;
+  for (int k = 0; k < 5; ++k) at = text.find('\n', at) + 1;
+  write_text(csv, text.substr(0, at + 3));
+  CliResult result = run_cli({"render", "o"}, folder.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
+  EXPECT_NE(result.err.find("o/trajectory.csv:6:"), std::string::npos) << result.err;
+
+  write_text(csv, text);
+  write_text(folder.path() / "o" / "scenario.yaml",
+             read_text(folder.path() / "o" / "scenario.yaml") + "garbage: 1\n");
+  result = run_cli({"render", "o"}, folder.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
+  EXPECT_NE(result.err.find("o/scenario.yaml:"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("garbage"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(folder.path() / "o" / "trajectory.png"));
+}
+
+TEST(CliBadInput, RenderFailureIsReportedAsARenderFailure) {
+  TempFolder folder("render_fail");
+  write_text(folder.path() / "s.yaml", kValid);
+  ASSERT_EQ(run_cli({"run", "s.yaml", "-o", "o", "--no-png", "-q"}, folder.path()).exit_code, 0);
+  const CliResult result = run_cli({"render", "o", "-o", "nodir/x.png"}, folder.path());
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
+  EXPECT_EQ(result.err.rfind("swarmbox: render failed: ", 0), 0u) << result.err;
+  EXPECT_NE(result.err.find("nodir"), std::string::npos) << result.err;
 }
 
 }  // namespace
