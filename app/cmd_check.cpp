@@ -59,7 +59,8 @@ void setup_check(CLI::App& app) {
   check->add_option("SCENARIO", options->scenarios,
                     "Scenario files or shipped names (see `swarmbox list`)")
       ->required();
-  check->add_option("--set", options->sets, "Override a value before checking (KEY=VALUE)")
+  check->add_option("--set", options->sets,
+                    "Override a value in every file before checking, repeatable")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   check->callback([options] { check_command(*options); });

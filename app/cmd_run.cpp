@@ -96,23 +96,28 @@ void setup_run(CLI::App& app) {
   auto options = std::make_shared<RunCommandOptions>();
   CLI::App* run = app.add_subcommand(
       "run",
-      "Run one scenario and write trajectory.csv, summary.json, scenario.yaml and "
-      "trajectory.png into the output folder.");
+      "Run one scenario (default: paper/fig7, the paper's obstacle avoidance) and write "
+      "trajectory.csv, summary.json, scenario.yaml and trajectory.png into the output folder.");
   run->add_option("SCENARIO", options->scenario,
                   "Scenario file, or the name of a shipped one (see `swarmbox list`)")
       ->capture_default_str();
   run->add_option("-o,--output", options->output_dir,
-                  "Output folder (default: out/<scenario name>)");
+                  "Output folder, created if needed; its files are overwritten "
+                  "(default: out/<scenario name>)");
   run->add_option("--set", options->sets,
-                  "Override a scenario value: --set controller.c=4 --set robots.poses.0.2=90deg")
+                  "Override a scenario value, repeatable (key paths: scenarios/README.md): "
+                  "--set controller.c=4 --set robots.poses.0.2=90deg")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  run->add_option("--physics", options->physics, "Backend, overriding the file")
+  run->add_option("--physics", options->physics,
+                  "Physics backend, overriding the file's: kinematic (the paper's ideal model) "
+                  "or box2d (rigid bodies, wheel limits, contacts)")
       ->check(CLI::IsMember({"box2d", "kinematic"}));
   run->add_flag("--no-png", options->no_png, "Do not render trajectory.png");
   run->add_flag("--plots", options->plots,
                 "Also render formation_error.png and headings.png (time series)");
   run->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stdout");
+  run->footer("Exit codes: 0 success, 1 the run failed, 2 bad input (nothing is written then).");
   run->callback([options] { run_command(*options); });
 }
 

@@ -34,16 +34,17 @@ int main(int argc, char** argv) {
       "Run `swarmbox <command> --help` for the options of one command."};
   app.set_version_flag("--version", "swarmbox 0.1.0");
   app.require_subcommand(1);
+  swarmbox::app::setup_run(app);
+  swarmbox::app::setup_check(app);
+  swarmbox::app::setup_render(app);
+  swarmbox::app::setup_list(app);
+  // After the subcommands, so that they do not inherit it.
   app.footer(
       "Examples:\n"
       "  swarmbox list                      the shipped scenarios\n"
       "  swarmbox run paper/fig3            writes out/fig3-formation-travel/\n"
       "  swarmbox run my.yaml --set controller.c=4 -o out/c4\n"
       "Exit codes: 0 success, 1 the run failed, 2 bad input (usage or scenario file).");
-  swarmbox::app::setup_run(app);
-  swarmbox::app::setup_check(app);
-  swarmbox::app::setup_render(app);
-  swarmbox::app::setup_list(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

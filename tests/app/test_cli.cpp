@@ -306,7 +306,9 @@ TEST(CliHelp, EverySubcommandExplainsItsOptions) {
   TempFolder folder("help");
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
       {"", {"run", "check", "render", "list", "Exit codes"}},
-      {"run", {"SCENARIO", "--output", "--set", "--physics", "--no-png", "--plots", "--quiet"}},
+      {"run",
+       {"SCENARIO", "--output", "--set", "--physics", "kinematic", "box2d", "--no-png", "--plots",
+        "--quiet", "Exit codes"}},
       {"check", {"SCENARIO", "--set"}},
       {"render", {"RUN_DIR", "--output", "--width", "--height", "--plots"}},
       {"list", {"shipped"}},
