@@ -26,8 +26,9 @@ void check_command(const CheckCommandOptions& options) {
   for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
   std::vector<std::string> problems;
   for (const std::string& name : options.scenarios) {
+    std::string path = name;
     try {
-      const std::string path = resolve_scenario(name);
+      path = resolve_scenario(name);
       const Scenario scenario = load_scenario_file(path, overrides);
       const GraphReport report = analyse_graph(scenario);
       std::printf("%s: ok: \"%s\", %d robots, law %s, physics %s, %.6g s at dt %.6g s\n",
@@ -41,7 +42,11 @@ void check_command(const CheckCommandOptions& options) {
       for (const std::string& warning : feasibility_warnings(scenario, report))
         std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), warning.c_str());
     } catch (const InputError& e) {
-      problems.insert(problems.end(), e.messages().begin(), e.messages().end());
+      // With several files, say which one a --set was rejected for.
+      for (const std::string& message : e.messages())
+        problems.push_back(options.scenarios.size() > 1 && message.rfind("--set ", 0) == 0
+                               ? path + ": " + message
+                               : message);
     }
   }
   if (!problems.empty()) throw InputError(problems);

@@ -298,12 +298,6 @@ TEST(CliBadInput, AnOutputPathThroughAFileIsBadInputFoundBeforeTheRun) {
   }
 }
 
-}  // namespace
-}  // namespace swarmbox::test
-
-namespace swarmbox::test {
-namespace {
-
 TEST(CliBadInput, BadInputLeavesAnExistingOutputFolderUntouched) {
   TempFolder folder("existing_out");
   write_text(folder.path() / "s.yaml", kValid);
@@ -356,6 +350,18 @@ TEST(CliBadInput, RenderFailureIsReportedAsARenderFailure) {
   ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
   EXPECT_EQ(result.err.rfind("swarmbox: render failed: ", 0), 0u) << result.err;
   EXPECT_NE(result.err.find("nodir"), std::string::npos) << result.err;
+}
+
+TEST(CliBadInput, CheckOfSeveralFilesSaysWhichFileABadSetWasRejectedFor) {
+  TempFolder folder("check_set_many");
+  write_text(folder.path() / "a.yaml", kValid);
+  write_text(folder.path() / "b.yaml", kValid);
+  const CliResult result = run_cli({"check", "a.yaml", "b.yaml", "--set", "dt=0"}, folder.path());
+  EXPECT_EQ(result.exit_code, 2);
+  const std::vector<std::string> lines = result.err_lines();
+  ASSERT_EQ(lines.size(), 2u) << result.err;
+  EXPECT_EQ(lines[0].rfind("a.yaml: --set dt=0: dt:", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("b.yaml: --set dt=0: dt:", 0), 0u) << lines[1];
 }
 
 }  // namespace
