@@ -46,13 +46,19 @@ inline void write_text(const fs::path& path, const std::string& text) {
 
 /// Runs SWARMBOX_EXE with `args` in folder `cwd`, stdout/stderr captured through files in `cwd`,
 /// killed after `timeout_seconds` (a hang is a failure, reported as exit code 128 + SIGALRM).
+/// The child sees the shipped scenarios of the source tree unless `scenario_dir` names another
+/// folder (SWARMBOX_SCENARIOS).
 inline CliResult run_cli(const std::vector<std::string>& args, const fs::path& cwd,
-                         unsigned timeout_seconds = 60) {
+                         unsigned timeout_seconds = 60, const std::string& scenario_dir = "") {
   const fs::path out_file = cwd / ".cli_stdout";
   const fs::path err_file = cwd / ".cli_stderr";
   const pid_t pid = fork();
   if (pid == 0) {
     if (chdir(cwd.c_str()) != 0) _exit(127);
+    if (scenario_dir.empty())
+      unsetenv("SWARMBOX_SCENARIOS");
+    else
+      setenv("SWARMBOX_SCENARIOS", scenario_dir.c_str(), 1);
     const int out = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (out < 0 || err < 0) _exit(127);

@@ -173,6 +173,25 @@ TEST(CliDeterminism, TwoRunsOfEveryShippedScenarioGiveIdenticalBytes) {
   }
 }
 
+TEST(CliDeterminism, TwoBox2dRunsOfEveryShippedScenarioGiveIdenticalBytes) {
+  for (const std::string& name : shipped_names()) {
+    SCOPED_TRACE(name);
+    TempFolder folder("determinism_box2d");
+    const std::vector<std::string> flags = {"--physics",  "box2d",    "--set",
+                                            "duration=3", "--no-png", "-q"};
+    std::vector<std::string> a = {name, "-o", "a"}, b = {name, "-o", "b"};
+    a.insert(a.end(), flags.begin(), flags.end());
+    b.insert(b.end(), flags.begin(), flags.end());
+    run_ok(folder.path(), a);
+    run_ok(folder.path(), b);
+    const std::string csv = read_text(folder.path() / "a" / "trajectory.csv");
+    ASSERT_FALSE(csv.empty());
+    EXPECT_TRUE(csv == read_text(folder.path() / "b" / "trajectory.csv"));
+    EXPECT_EQ(without_timing(summary_of(folder.path() / "a")),
+              without_timing(summary_of(folder.path() / "b")));
+  }
+}
+
 // ---------------------------------------------------------------- shipped scenarios' outcomes
 
 std::string run_shipped(const TempFolder& folder, const std::string& name) {
@@ -298,6 +317,22 @@ TEST(CliList, ListsTheShippedNames) {
   EXPECT_EQ(result.exit_code, 0) << result.err;
   for (const std::string& name : shipped_names())
     EXPECT_NE(result.out.find(name + " "), std::string::npos) << name << " in\n" << result.out;
+}
+
+TEST(CliList, ShippedScenariosComeFromSwarmboxScenariosWhenSet) {
+  TempFolder folder("list_env");
+  fs::create_directories(folder.path() / "lib" / "mine");
+  write_text(folder.path() / "lib" / "mine" / "demo_rendezvous.yaml",
+             "# My demo.\n" + read_text(kScenarios / "paper" / "fig2_rendezvous.yaml"));
+  const std::string lib = (folder.path() / "lib").string();
+  CliResult result = run_cli({"list"}, folder.path(), 60, lib);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("mine/demo"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("My demo."), std::string::npos) << result.out;
+  EXPECT_EQ(result.out.find("paper/fig2"), std::string::npos) << result.out;
+  result = run_cli({"run", "mine/demo", "-o", "o", "--no-png", "-q"}, folder.path(), 60, lib);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(folder.path() / "o" / "trajectory.csv"));
 }
 
 // ---------------------------------------------------------------- --help
