@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/scenario_lookup.hpp"
+#include "sim/backend.hpp"
 #include "sim/errors.hpp"
 #include "sim/graph.hpp"
 #include "sim/scenario_yaml.hpp"
@@ -15,6 +16,7 @@ namespace swarmbox::app {
 struct CheckCommandOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> sets;
+  std::string physics;  ///< empty = as in each file
 };
 
 namespace {
@@ -24,12 +26,16 @@ const char* yes_no(bool value) { return value ? "yes" : "no"; }
 void check_command(const CheckCommandOptions& options) {
   std::vector<Override> overrides;
   for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
+  if (!options.physics.empty()) overrides.push_back({"physics", options.physics});
   std::vector<std::string> problems;
   for (const std::string& name : options.scenarios) {
     std::string path = name;
     try {
       path = resolve_scenario(name);
       const Scenario scenario = load_scenario_file(path, overrides);
+      // What `run` rejects only when it builds the world (robots overlapping each other or an
+      // obstacle at the start, an unusable robot model) is bad input for check too.
+      if (scenario.physics == Physics::box2d) make_box2d_backend(scenario);
       const GraphReport report = analyse_graph(scenario);
       std::printf("%s: ok: \"%s\", %d robots, law %s, physics %s, %.6g s at dt %.6g s\n",
                   path.c_str(), scenario.name.c_str(), scenario.robot_count(),
@@ -68,6 +74,8 @@ void setup_check(CLI::App& app) {
                     "Override a value in every file before checking, repeatable")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
+  check->add_option("--physics", options->physics, "Backend to check for, overriding the files")
+      ->check(CLI::IsMember({"box2d", "kinematic"}));
   check->callback([options] { check_command(*options); });
 }
 

@@ -344,7 +344,7 @@ TEST(CliHelp, EverySubcommandExplainsItsOptions) {
       {"run",
        {"SCENARIO", "--output", "--set", "--physics", "kinematic", "box2d", "--no-png", "--plots",
         "--quiet", "Exit codes"}},
-      {"check", {"SCENARIO", "--set"}},
+      {"check", {"SCENARIO", "--set", "--physics"}},
       {"render", {"RUN_DIR", "--output", "--width", "--height", "--plots"}},
       {"list", {"shipped"}},
   };
