@@ -113,9 +113,10 @@ void setup_run(CLI::App& app) {
                   "Physics backend, overriding the file's: kinematic (the paper's ideal model) "
                   "or box2d (rigid bodies, wheel limits, contacts)")
       ->check(CLI::IsMember({"box2d", "kinematic"}));
-  run->add_flag("--no-png", options->no_png, "Do not render trajectory.png");
+  CLI::Option* no_png = run->add_flag("--no-png", options->no_png, "Do not render trajectory.png");
   run->add_flag("--plots", options->plots,
-                "Also render formation_error.png and headings.png (time series)");
+                "Also render formation_error.png and headings.png (time series)")
+      ->excludes(no_png);
   run->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stdout");
   run->footer("Exit codes: 0 success, 1 the run failed, 2 bad input (nothing is written then).");
   run->callback([options] { run_command(*options); });
