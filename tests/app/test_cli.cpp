@@ -74,6 +74,8 @@ TEST(CliRun, WritesEveryOutputWithTheDesignedContents) {
     EXPECT_TRUE(json_token(summary, key).has_value()) << key;
   EXPECT_EQ(summary.find("nan"), std::string::npos) << summary;
   EXPECT_EQ(summary.find("inf"), std::string::npos) << summary;
+  // Every metric of a converged fig3 has a value (a NaN written as null would hide here).
+  EXPECT_EQ(summary.find("null"), std::string::npos) << summary;
   EXPECT_EQ(json_token(summary, "scenario"), "\"fig3-formation-travel\"");
   EXPECT_EQ(json_token(summary, "physics"), "\"kinematic\"");
   EXPECT_EQ(metric(summary, "robots"), 4);
@@ -239,7 +241,8 @@ TEST(CliShipped, Fig7AvoidsTheObstaclesAndConverges) {
 
 TEST(CliShipped, RunWithoutAScenarioRunsTheDefaultFig7) {
   TempFolder folder("default_scenario");
-  const CliResult result = run_cli({"run", "-o", "o", "--no-png", "-q"}, folder.path());
+  const CliResult result =
+      run_cli({"run", "-o", "o", "--no-png", "-q", "--set", "duration=1"}, folder.path());
   if (!fs::exists(kScenarios / "paper" / "fig7_obstacles.yaml")) {
     EXPECT_EQ(result.exit_code, 2);
     EXPECT_NE(result.err.find("paper/fig7"), std::string::npos) << result.err;
