@@ -1,6 +1,7 @@
 // End-to-end tests of the real `swarmbox` binary: run's outputs, determinism, the shipped
 // scenarios' outcomes, check, render, list and --help.
 #include <gtest/gtest.h>
+#include <pty.h>
 
 #include <cmath>
 #include <numbers>
@@ -125,6 +126,44 @@ TEST(CliRun, QuietPrintsNothingAndTheDefaultPrintsASummary) {
   EXPECT_NE(loud.out.find("formation_error"), std::string::npos) << loud.out;
   EXPECT_NE(loud.out.find("converged"), std::string::npos) << loud.out;
   EXPECT_EQ(loud.err, "");
+}
+
+/// Runs the binary with stderr on a pseudo-terminal (stdout to /dev/null); returns what it drew.
+std::string stderr_on_a_terminal(const std::vector<std::string>& args, const fs::path& cwd) {
+  int terminal = -1;
+  const pid_t pid = forkpty(&terminal, nullptr, nullptr, nullptr);
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    alarm(60);
+    std::string exe = SWARMBOX_EXE;
+    std::vector<std::string> copies = args;
+    std::vector<char*> argv = {exe.data()};
+    for (std::string& a : copies) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  std::string drawn;
+  char buffer[4096];
+  for (ssize_t n; (n = read(terminal, buffer, sizeof buffer)) > 0;) drawn.append(buffer, n);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  close(terminal);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << drawn;
+  return drawn;
+}
+
+TEST(CliRun, ShowsAProgressBarOnATerminalExceptUnderQuiet) {
+  TempFolder folder("progress");
+  const std::string bar =
+      stderr_on_a_terminal({"run", "paper/fig2", "-o", "a", "--no-png"}, folder.path());
+  EXPECT_NE(bar.find("100.0%"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("fig2-rendezvous ["), std::string::npos) << bar;
+  const std::string quiet =
+      stderr_on_a_terminal({"run", "paper/fig2", "-o", "b", "--no-png", "-q"}, folder.path());
+  EXPECT_EQ(quiet, "");
 }
 
 TEST(CliRun, DefaultOutputFolderIsOutSlashScenarioNameInTheWorkingFolder) {
