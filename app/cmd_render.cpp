@@ -74,7 +74,8 @@ void setup_render(CLI::App& app) {
                 "its folder, e.g. after changing the image size.");
   render->add_option("RUN_DIR", options->run_dir, "Output folder of `swarmbox run`")->required();
   render->add_option("-o,--output", options->output,
-                     "PNG file to write (default: RUN_DIR/trajectory.png)");
+                     "PNG file to write (default: RUN_DIR/trajectory.png)")
+      ->type_name("FILE");
   render->add_option("--width", options->width, "Image width, px")
       ->check(CLI::Range(64, 16384))
       ->capture_default_str();

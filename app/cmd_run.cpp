@@ -103,7 +103,8 @@ void setup_run(CLI::App& app) {
       ->capture_default_str();
   run->add_option("-o,--output", options->output_dir,
                   "Output folder, created if needed; its files are overwritten "
-                  "(default: out/<scenario name>)");
+                  "(default: out/<scenario name>)")
+      ->type_name("DIR");
   run->add_option("--set", options->sets,
                   "Override a scenario value, repeatable (key paths: scenarios/README.md): "
                   "--set controller.c=4 --set robots.poses.0.2=90deg")
