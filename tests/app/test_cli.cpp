@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <pty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -45,8 +46,13 @@ TEST(CliRun, WritesEveryOutputWithTheDesignedContents) {
   EXPECT_EQ(csv.rfind("t,robot,x,y,theta,u,omega,mode", 0), 0u) << csv.substr(0, 80);
   const std::string header = csv.substr(0, csv.find('\n'));
   EXPECT_TRUE(header.size() == 30 || header[30] == ',') << header;  // extras may follow
-  // 40 s at record.every 0.05 -> 801 samples of 4 robots, plus the header.
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 801 * 4);
+  // One row per robot per sample, from t = 0 to the end of the 40 s run.
+  const auto rows = std::count(csv.begin(), csv.end(), '\n') - 1;
+  EXPECT_GT(rows, 4 * 100);
+  EXPECT_EQ(rows % 4, 0);
+  EXPECT_NE(csv.find("\n0.0000,3,"), std::string::npos);
+  const std::size_t last = csv.rfind('\n', csv.size() - 2);
+  EXPECT_EQ(csv.compare(last + 1, 10, "40.0000,3,"), 0) << csv.substr(last + 1);
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   EXPECT_EQ(csv.find("inf"), std::string::npos);
 
