@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "app/scenario_lookup.hpp"
+#include "sim/backend.hpp"
 #include "sim/errors.hpp"
 #include "sim/graph.hpp"
 #include "sim/scenario_yaml.hpp"
@@ -15,6 +16,7 @@ namespace swarmbox::app {
 struct CheckCommandOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> sets;
+  std::string physics;  ///< empty = as in each file
 };
 
 namespace {
@@ -24,11 +26,16 @@ const char* yes_no(bool value) { return value ? "yes" : "no"; }
 void check_command(const CheckCommandOptions& options) {
   std::vector<Override> overrides;
   for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
+  if (!options.physics.empty()) overrides.push_back({"physics", options.physics});
   std::vector<std::string> problems;
   for (const std::string& name : options.scenarios) {
+    std::string path = name;
     try {
-      const std::string path = resolve_scenario(name);
+      path = resolve_scenario(name);
       const Scenario scenario = load_scenario_file(path, overrides);
+      // What `run` rejects only when it builds the world (robots overlapping each other or an
+      // obstacle at the start, an unusable robot model) is bad input for check too.
+      if (scenario.physics == Physics::box2d) make_box2d_backend(scenario);
       const GraphReport report = analyse_graph(scenario);
       std::printf("%s: ok: \"%s\", %d robots, law %s, physics %s, %.6g s at dt %.6g s\n",
                   path.c_str(), scenario.name.c_str(), scenario.robot_count(),
@@ -41,7 +48,11 @@ void check_command(const CheckCommandOptions& options) {
       for (const std::string& warning : feasibility_warnings(scenario, report))
         std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), warning.c_str());
     } catch (const InputError& e) {
-      problems.insert(problems.end(), e.messages().begin(), e.messages().end());
+      // With several files, say which one a --set was rejected for.
+      for (const std::string& message : e.messages())
+        problems.push_back(options.scenarios.size() > 1 && message.rfind("--set ", 0) == 0
+                               ? path + ": " + message
+                               : message);
     }
   }
   if (!problems.empty()) throw InputError(problems);
@@ -56,11 +67,15 @@ void setup_check(CLI::App& app) {
       "Parse and validate scenario files without running them; report whether the graph meets "
       "the paper's Assumption 1 (balanced, strongly connected) and warn about infeasible "
       "formations. Exit code 2 if any file is invalid.");
-  check->add_option("scenarios", options->scenarios, "Scenario files or shipped names")
+  check->add_option("SCENARIO", options->scenarios,
+                    "Scenario files or shipped names (see `swarmbox list`)")
       ->required();
-  check->add_option("--set", options->sets, "Override a value before checking (KEY=VALUE)")
+  check->add_option("--set", options->sets,
+                    "Override a value in every file before checking, repeatable")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
+  check->add_option("--physics", options->physics, "Backend to check for, overriding the files")
+      ->check(CLI::IsMember({"box2d", "kinematic"}));
   check->callback([options] { check_command(*options); });
 }
 

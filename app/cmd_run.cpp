@@ -1,6 +1,7 @@
 // swarmbox run: one scenario -> trajectory.csv, summary.json, scenario.yaml, trajectory.png.
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "sim/errors.hpp"
 #include "sim/scenario_yaml.hpp"
 #include "sim/simulation.hpp"
+
+namespace fs = std::filesystem;
 
 namespace swarmbox::app {
 
@@ -37,6 +40,22 @@ std::string default_output_dir(const std::string& scenario_name) {
   return "out/" + safe;
 }
 
+/// Fails fast, before a possibly long run, when `dir` or one of its parents is an existing
+/// non-folder (the outputs could never be written).
+void require_creatable_folder(const std::string& dir) {
+  std::error_code error;
+  for (fs::path p = fs::path(dir); !p.empty(); p = p.parent_path()) {
+    const fs::file_status status = fs::status(p, error);
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status))
+        throw InputError(dir + ": cannot be the output folder: " + p.string() +
+                         " exists and is not a folder (choose another with -o)");
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
+
 void run_command(const RunCommandOptions& options) {
   std::vector<Override> overrides;
   for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
@@ -45,6 +64,7 @@ void run_command(const RunCommandOptions& options) {
   const Scenario scenario = load_scenario_file(path, overrides);
   const std::string dir =
       options.output_dir.empty() ? default_output_dir(scenario.name) : options.output_dir;
+  require_creatable_folder(dir);
 
   ProgressBar bar(scenario.name, options.quiet);
   RunOptions run_options;
@@ -76,23 +96,30 @@ void setup_run(CLI::App& app) {
   auto options = std::make_shared<RunCommandOptions>();
   CLI::App* run = app.add_subcommand(
       "run",
-      "Run one scenario and write trajectory.csv, summary.json, scenario.yaml and "
-      "trajectory.png into the output folder.");
-  run->add_option("scenario", options->scenario,
+      "Run one scenario (default: paper/fig7, the paper's obstacle avoidance) and write "
+      "trajectory.csv, summary.json, scenario.yaml and trajectory.png into the output folder.");
+  run->add_option("SCENARIO", options->scenario,
                   "Scenario file, or the name of a shipped one (see `swarmbox list`)")
       ->capture_default_str();
   run->add_option("-o,--output", options->output_dir,
-                  "Output folder (default: out/<scenario name>)");
+                  "Output folder, created if needed; its files are overwritten "
+                  "(default: out/<scenario name>)")
+      ->type_name("DIR");
   run->add_option("--set", options->sets,
-                  "Override a scenario value: --set controller.c=4 --set robots.poses.0.2=90deg")
+                  "Override a scenario value, repeatable (key paths: scenarios/README.md): "
+                  "--set controller.c=4 --set robots.poses.0.2=90deg")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  run->add_option("--physics", options->physics, "Backend, overriding the file")
+  run->add_option("--physics", options->physics,
+                  "Physics backend, overriding the file's: kinematic (the paper's ideal model) "
+                  "or box2d (rigid bodies, wheel limits, contacts)")
       ->check(CLI::IsMember({"box2d", "kinematic"}));
-  run->add_flag("--no-png", options->no_png, "Do not render trajectory.png");
+  CLI::Option* no_png = run->add_flag("--no-png", options->no_png, "Do not render trajectory.png");
   run->add_flag("--plots", options->plots,
-                "Also render formation_error.png and headings.png (time series)");
+                "Also render formation_error.png and headings.png (time series)")
+      ->excludes(no_png);
   run->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stdout");
+  run->footer("Exit codes: 0 success, 1 the run failed, 2 bad input (nothing is written then).");
   run->callback([options] { run_command(*options); });
 }
 

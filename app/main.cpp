@@ -2,9 +2,31 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "sim/errors.hpp"
+
+namespace {
+
+/// One line for a command-line mistake, pointing at the help of the command it concerns.
+std::string usage_problem(CLI::App& app, const CLI::ParseError& error, int argc, char** argv) {
+  std::string commands;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+  const std::vector<CLI::App*> parsed = app.get_subcommands();
+  if (parsed.empty()) {
+    if (argc < 2) return "expected a command (" + commands + "); see swarmbox --help";
+    const std::string first = argv[1];
+    if (!first.empty() && first[0] != '-')
+      return "unknown command `" + first + "` (commands: " + commands + "); see swarmbox --help";
+    return std::string(error.what()) + " (see swarmbox --help)";
+  }
+  return std::string(error.what()) + " (see swarmbox " + parsed.front()->get_name() + " --help)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -17,6 +39,14 @@ int main(int argc, char** argv) {
   swarmbox::app::setup_render(app);
   swarmbox::app::setup_list(app);
   swarmbox::app::setup_sweep(app);
+  // After the subcommands, so that they do not inherit it.
+  app.footer(
+      "Examples:\n"
+      "  swarmbox list                      the shipped scenarios\n"
+      "  swarmbox run paper/fig3            writes out/fig3-formation-travel/\n"
+      "  swarmbox run my.yaml --set controller.c=4 -o out/c4\n"
+       "  swarmbox sweep paper/fig3 --param controller.c=4,8 --seeds 4\n"
+      "Exit codes: 0 success, 1 the run failed, 2 bad input (usage or scenario file).");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -26,13 +56,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "swarmbox: " << e.what() << " (see swarmbox --help)\n";
+    std::cerr << "swarmbox: " << usage_problem(app, e, argc, argv) << '\n';
     return 2;
   } catch (const swarmbox::InputError& e) {
     for (const auto& message : e.messages()) std::cerr << message << '\n';
     return 2;
   } catch (const swarmbox::RuntimeFailure& e) {
-    std::cerr << "swarmbox: run failed: " << e.what() << '\n';
+    const std::vector<CLI::App*> parsed = app.get_subcommands();
+    std::cerr << "swarmbox: " << (parsed.empty() ? "run" : parsed.front()->get_name())
+              << " failed: " << e.what() << '\n';
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "swarmbox: internal error: " << e.what() << '\n';

@@ -1,4 +1,7 @@
-# tests of app/
+# tests of app/: end-to-end tests that run the real swarmbox binary (SWARMBOX_EXE).
+swarmbox_add_test(test_cli SOURCES test_cli.cpp test_cli_bad_input.cpp LIBS util)
+add_dependencies(test_cli swarmbox)
+
 # Spawns the real binary, so it must exist before the test runs.
 swarmbox_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS swarmbox_sim)
 add_dependencies(test_sweep_cli swarmbox)
