@@ -15,7 +15,7 @@ struct Metrics {
   bool converged = false;
   std::optional<double> convergence_time;  ///< s; null if never converged
   double tolerance = 0.0;                  ///< m, the formation_error tolerance used
-  double min_separation = 0.0;             ///< m, closest centre distance over the run
+  std::optional<double> min_separation;     ///< m, closest centre distance over the run; null for one robot
   std::int64_t robot_contacts = 0;         ///< robot-robot begin-contact events
   std::int64_t obstacle_contacts = 0;      ///< robot-obstacle begin-contact events
   std::int64_t avoidance_switches = 0;     ///< mode changes, both directions, all robots

@@ -18,7 +18,7 @@ const char* to_string(Mode mode) {
 
 namespace {
 
-// Fixed precision: 1 um in position, 1 urad in angle; enough for any plot or metric and the
+// Fixed precision: 1 us in time, 1 um in position, 1 urad in angle; enough for any plot or metric and the
 // same bytes for the same doubles. -0 is printed as 0 so that sign noise never shows.
 void append_fixed(std::string& line, double value, int decimals) {
   char buffer[64];
@@ -42,7 +42,7 @@ void write_trajectory_csv(const Recording& recording, std::ostream& out) {
     for (int i = 0; i < recording.robot_count; ++i) {
       const RobotSample& s = recording.at(k, i);
       line.clear();
-      append_fixed(line, recording.time[k], 4);
+      append_fixed(line, recording.time[k], 6);
       line += ',';
       line += std::to_string(i);
       for (double value : {s.x, s.y, s.theta, s.u, s.omega}) {

@@ -576,6 +576,11 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
                                               " (at least one step), got " +
                                               number_text(s.duration));
   }
+  if (s.record.every < 1e-5 && s.record.every >= s.dt) {
+    if (const auto every = lookup(top.get("record"), "every"))
+      problems.report(*every, "expected record.every >= 1e-05 s (trajectory.csv gives t to the "
+                              "microsecond), got " + number_text(s.record.every));
+  }
   if (s.record.every < s.dt) {
     if (const auto every = lookup(top.get("record"), "every")) {
       problems.report(*every, "expected record.every >= dt = " + number_text(s.dt) + ", got " +

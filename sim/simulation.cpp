@@ -269,7 +269,7 @@ class Simulation {
     m.tolerance = tolerance_;
     m.convergence_time = convergence_time(recording_.time, recording_.formation_error, tolerance_);
     m.converged = m.convergence_time.has_value();
-    m.min_separation = std::isfinite(min_separation_) ? min_separation_ : 0.0;
+    if (std::isfinite(min_separation_)) m.min_separation = min_separation_;
     const BackendCounters counters = backend_->counters();
     m.robot_contacts = counters.robot_contacts + overlap_contacts_;
     m.obstacle_contacts = counters.obstacle_contacts;

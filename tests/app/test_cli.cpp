@@ -50,9 +50,9 @@ TEST(CliRun, WritesEveryOutputWithTheDesignedContents) {
   const auto rows = std::count(csv.begin(), csv.end(), '\n') - 1;
   EXPECT_GT(rows, 4 * 100);
   EXPECT_EQ(rows % 4, 0);
-  EXPECT_NE(csv.find("\n0.0000,3,"), std::string::npos);
+  EXPECT_NE(csv.find("\n0.000000,3,"), std::string::npos);
   const std::size_t last = csv.rfind('\n', csv.size() - 2);
-  EXPECT_EQ(csv.compare(last + 1, 10, "40.0000,3,"), 0) << csv.substr(last + 1);
+  EXPECT_EQ(csv.compare(last + 1, 12, "40.000000,3,"), 0) << csv.substr(last + 1);
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   EXPECT_EQ(csv.find("inf"), std::string::npos);
 

@@ -9,6 +9,8 @@
 
 #include "sim/formation_metrics.hpp"
 #include "sim/graph.hpp"
+#include "sim/errors.hpp"
+#include "sim/scenario_yaml.hpp"
 #include "sim/simulation.hpp"
 #include "tests/sim/paper_scenarios.hpp"
 
@@ -199,9 +201,37 @@ TEST(KinematicIntegration, OverlapsCountAsContacts) {
   // Rendezvous drives the points together: the footprints overlap, which kinematic counts.
   const RunResult result = run_scenario(fig2());
   EXPECT_GT(result.metrics.robot_contacts, 0);
-  EXPECT_LT(result.metrics.min_separation, 0.01);
+  ASSERT_TRUE(result.metrics.min_separation.has_value());
+  EXPECT_LT(*result.metrics.min_separation, 0.01);
   Scenario apart = fig3();
   EXPECT_EQ(run_scenario(apart).metrics.robot_contacts, 0);
+}
+
+}  // namespace
+}  // namespace swarmbox
+
+namespace swarmbox {
+namespace {
+
+TEST(KinematicMetrics, OneRobotHasNoSeparation) {
+  Scenario scenario = testing::fig3();
+  scenario.poses.resize(1);
+  scenario.duration = 1.0;
+  const RunResult result = run_scenario(scenario);
+  EXPECT_FALSE(result.metrics.min_separation.has_value());  // null, not a 0 m "collision"
+}
+
+TEST(ScenarioLimits, RecordPeriodBelowTheCsvTimeResolutionIsRejected) {
+  const std::string text =
+      "duration: 0.001\ndt: 0.000001\nrecord: {every: 0.000002}\n"
+      "robots: {poses: [[0, 0, 0]]}\n";
+  try {
+    load_scenario_text(text, "tiny.yaml");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tiny.yaml:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("record.every"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ TEST(TrajectoryCsv, HasTheDesignHeaderAndRoundTrips) {
   write_trajectory_csv(two_robots(), out);
   const std::string text = out.str();
   EXPECT_EQ(text.substr(0, text.find('\n')), "t,robot,x,y,theta,u,omega,mode,u_cmd,omega_cmd,slip");
-  EXPECT_NE(text.find("0.0500,0,1.100000,2.000000,0.500000,1.000000,0.100000,avoid"),
+  EXPECT_NE(text.find("0.050000,0,1.100000,2.000000,0.500000,1.000000,0.100000,avoid"),
             std::string::npos);
   EXPECT_EQ(text.find("-0.000000"), std::string::npos);  // no negative zero
   const Recording back = read_trajectory_csv(write_temp("swarmbox_rt.csv", text).string());
