@@ -21,7 +21,9 @@ struct CheckCommandOptions {
 
 namespace {
 
-const char* yes_no(bool value) { return value ? "yes" : "no"; }
+const char* yes_no(bool value) {
+  return value ? "yes" : "no";
+}
 
 void check_command(const CheckCommandOptions& options) {
   std::vector<Override> overrides;
@@ -67,11 +69,13 @@ void setup_check(CLI::App& app) {
       "Parse and validate scenario files without running them; report whether the graph meets "
       "the paper's Assumption 1 (balanced, strongly connected) and warn about infeasible "
       "formations. Exit code 2 if any file is invalid.");
-  check->add_option("SCENARIO", options->scenarios,
-                    "Scenario files or shipped names (see `swarmbox list`)")
+  check
+      ->add_option("SCENARIO", options->scenarios,
+                   "Scenario files or shipped names (see `swarmbox list`)")
       ->required();
-  check->add_option("--set", options->sets,
-                    "Override a value in every file before checking, repeatable")
+  check
+      ->add_option("--set", options->sets,
+                   "Override a value in every file before checking, repeatable")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   check->add_option("--physics", options->physics, "Backend to check for, overriding the files")

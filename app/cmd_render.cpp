@@ -27,8 +27,9 @@ namespace {
 void render_command(const RenderCommandOptions& options) {
   const fs::path dir(options.run_dir);
   if (!fs::is_directory(dir))
-    throw InputError(options.run_dir + ": no such run folder (expected the output folder of "
-                                       "`swarmbox run`, with trajectory.csv and scenario.yaml)");
+    throw InputError(options.run_dir +
+                     ": no such run folder (expected the output folder of "
+                     "`swarmbox run`, with trajectory.csv and scenario.yaml)");
   for (const char* file : {"trajectory.csv", "scenario.yaml"})
     if (!fs::is_regular_file(dir / file))
       throw InputError((dir / file).string() + ": missing; is " + options.run_dir +
@@ -70,11 +71,13 @@ void render_command(const RenderCommandOptions& options) {
 void setup_render(CLI::App& app) {
   auto options = std::make_shared<RenderCommandOptions>();
   CLI::App* render = app.add_subcommand(
-      "render", "Redraw a finished run's trajectory.png (and with --plots the time series) from "
-                "its folder, e.g. after changing the image size.");
+      "render",
+      "Redraw a finished run's trajectory.png (and with --plots the time series) from "
+      "its folder, e.g. after changing the image size.");
   render->add_option("RUN_DIR", options->run_dir, "Output folder of `swarmbox run`")->required();
-  render->add_option("-o,--output", options->output,
-                     "PNG file to write (default: RUN_DIR/trajectory.png)")
+  render
+      ->add_option("-o,--output", options->output,
+                   "PNG file to write (default: RUN_DIR/trajectory.png)")
       ->type_name("FILE");
   render->add_option("--width", options->width, "Image width, px")
       ->check(CLI::Range(64, 16384))

@@ -74,6 +74,9 @@ void run_command(const RunCommandOptions& options) {
 
   write_run_outputs(dir, scenario, result);
   std::string files = "trajectory.csv,summary.json,scenario.yaml";
+  // Figures of an earlier run in the same folder would no longer match its CSV.
+  for (const char* stale : {"trajectory.png", "formation_error.png", "headings.png"})
+    std::filesystem::remove(std::filesystem::path(dir) / stale);
   if (!options.no_png) {
     render::RenderOptions render_options;
     render_options.plots = options.plots;

@@ -12,15 +12,21 @@ namespace {
 
 const char* equation_of(Law law) {
   switch (law) {
-    case Law::rendezvous: return "(6)";
-    case Law::formation: return "(9)";
-    case Law::formation_travel: return "(11)";
-    case Law::invariant: return "(13)";
+    case Law::rendezvous:
+      return "(6)";
+    case Law::formation:
+      return "(9)";
+    case Law::formation_travel:
+      return "(11)";
+    case Law::invariant:
+      return "(13)";
   }
   return "";
 }
 
-render::Point point(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+render::Point point(const Eigen::Vector2d& p) {
+  return {p.x(), p.y()};
+}
 
 render::RenderObstacle box_polygon(Eigen::Vector2d center, Eigen::Vector2d size, double angle) {
   render::RenderObstacle box;
@@ -49,7 +55,9 @@ render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& met
         scene.obstacles.push_back(circle);
         break;
       }
-      case ObstacleShape::box: scene.obstacles.push_back(box_polygon(o.center, o.size, o.angle)); break;
+      case ObstacleShape::box:
+        scene.obstacles.push_back(box_polygon(o.center, o.size, o.angle));
+        break;
       case ObstacleShape::polygon: {
         render::RenderObstacle polygon;
         polygon.kind = render::RenderObstacle::Kind::polygon;
@@ -70,8 +78,10 @@ render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& met
   }
   scene.tolerance = metrics.tolerance;
   scene.convergence_time = metrics.convergence_time;
-  if (scenario.controller.law == Law::formation_travel) scene.heading_reference = scenario.controller.theta_d;
-  else if (scenario.controller.law != Law::invariant) scene.heading_reference = 0.0;
+  if (scenario.controller.law == Law::formation_travel)
+    scene.heading_reference = scenario.controller.theta_d;
+  else if (scenario.controller.law != Law::invariant)
+    scene.heading_reference = 0.0;
   return scene;
 }
 

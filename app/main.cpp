@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       "  swarmbox list                      the shipped scenarios\n"
       "  swarmbox run paper/fig3            writes out/fig3-formation-travel/\n"
       "  swarmbox run my.yaml --set controller.c=4 -o out/c4\n"
-       "  swarmbox sweep paper/fig3 --param controller.c=4,8 --seeds 4\n"
+      "  swarmbox sweep paper/fig3 --param controller.c=4,8 --seeds 4\n"
       "Exit codes: 0 success, 1 the run failed, 2 bad input (usage or scenario file).");
   try {
     app.parse(argc, argv);

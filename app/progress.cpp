@@ -13,7 +13,9 @@ ProgressBar::ProgressBar(std::string label, bool quiet)
       start_(std::chrono::steady_clock::now()),
       last_(start_ - std::chrono::seconds(1)) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+ProgressBar::~ProgressBar() {
+  finish();
+}
 
 void ProgressBar::update(double fraction, const std::string& detail) {
   if (!enabled_) return;

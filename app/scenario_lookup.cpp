@@ -64,8 +64,9 @@ std::string resolve_scenario(const std::string& name_or_path) {
     if (s.name == name_or_path || stem == name_or_path) return s.path;
     names += (names.empty() ? "" : ", ") + s.name;
   }
-  throw InputError(name_or_path + ": no such file, and no shipped scenario of that name" +
-                   (names.empty() ? std::string() : " (shipped: " + names + "; see `swarmbox list`)"));
+  throw InputError(
+      name_or_path + ": no such file, and no shipped scenario of that name" +
+      (names.empty() ? std::string() : " (shipped: " + names + "; see `swarmbox list`)"));
 }
 
 }  // namespace swarmbox::app

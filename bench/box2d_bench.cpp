@@ -13,9 +13,9 @@
 
 #include "sim/box2d_backend.hpp"
 #include "sim/box2d_convert.hpp"
-#include "sim/simulation.hpp"
 #include "sim/random.hpp"
 #include "sim/ray_sensor.hpp"
+#include "sim/simulation.hpp"
 
 namespace swarmbox {
 namespace {
@@ -176,9 +176,10 @@ void run(int robots, double scale) {
   const double whole_step = (cpu_seconds() - whole_start) / static_cast<double>(whole_run.steps);
 
   auto rate = [&](double seconds) { return n / seconds / 1e6; };
-  std::printf("%6d robots | CPU: whole step (k-nearest formation law + 36-ray sensor + avoidance) "
-              "%5.2f M robot-steps/s = %.2fx the bare Step\n",
-              n, rate(whole_step), whole_step / bare_step);
+  std::printf(
+      "%6d robots | CPU: whole step (k-nearest formation law + 36-ray sensor + avoidance) "
+      "%5.2f M robot-steps/s = %.2fx the bare Step\n",
+      n, rate(whole_step), whole_step / bare_step);
   std::printf(
       "%6d robots %4zu obstacles %5d steps | CPU: bare Step %5.2f, advance %5.2f, scan36 %5.2f, "
       "advance+scan %5.2f | wall: scan36 1 thread %5.2f, 2 threads %5.2f  [M robot-steps/s] | "

@@ -8,7 +8,9 @@ namespace swarmbox {
 
 namespace {
 
-Eigen::Vector2d heading_vector(double theta) { return {std::cos(theta), std::sin(theta)}; }
+Eigen::Vector2d heading_vector(double theta) {
+  return {std::cos(theta), std::sin(theta)};
+}
 
 /// phi_ij of eq. (4) on the branch the caller holds (see NeighbourObservation::bearing_branch).
 double phi_of(const RobotObservation& robot, const NeighbourObservation& neighbour,

@@ -99,7 +99,7 @@ class KinematicBackend final : public Backend {
         t = last ? dt : t + h;
         y_.swap(y_new_);
         k1_.swap(k7_);  // first same as last ...
-        if (jump) {  // ... unless a bearing jumped: then the law changes here
+        if (jump) {     // ... unless a bearing jumped: then the law changes here
           ++jumps;
           loop.rebranch(publish(y_, scratch_states_));
           evaluate(y_, loop, k1_);

@@ -15,14 +15,15 @@ struct Metrics {
   bool converged = false;
   std::optional<double> convergence_time;  ///< s; null if never converged
   double tolerance = 0.0;                  ///< m, the formation_error tolerance used
-  std::optional<double> min_separation;     ///< m, closest centre distance over the run; null for one robot
-  std::int64_t robot_contacts = 0;         ///< robot-robot begin-contact events
-  std::int64_t obstacle_contacts = 0;      ///< robot-obstacle begin-contact events
-  std::int64_t avoidance_switches = 0;     ///< mode changes, both directions, all robots
-  double time_in_avoidance = 0.0;          ///< robot.s
-  double centroid_speed = 0.0;             ///< m/s over the last 10 % of the run
-  double max_slip = 0.0;                   ///< m/s, largest lateral speed (box2d)
-  std::int64_t skid_events = 0;            ///< wheel grip saturations entered (box2d)
+  std::optional<double>
+      min_separation;               ///< m, closest centre distance over the run; null for one robot
+  std::int64_t robot_contacts = 0;  ///< robot-robot begin-contact events
+  std::int64_t obstacle_contacts = 0;   ///< robot-obstacle begin-contact events
+  std::int64_t avoidance_switches = 0;  ///< mode changes, both directions, all robots
+  double time_in_avoidance = 0.0;       ///< robot.s
+  double centroid_speed = 0.0;          ///< m/s over the last 10 % of the run
+  double max_slip = 0.0;                ///< m/s, largest lateral speed (box2d)
+  std::int64_t skid_events = 0;         ///< wheel grip saturations entered (box2d)
 };
 
 /// A metric as a name and a number (null = absent); booleans are 0/1.

@@ -18,8 +18,8 @@ const char* to_string(Mode mode) {
 
 namespace {
 
-// Fixed precision: 1 us in time, 1 um in position, 1 urad in angle; enough for any plot or metric and the
-// same bytes for the same doubles. -0 is printed as 0 so that sign noise never shows.
+// Fixed precision: 1 us in time, 1 um in position, 1 urad in angle; enough for any plot or metric
+// and the same bytes for the same doubles. -0 is printed as 0 so that sign noise never shows.
 void append_fixed(std::string& line, double value, int decimals) {
   char buffer[64];
   if (!std::isfinite(value)) value = 0.0;  // unreachable: the run guards against non-finite state

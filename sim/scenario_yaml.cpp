@@ -578,8 +578,10 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   }
   if (s.record.every < 1e-5 && s.record.every >= s.dt) {
     if (const auto every = lookup(top.get("record"), "every"))
-      problems.report(*every, "expected record.every >= 1e-05 s (trajectory.csv gives t to the "
-                              "microsecond), got " + number_text(s.record.every));
+      problems.report(*every,
+                      "expected record.every >= 1e-05 s (trajectory.csv gives t to the "
+                      "microsecond), got " +
+                          number_text(s.record.every));
   }
   if (s.record.every < s.dt) {
     if (const auto every = lookup(top.get("record"), "every")) {

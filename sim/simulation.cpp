@@ -187,8 +187,8 @@ class Simulation {
                            scenario.avoidance.r_exit.value_or(scenario.avoidance.r_detection),
                            scenario.avoidance.min_dwell},
         tolerance_(default_tolerance(scenario)),
-        sensor_stride_(std::max<std::int64_t>(
-            1, std::llround(scenario.sensor.period / scenario.dt))),
+        sensor_stride_(
+            std::max<std::int64_t>(1, std::llround(scenario.sensor.period / scenario.dt))),
         positions_(n_),
         headings_(n_),
         nearest_(n_, -1),

@@ -13,7 +13,9 @@ std::string format_number(double value) {
   return std::string(buffer, result.ptr);
 }
 
-std::string json_string(const std::string& text) { return json::quote(text); }
+std::string json_string(const std::string& text) {
+  return json::quote(text);
+}
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;

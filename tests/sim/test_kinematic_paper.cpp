@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/errors.hpp"
 #include "sim/formation_metrics.hpp"
 #include "sim/graph.hpp"
-#include "sim/errors.hpp"
 #include "sim/scenario_yaml.hpp"
 #include "sim/simulation.hpp"
 #include "tests/sim/paper_scenarios.hpp"
@@ -80,7 +80,7 @@ TEST(KinematicFig2, PrintedArctanBearingStacksTheRobotsOnAVerticalLine) {
   // One vertical line (the arctan jump at x_j = x_i keeps omega chattering, so the line is a
   // few centimetres wide) ...
   EXPECT_LT(x_hi - x_lo, 0.05);
-  EXPECT_GT(y_hi - y_lo, 1.0);   // ... not one point
+  EXPECT_GT(y_hi - y_lo, 1.0);  // ... not one point
   EXPECT_FALSE(result.metrics.converged);
 }
 
