@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -79,6 +80,11 @@ class ControlStage final : public ClosedLoop {
 
   void rebranch(std::span<const RobotState> states) override {
     if (scenario_.controller.law == Law::invariant) return;
+    if (scenario_.physics == Physics::box2d) {
+      // The law is evaluated once per period, at these very poses: no branch to hold.
+      branch_.assign(graph_.edge_count(), std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
     branch_.resize(graph_.edge_count());
     for (int i = 0; i < graph_.robot_count(); ++i) {
       const auto heard = graph_.neighbours(i);
