@@ -142,6 +142,17 @@ TEST_F(Fig7OnBox2d, ResultsDoNotDependOnTheSensorThreadCount) {
   EXPECT_EQ(trajectory_csv(*result_), trajectory_csv(run_scenario(one_thread)));
 }
 
+TEST_F(Fig7OnBox2d, ASlowerSensorChangesTheRunAndAPeriodOfOneStepDoesNot) {
+  Scenario every_step = *scenario_;
+  every_step.sensor.period = every_step.dt;  // one scan per control step: the default
+  EXPECT_EQ(trajectory_csv(*result_), trajectory_csv(run_scenario(every_step)));
+  Scenario slow = *scenario_;
+  slow.sensor.period = 0.2;  // 5 Hz: the supervisor sees a scan 20 steps old at worst
+  const RunResult slow_run = run_scenario(slow);
+  EXPECT_NE(trajectory_csv(*result_), trajectory_csv(slow_run));
+  EXPECT_NE(result_->metrics.avoidance_switches, slow_run.metrics.avoidance_switches);
+}
+
 // RaySensor only splits a scan across threads above a few hundred robots, so the check above
 // alone would pass even if threading broke. The same obstacles with 600 generated robots and
 // sensor noise do use both threads.
