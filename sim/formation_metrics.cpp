@@ -107,8 +107,7 @@ std::vector<double> formation_error_series(const Scenario& scenario, const Recor
     if (scenario.controller.law == Law::invariant &&
         scenario.controller.sensing == Sensing::nearest) {
       grid.build(positions);
-      for (int i = 0; i < n; ++i)
-        if (grid.nearest(i, 1, {&nearest[i], 1}) == 0) nearest[i] = -1;
+      grid.nearest_of_each(nearest);
     }
     series.push_back(formation_error(scenario, graph, positions, nearest));
   }

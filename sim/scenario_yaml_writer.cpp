@@ -1,9 +1,9 @@
 // write_scenario_yaml: the fully resolved scenario as YAML, every key written, doubles in their
 // shortest round-trip form, so that loading the text gives back the same Scenario.
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
+#include "sim/json.hpp"
 #include "sim/number_text.hpp"
 #include "sim/scenario_yaml.hpp"
 
@@ -21,23 +21,9 @@ std::string vec2_text(const Eigen::Vector2d& v) {
   return text;
 }
 
-/// A double-quoted YAML string (control characters escaped).
+/// A double-quoted YAML string: a JSON string literal is one (YAML 1.2 reads \uXXXX escapes).
 std::string yaml_string(const std::string& text) {
-  std::string result = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      result += '\\';
-      result += c;
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
-      result += hex;
-    } else {
-      result += c;
-    }
-  }
-  return result + "\"";
+  return json::quote(text);
 }
 
 std::string optional_text(const std::optional<double>& value) {

@@ -212,6 +212,7 @@ class Simulation {
     recording_.formation_error.reserve(samples);
     recording_.samples.reserve(static_cast<std::size_t>(samples) * n_);
     read_positions();
+    find_nearest(/*graph_current=*/false);
     record(0.0);
   }
 
@@ -221,13 +222,8 @@ class Simulation {
 
     // 1. sense: neighbours over the graph, the nearest robot, the obstacle scan.
     graph_.update(positions_);
-    graph_positions_current_ = true;
+    find_nearest(/*graph_current=*/true);
     track_separation();  // of the state every robot senses
-    if (needs_nearest()) {
-      grid_.build(positions_);
-      for (int i = 0; i < n_; ++i)
-        if (grid_.nearest(i, 1, {&nearest_[i], 1}) == 0) nearest_[i] = -1;
-    }
     // A sensor slower than the control rate (sensor.period) keeps its last scan in between.
     if (sensor_ && step_ % sensor_stride_ == 0) sensor_->scan(states, step_, readings_);
 
@@ -259,12 +255,12 @@ class Simulation {
 
     // 5. record.
     read_positions();
-    graph_positions_current_ = false;
     if (step_ % scenario_.record_stride() == 0 || step_ == scenario_.step_count())
       record(static_cast<double>(step_) * dt);
   }
 
   RunResult finish(double wall_seconds) {
+    find_nearest(/*graph_current=*/false);
     track_separation();  // the final state, which no sense stage saw
     RunResult result;
     result.steps = step_;
@@ -289,11 +285,6 @@ class Simulation {
   }
 
  private:
-  bool needs_nearest() const {
-    return scenario_.controller.law == Law::invariant &&
-           scenario_.controller.sensing == Sensing::nearest;
-  }
-
   void read_positions() {
     const std::span<const RobotState> states = backend_->states();
     for (int i = 0; i < n_; ++i) {
@@ -307,28 +298,30 @@ class Simulation {
     }
   }
 
-  /// min_separation every step, and for the kinematic backend the overlap contacts. A k-nearest
-  /// graph has just found every robot's nearest robot (its first neighbour, for these same
-  /// positions), so then no second search is made.
-  void track_separation() {
-    if (n_ < 2) return;
-    const bool graph_knows =
-        scenario_.graph.kind == GraphKind::k_nearest && graph_positions_current_;
-    if (graph_knows) {
-      for (int i = 0; i < n_; ++i)
-        min_separation_ =
-            std::min(min_separation_, (positions_[i] - positions_[graph_.neighbours(i)[0]]).norm());
+  /// nearest_[i] = robot i's nearest robot at positions_ (-1 for a lone robot), for the
+  /// invariant law's nearest sensing, formation_error and min_separation. A k-nearest graph just
+  /// built from these positions already knows it (its first neighbour); else one grid search.
+  void find_nearest(bool graph_current) {
+    grid_current_ = false;
+    if (graph_current && scenario_.graph.kind == GraphKind::k_nearest && n_ > 1) {
+      for (int i = 0; i < n_; ++i) nearest_[i] = graph_.neighbours(i)[0];
+      return;
     }
-    if (graph_knows && scenario_.physics != Physics::kinematic) return;
-    separation_grid_.build(positions_);
-    int nearest = -1;
-    if (!graph_knows)
-      for (int i = 0; i < n_; ++i)
-        if (separation_grid_.nearest(i, 1, {&nearest, 1}) == 1)
-          min_separation_ = std::min(min_separation_, (positions_[i] - positions_[nearest]).norm());
-    if (scenario_.physics == Physics::kinematic)
-      overlaps_.update(separation_grid_, positions_, 2.0 * scenario_.model.radius,
-                       overlap_contacts_);
+    grid_.build(positions_);
+    grid_current_ = true;
+    grid_.nearest_of_each(nearest_);
+  }
+
+  /// min_separation from nearest_, and for the kinematic backend the overlap contacts.
+  void track_separation() {
+    for (int i = 0; i < n_; ++i)
+      if (nearest_[i] >= 0)
+        min_separation_ =
+            std::min(min_separation_, (positions_[i] - positions_[nearest_[i]]).norm());
+    if (scenario_.physics != Physics::kinematic || n_ < 2) return;
+    if (!grid_current_) grid_.build(positions_);
+    grid_current_ = true;
+    overlaps_.update(grid_, positions_, 2.0 * scenario_.model.radius, overlap_contacts_);
   }
 
   void record(double t) {
@@ -347,11 +340,6 @@ class Simulation {
       sample.omega_cmd = step_ == 0 ? 0.0 : commands_[i].omega;
       sample.slip = s.slip;
       recording_.samples.push_back(sample);
-    }
-    if (needs_nearest() && step_ == 0) {
-      grid_.build(positions_);
-      for (int i = 0; i < n_; ++i)
-        if (grid_.nearest(i, 1, {&nearest_[i], 1}) == 0) nearest_[i] = -1;
     }
     recording_.formation_error.push_back(formation_error(scenario_, graph_, positions_, nearest_));
   }
@@ -393,10 +381,10 @@ class Simulation {
   std::vector<SupervisorState> supervisors_;
   std::vector<char> avoiding_;
   std::vector<Command> commands_;
-  SpatialGrid grid_, separation_grid_;
+  SpatialGrid grid_;
+  bool grid_current_ = false;  // grid_ was built from positions_ as they are now
   OverlapCounter overlaps_;
   double min_separation_ = std::numeric_limits<double>::infinity();
-  bool graph_positions_current_ = false;  // graph_ was built from positions_ as they are now
   std::int64_t overlap_contacts_ = 0;
   std::int64_t avoidance_switches_ = 0;
   double time_in_avoidance_ = 0.0;

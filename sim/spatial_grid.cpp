@@ -93,4 +93,9 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
   return found;
 }
 
+void SpatialGrid::nearest_of_each(std::span<int> out) const {
+  for (int i = 0; i < static_cast<int>(points_.size()); ++i)
+    if (nearest(i, 1, out.subspan(static_cast<std::size_t>(i), 1)) == 0) out[i] = -1;
+}
+
 }  // namespace swarmbox

@@ -22,6 +22,9 @@ class SpatialGrid {
   /// Writes min(k, n - 1) indices into `out` (which must hold k) and returns how many.
   int nearest(int index, int k, std::span<int> out) const;
 
+  /// out[i] = the nearest other point of every point i (ties: lower index), -1 with one point.
+  void nearest_of_each(std::span<int> out) const;
+
   /// Calls visit(j) for every other point j with ||p_j - p_index|| <= radius, in index order
   /// within a cell (deterministic).
   template <class Visit>
