@@ -18,6 +18,7 @@ find_package(box2d CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -27,6 +28,14 @@ add_library(swarmbox_warnings INTERFACE)
 target_compile_options(swarmbox_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${SWARMBOX_WERROR}>:-Werror>)
 
+include(cmake/SwarmboxLayers.cmake)
+# Fails the build when a file includes a layer it may not depend on (cmake/check_layers.cmake).
+add_custom_target(swarmbox_check_layers ALL
+  COMMAND ${CMAKE_COMMAND} -DTABLE=${PROJECT_BINARY_DIR}/layers.txt
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking the include direction of the layers"
+  VERBATIM)
+
 # Where shipped scenarios live, so `swarmbox run paper/fig3` works from any folder.
 set(SWARMBOX_SCENARIO_DIR "${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
@@ -34,6 +43,7 @@ add_subdirectory(controllers)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(app)
+swarmbox_write_layer_table(${PROJECT_BINARY_DIR}/layers.txt)
 
 if(SWARMBOX_BUILD_TESTS)
   enable_testing()

@@ -6,9 +6,9 @@
 #include "app/commands.hpp"
 #include "app/figures.hpp"
 #include "render/render.hpp"
-#include "sim/errors.hpp"
-#include "sim/formation_metrics.hpp"
-#include "sim/scenario_yaml.hpp"
+#include "sim/base/errors.hpp"
+#include "sim/run/formation_metrics.hpp"
+#include "sim/scenario/scenario_yaml.hpp"
 
 namespace fs = std::filesystem;
 

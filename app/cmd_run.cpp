@@ -10,9 +10,10 @@
 #include "app/figures.hpp"
 #include "app/progress.hpp"
 #include "app/scenario_lookup.hpp"
-#include "sim/errors.hpp"
-#include "sim/scenario_yaml.hpp"
-#include "sim/simulation.hpp"
+#include "sim/base/errors.hpp"
+#include "sim/run/output.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/scenario/scenario_yaml.hpp"
 
 namespace fs = std::filesystem;
 

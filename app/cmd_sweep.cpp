@@ -19,10 +19,10 @@
 #include "app/commands.hpp"
 #include "app/scenario_lookup.hpp"
 #include "app/sweep_figures.hpp"
-#include "sim/errors.hpp"
-#include "sim/sweep.hpp"
-#include "sim/sweep_runner.hpp"
-#include "sim/sweep_summary.hpp"
+#include "sim/base/errors.hpp"
+#include "sim/sweep/sweep.hpp"
+#include "sim/sweep/sweep_runner.hpp"
+#include "sim/sweep/sweep_summary.hpp"
 
 namespace swarmbox::app {
 

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "render/render_scene.hpp"
-#include "sim/metrics.hpp"
-#include "sim/recording.hpp"
-#include "sim/scenario.hpp"
+#include "sim/recording/recording.hpp"
+#include "sim/run/metrics.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace swarmbox::app {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 
 namespace fs = std::filesystem;
 

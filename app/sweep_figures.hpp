@@ -8,8 +8,8 @@
 
 #include "render/render_scene.hpp"
 #include "render/sweep_plot.hpp"
-#include "sim/sweep_plan.hpp"
-#include "sim/sweep_summary.hpp"
+#include "sim/sweep/sweep_plan.hpp"
+#include "sim/sweep/sweep_summary.hpp"
 
 namespace swarmbox::app {
 

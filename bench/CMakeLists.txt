@@ -1,11 +1,11 @@
 # Benchmarks: performance is measured here, never asserted in tests.
 add_executable(swarmbox_kinematic_bench kinematic_bench.cpp)
-target_link_libraries(swarmbox_kinematic_bench PRIVATE swarmbox_sim swarmbox_warnings)
+target_link_libraries(swarmbox_kinematic_bench PRIVATE swarmbox_run swarmbox_warnings)
 
 # Box2D backend and RaySensor throughput: `build/bench/swarmbox_box2d_bench [steps_scale]`.
 add_executable(swarmbox_box2d_bench box2d_bench.cpp)
 target_include_directories(swarmbox_box2d_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(swarmbox_box2d_bench PRIVATE swarmbox_sim box2d::box2d swarmbox_warnings)
+target_link_libraries(swarmbox_box2d_bench PRIVATE swarmbox_run box2d::box2d swarmbox_warnings)
 
 # Render time and memory of a 10,000-robot, 60 s run (a plain program: run it under
 # `/usr/bin/time -v` for the peak RSS).

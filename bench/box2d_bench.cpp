@@ -11,11 +11,11 @@
 #include <numbers>
 #include <vector>
 
-#include "sim/box2d_backend.hpp"
-#include "sim/box2d_convert.hpp"
-#include "sim/random.hpp"
-#include "sim/ray_sensor.hpp"
-#include "sim/simulation.hpp"
+#include "sim/base/random.hpp"
+#include "sim/physics/box2d/box2d_backend.hpp"
+#include "sim/physics/box2d/box2d_convert.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/sensing/ray_sensor.hpp"
 
 namespace swarmbox {
 namespace {

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <vector>
 
-#include "sim/random.hpp"
-#include "sim/simulation.hpp"
+#include "sim/base/random.hpp"
+#include "sim/run/simulation.hpp"
 
 using namespace swarmbox;
 

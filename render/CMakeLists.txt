@@ -1,25 +1,10 @@
-# Recording -> PNG. OSMesa + stb only; never links the physics (swarmbox_sim).
+# Recording -> PNG. OSMesa + stb only; never links the physics.
 # Recording -> draw list (phase_plot, time_series, figure; pure) -> triangles (tessellate) ->
 # pixels (raster + gl_context, the only file that touches GL) -> PNG (png, stb).
-add_library(swarmbox_render STATIC
-  colour.cpp
-  viewport.cpp
-  figure.cpp
-  phase_plot.cpp
-  time_series.cpp
-  simplify.cpp
-  tessellate.cpp
-  font.cpp
-  gl_context.cpp
-  raster.cpp
-  png.cpp
-  sweep_plot.cpp
-  render.cpp
-)
-target_include_directories(swarmbox_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(swarmbox_render
-  PUBLIC swarmbox_recording
-  PRIVATE PkgConfig::OSMESA PkgConfig::STB swarmbox_warnings)
+swarmbox_layer(render FOLDER render
+  SOURCES colour.cpp viewport.cpp figure.cpp phase_plot.cpp time_series.cpp simplify.cpp
+          tessellate.cpp font.cpp gl_context.cpp raster.cpp png.cpp sweep_plot.cpp render.cpp
+  LAYERS recording base PRIVATE PkgConfig::OSMESA PkgConfig::STB)
 
 # A small viewer for the renderer's own development: writes demo figures of a synthetic run.
 add_executable(swarmbox_render_demo render_demo.cpp)

@@ -8,7 +8,7 @@
 #include "render/figure.hpp"
 #include "render/robot_series.hpp"
 #include "render/simplify.hpp"
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 
 namespace swarmbox::render {
 

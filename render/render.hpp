@@ -13,7 +13,7 @@
 
 #include "render/image.hpp"
 #include "render/render_scene.hpp"
-#include "sim/recording.hpp"
+#include "sim/recording/recording.hpp"
 
 namespace swarmbox::render {
 

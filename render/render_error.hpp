@@ -2,7 +2,7 @@
 // RuntimeFailure, so main() turns it into exit code 1; bad options are InputError (exit 2).
 #pragma once
 
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 
 namespace swarmbox::render {
 

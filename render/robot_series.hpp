@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "sim/recording.hpp"
+#include "sim/recording/recording.hpp"
 
 namespace swarmbox::render {
 

@@ -10,7 +10,7 @@
 #include "render/phase_plot.hpp"
 #include "render/png.hpp"
 #include "render/raster.hpp"
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 
 namespace swarmbox::render {
 

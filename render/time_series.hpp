@@ -4,7 +4,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/render_scene.hpp"
-#include "sim/recording.hpp"
+#include "sim/recording/recording.hpp"
 
 namespace swarmbox::render {
 

@@ -4,7 +4,7 @@
 # one-node Slurm cluster the sweep-shard test uses.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
-  libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libstb-dev libyaml-cpp-dev
+  libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev fonts-dejavu-core)
 if [ "${SWARMBOX_WITH_SLURM:-0}" = 1 ]; then packages+=(slurm-wlm munge); fi
 missing=()

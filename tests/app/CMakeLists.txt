@@ -3,13 +3,13 @@ swarmbox_add_test(test_cli SOURCES test_cli.cpp test_cli_bad_input.cpp LIBS util
 add_dependencies(test_cli swarmbox)
 
 # Spawns the real binary, so it must exist before the test runs.
-swarmbox_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS swarmbox_sim)
+swarmbox_add_test(test_sweep_cli SOURCES test_sweep_cli.cpp LIBS swarmbox_sweep)
 add_dependencies(test_sweep_cli swarmbox)
 
 # The SweepSummary -> plot data conversion of app/sweep_figures.cpp (compiled in: app/ is no library).
 swarmbox_add_test(test_sweep_figures
   SOURCES test_sweep_figures.cpp ${PROJECT_SOURCE_DIR}/app/sweep_figures.cpp
-  LIBS swarmbox_sim swarmbox_render)
+  LIBS swarmbox_sweep swarmbox_render)
 
 # Sweep shards on a real one-node Slurm cluster (issue 5). Skipped (exit 77) where Slurm is not
 # installed or not root; CI installs it and sets SWARMBOX_REQUIRE_SLURM=1 so it must pass there.

@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/sweep_text.hpp"
+#include "sim/sweep/sweep_text.hpp"
 
 namespace fs = std::filesystem;
 using Strings = std::vector<std::string>;

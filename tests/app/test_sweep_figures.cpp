@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/sweep_results.hpp"
+#include "sim/sweep/sweep_results.hpp"
 
 namespace swarmbox::app {
 namespace {

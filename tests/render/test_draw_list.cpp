@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "render/time_series.hpp"
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 #include "test_recordings.hpp"
 
 namespace swarmbox::render {

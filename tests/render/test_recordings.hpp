@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "render/render_scene.hpp"
-#include "sim/recording.hpp"
+#include "sim/recording/recording.hpp"
 
 namespace swarmbox::render::testing {
 

@@ -16,7 +16,7 @@
 #include "render/png.hpp"
 #include "render/render_error.hpp"
 #include "render/time_series.hpp"
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 #include "test_recordings.hpp"
 
 namespace swarmbox::render {

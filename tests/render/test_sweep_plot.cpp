@@ -12,7 +12,7 @@
 
 #include "render/font.hpp"
 #include "render/png.hpp"
-#include "sim/errors.hpp"
+#include "sim/base/errors.hpp"
 
 namespace swarmbox::render {
 namespace {

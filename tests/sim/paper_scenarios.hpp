@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "sim/scenario.hpp"
+#include "sim/scenario/scenario.hpp"
 
 namespace swarmbox::testing {
 

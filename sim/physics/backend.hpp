@@ -1,0 +1,70 @@
+// The seam between the step loop and the physics. Two backends plug in here: `kinematic` (the
+// paper's model (1), integrated exactly) and `box2d` (bodies, wheels, contacts). The step loop
+// (simulation.cpp) owns sense and control; a backend does act + physics and reports state.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "sim/scenario/scenario.hpp"
+
+namespace swarmbox {
+
+/// A robot's state as the step loop and controllers see it (doubles, world frame).
+struct RobotState {
+  double x = 0.0;      ///< m
+  double y = 0.0;      ///< m
+  double theta = 0.0;  ///< rad, unwrapped (continuous through +-pi)
+  double u = 0.0;      ///< achieved forward speed, m/s
+  double omega = 0.0;  ///< achieved turn rate, rad/s
+  double slip = 0.0;   ///< achieved lateral speed at the body centre, m/s (0 for kinematic)
+};
+
+/// The law's output for one robot for one control period.
+struct Command {
+  double u = 0.0;      ///< m/s
+  double omega = 0.0;  ///< rad/s
+};
+
+/// The closed loop as a function of the robots' poses, for backends that integrate the law
+/// continuously inside a control period (kinematic). Neighbour sets and avoidance modes are
+/// those chosen in the step's sense stage; only the poses vary.
+class ClosedLoop {
+ public:
+  virtual ~ClosedLoop() = default;
+  /// Writes the command of every robot for poses (x, y, theta) given in `states`.
+  virtual void commands(std::span<const RobotState> states, std::span<Command> out) const = 0;
+  /// The loop holds the branch of its discontinuous terms (the jump of eq. (4)'s bearing when a
+  /// neighbour crosses a ray) so that it is smooth between rebranch() calls. An integrator asks
+  /// whether a jump is due at these poses, locates it in time, then takes it with rebranch().
+  /// Loops without discontinuous terms keep these defaults.
+  virtual bool jump_due(std::span<const RobotState> /*states*/) const { return false; }
+  virtual void rebranch(std::span<const RobotState> /*states*/) {}
+};
+
+/// Event counters a backend accumulates over the run.
+struct BackendCounters {
+  std::int64_t robot_contacts = 0;     ///< robot-robot begin-contacts
+  std::int64_t obstacle_contacts = 0;  ///< robot-obstacle (and wall) begin-contacts
+  std::int64_t skid_events = 0;        ///< wheels entering lateral-grip saturation
+  double max_slip = 0.0;               ///< m/s, largest lateral speed seen
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  /// State of every robot now (index = robot id).
+  virtual std::span<const RobotState> states() const = 0;
+  /// Act + physics: hold `commands` (computed from states() at the start of the step) for dt.
+  /// A backend may re-evaluate `loop` at intermediate poses (the kinematic one does).
+  virtual void advance(double dt, std::span<const Command> commands, ClosedLoop& loop) = 0;
+  virtual BackendCounters counters() const = 0;
+};
+
+/// The backend the scenario asks for (`physics`): kinematic/kinematic_backend.hpp or
+/// box2d/box2d_backend.hpp. Throws InputError when robots overlap each other or an obstacle at
+/// the start (box2d).
+std::unique_ptr<Backend> make_backend(const Scenario& scenario);
+
+}  // namespace swarmbox

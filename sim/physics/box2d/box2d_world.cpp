@@ -1,0 +1,178 @@
+#include "sim/physics/box2d/box2d_world.hpp"
+
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <string>
+
+#include "sim/base/errors.hpp"
+#include "sim/physics/box2d/box2d_convert.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+/// Surface friction of every fixture (sliding along a wall or another robot), 1.
+constexpr float kSurfaceFriction = 0.3f;
+
+std::string where(const Scenario& scenario, const std::string& key) {
+  return scenario.source.empty() ? key : scenario.source + ": " + key;
+}
+
+void check_model(const Scenario& scenario) {
+  const RobotModel& m = scenario.model;
+  const std::string key = where(scenario, "robots.model");
+  std::vector<std::string> problems;
+  auto positive = [&](double value, const char* name, const char* unit) {
+    if (!(value > 0.0) || !std::isfinite(value))
+      problems.push_back(key + "." + name + ": must be a finite number > 0 " + unit);
+  };
+  positive(m.radius, "radius", "m");
+  positive(m.wheel_base, "wheel_base", "m");
+  positive(m.mass, "mass", "kg");
+  positive(m.max_wheel_speed, "max_wheel_speed", "m/s");
+  positive(m.max_wheel_force, "max_wheel_force", "N");
+  if (!(m.lateral_friction >= 0.0) || !std::isfinite(m.lateral_friction))
+    problems.push_back(key + ".lateral_friction: must be a finite number >= 0");
+  if (!m.footprint.empty()) {
+    const PolygonSplit split = split_polygon(m.footprint);
+    if (!split.error.empty())
+      problems.push_back(key + ".footprint: " + split.error);
+    else if (split.pieces.size() != 1 || split.pieces[0].size() != m.footprint.size())
+      problems.push_back(key +
+                         ".footprint: must be a convex polygon of 3 to 8 vertices (no collinear "
+                         "vertices), got " +
+                         std::to_string(m.footprint.size()) + " vertices");
+  }
+  if (!problems.empty()) throw InputError(problems);
+}
+
+b2PolygonShape polygon_shape(const ConvexPiece& piece, const b2Vec2& origin) {
+  b2Vec2 points[kMaxPieceVertices];
+  for (int i = 0; i < piece.vertex_count; ++i)
+    points[i] = to_b2(piece.vertices[static_cast<std::size_t>(i)]) - origin;
+  b2PolygonShape shape;
+  shape.Set(points, piece.vertex_count);
+  return shape;
+}
+
+}  // namespace
+
+void ContactCounter::BeginContact(b2Contact* contact) {
+  const bool a_robot = contact->GetFixtureA()->GetFilterData().categoryBits == kRobotCategory;
+  const bool b_robot = contact->GetFixtureB()->GetFilterData().categoryBits == kRobotCategory;
+  if (a_robot && b_robot)
+    ++robot_contacts;
+  else if (a_robot || b_robot)
+    ++obstacle_contacts;
+}
+
+Box2dWorld::Box2dWorld(const Scenario& scenario) {
+  box2d_warm_up();  // before any world of this process steps, on whichever thread comes first
+  check_model(scenario);
+  pieces_ = scenario_pieces(scenario);
+  if (const auto problems = start_overlaps(scenario, pieces_); !problems.empty())
+    throw InputError(problems);
+
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  world_->SetContactListener(&contacts_);
+
+  // Static bodies: one per obstacle (or wall), one fixture per convex piece. Each body sits at
+  // its first piece's centre so fixture coordinates stay small (float precision).
+  b2FixtureDef obstacle_fixture;
+  obstacle_fixture.friction = kSurfaceFriction;
+  obstacle_fixture.restitution = 0.0f;
+  obstacle_fixture.filter.categoryBits = kObstacleCategory;
+  obstacle_fixture.filter.maskBits = kRobotCategory;
+  b2Body* body = nullptr;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    const ConvexPiece& piece = pieces_[i];
+    const bool same_body =
+        i > 0 && piece.wall == Wall::none && pieces_[i - 1].obstacle == piece.obstacle;
+    if (!same_body) {
+      b2BodyDef def;
+      def.type = b2_staticBody;
+      def.position = to_b2(piece.center);
+      body = world_->CreateBody(&def);
+    }
+    const b2Vec2 origin = body->GetPosition();
+    if (piece.kind == ConvexPiece::Kind::circle) {
+      b2CircleShape shape;
+      shape.m_p = to_b2(piece.center) - origin;
+      shape.m_radius = static_cast<float>(piece.radius);
+      obstacle_fixture.shape = &shape;
+      body->CreateFixture(&obstacle_fixture);
+    } else {
+      const b2PolygonShape shape = polygon_shape(piece, origin);
+      obstacle_fixture.shape = &shape;
+      body->CreateFixture(&obstacle_fixture);
+    }
+  }
+
+  // Robots: dynamic bodies whose fixture density gives the model's mass.
+  const RobotModel& model = scenario.model;
+  b2CircleShape circle;
+  circle.m_radius = static_cast<float>(model.radius);
+  b2PolygonShape footprint;
+  double area = std::numbers::pi * model.radius * model.radius;
+  if (!model.footprint.empty()) {
+    const ConvexPiece local = robot_footprint(model, Pose{});
+    footprint = polygon_shape(local, b2Vec2(0.0f, 0.0f));
+    area = 0.0;
+    for (int i = 0; i < local.vertex_count; ++i) {
+      const auto& a = local.vertices[static_cast<std::size_t>(i)];
+      const auto& b = local.vertices[static_cast<std::size_t>((i + 1) % local.vertex_count)];
+      area += 0.5 * (a.x() * b.y() - a.y() * b.x());
+    }
+  }
+  b2FixtureDef robot_fixture;
+  robot_fixture.shape = model.footprint.empty() ? static_cast<const b2Shape*>(&circle)
+                                                : static_cast<const b2Shape*>(&footprint);
+  robot_fixture.density = static_cast<float>(model.mass / area);
+  robot_fixture.friction = kSurfaceFriction;
+  robot_fixture.restitution = 0.0f;
+  robot_fixture.filter.categoryBits = kRobotCategory;
+  robot_fixture.filter.maskBits = kRobotCategory | kObstacleCategory;
+  robots_.reserve(scenario.poses.size());
+  for (std::size_t i = 0; i < scenario.poses.size(); ++i) {
+    const Pose& pose = scenario.poses[i];
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(static_cast<float>(pose.x), static_cast<float>(pose.y));
+    def.angle = static_cast<float>(pose.theta);
+    def.userData.pointer = static_cast<std::uintptr_t>(i + 1);
+    b2Body* robot = world_->CreateBody(&def);
+    robot_fixture.userData.pointer = static_cast<std::uintptr_t>(i + 1);
+    robot->CreateFixture(&robot_fixture);
+    robots_.push_back(robot);
+  }
+}
+
+Box2dWorld::~Box2dWorld() = default;
+
+void Box2dWorld::step(double h) {
+  world_->Step(static_cast<float>(h), kVelocityIterations, kPositionIterations);
+}
+
+void box2d_warm_up() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    b2World world(b2Vec2(0.0f, 0.0f));
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    b2Body* ground = world.CreateBody(&def);
+    b2PolygonShape box;
+    box.SetAsBox(1.0f, 1.0f);
+    ground->CreateFixture(&box, 0.0f);
+    def.type = b2_dynamicBody;
+    b2CircleShape circle;
+    circle.m_radius = 0.5f;
+    for (float x : {0.9f, 1.6f}) {  // overlaps the box and the other circle
+      def.position.Set(x, 0.0f);
+      world.CreateBody(&def)->CreateFixture(&circle, 1.0f);
+    }
+    world.Step(0.01f, kVelocityIterations, kPositionIterations);
+  });
+}
+
+}  // namespace swarmbox

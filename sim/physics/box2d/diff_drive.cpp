@@ -1,0 +1,124 @@
+#include "sim/physics/box2d/diff_drive.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "sim/physics/box2d/box2d_convert.hpp"
+
+namespace swarmbox {
+
+WheelSpeeds wheel_speeds(const Command& command, const RobotModel& model) {
+  const double half = 0.5 * model.wheel_base;
+  WheelSpeeds wheels{command.u - command.omega * half, command.u + command.omega * half};
+  const double fastest = std::max(std::abs(wheels.left), std::abs(wheels.right));
+  if (fastest > model.max_wheel_speed) {
+    const double scale = model.max_wheel_speed / fastest;
+    wheels.left *= scale;
+    wheels.right *= scale;
+  }
+  return wheels;
+}
+
+Command body_velocity(const WheelSpeeds& wheels, const RobotModel& model) {
+  return {0.5 * (wheels.left + wheels.right), (wheels.right - wheels.left) / model.wheel_base};
+}
+
+DiffDrive::DiffDrive(const RobotModel& model, int robot_count)
+    : model_(model), skidding_(2 * static_cast<std::size_t>(robot_count), 0) {}
+
+namespace {
+
+/// A body's heading frame and the velocity of its origin (the robot centre, the wheel axle's
+/// midpoint), which differs from the centre-of-mass velocity when the footprint's centroid is
+/// off the axle.
+struct Frame {
+  Eigen::Vector2d heading;   // unit, along the body x axis
+  Eigen::Vector2d left;      // unit, the body's left normal
+  Eigen::Vector2d offset;    // origin - centre of mass, world frame, m
+  Eigen::Vector2d velocity;  // of the origin, m/s
+  double omega;              // rad/s
+};
+
+Frame frame_of(const b2Body& body) {
+  const b2Rot& q = body.GetTransform().q;
+  Frame f;
+  f.heading = {static_cast<double>(q.c), static_cast<double>(q.s)};
+  f.left = {-f.heading.y(), f.heading.x()};
+  f.offset = to_eigen(body.GetPosition() - body.GetWorldCenter());
+  f.omega = static_cast<double>(body.GetAngularVelocity());
+  f.velocity =
+      to_eigen(body.GetLinearVelocity()) + f.omega * Eigen::Vector2d(-f.offset.y(), f.offset.x());
+  return f;
+}
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+}  // namespace
+
+void DiffDrive::apply_traction(std::span<b2Body* const> bodies, std::span<const Command> commands,
+                               double h) {
+  assert(bodies.size() == commands.size());
+  const double half = 0.5 * model_.wheel_base;
+  const double cap = model_.max_wheel_force;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    b2Body& body = *bodies[i];
+    const WheelSpeeds target = wheel_speeds(commands[i], model_);
+    // A resting robot told to rest stays asleep (Box2D skips sleeping bodies).
+    if (!body.IsAwake() && target.left == 0.0 && target.right == 0.0) continue;
+    const Frame f = frame_of(body);
+    // The wheels sit at +-b/2 along the left normal, so their forward speeds are u -+ omega b/2.
+    const double u = f.velocity.dot(f.heading);
+    const double left_speed = u - f.omega * half;
+    const double right_speed = u + f.omega * half;
+    // Forces (F_L, F_R) with (F_L + F_R) h / m = change of u and (F_R - F_L) (b/2) h / I =
+    // change of omega bring both wheels to their targets in one substep.
+    const double mass = static_cast<double>(body.GetMass());
+    const double inertia = static_cast<double>(body.GetInertia()) -
+                           mass * static_cast<double>(body.GetLocalCenter().LengthSquared());
+    const double du = 0.5 * ((target.left - left_speed) + (target.right - right_speed));
+    const double domega =
+        ((target.right - right_speed) - (target.left - left_speed)) / model_.wheel_base;
+    const double sum = mass * du / h;
+    const double difference = inertia * domega / (half * h);
+    const double left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
+    const double right_force = std::clamp(0.5 * (sum + difference), -cap, cap);
+    // Both wheel forces as one force at the centre of mass plus their torque about it.
+    const Eigen::Vector2d total = (left_force + right_force) * f.heading;
+    const double torque = (right_force - left_force) * half + cross(f.offset, total);
+    body.ApplyForceToCenter(to_b2(total), true);
+    body.ApplyTorque(static_cast<float>(torque), true);
+  }
+}
+
+void DiffDrive::apply_grip(std::span<b2Body* const> bodies, double h) {
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    b2Body& body = *bodies[i];
+    if (!body.IsAwake()) continue;
+    const Frame f = frame_of(body);
+    const double share = 0.5 * static_cast<double>(body.GetMass());     // each wheel's load share
+    const double cap = model_.lateral_friction * share * kGravity * h;  // N s per wheel
+    // The wheels are offset along the normal, so rotation moves them only forward: both see
+    // the origin's sideways speed, and each cancels its share of it.
+    const double sideways = f.velocity.dot(f.left);
+    const double wanted = -share * sideways;
+    const bool saturated = std::abs(wanted) > cap;
+    const double impulse = 2.0 * std::clamp(wanted, -cap, cap);
+    for (int wheel = 0; wheel < 2; ++wheel) {
+      std::uint8_t& skidding = skidding_[2 * i + static_cast<std::size_t>(wheel)];
+      if (saturated && !skidding) ++skid_events_;
+      skidding = saturated;
+    }
+    if (impulse != 0.0) {
+      body.ApplyLinearImpulseToCenter(to_b2(impulse * f.left), false);
+      if (f.offset.squaredNorm() > 0.0)
+        body.ApplyAngularImpulse(static_cast<float>(cross(f.offset, impulse * f.left)), false);
+    }
+    const double slip = std::abs(sideways + impulse / (2.0 * share));
+    max_slip_ = std::max(max_slip_, slip);
+  }
+}
+
+}  // namespace swarmbox

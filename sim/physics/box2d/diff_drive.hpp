@@ -1,0 +1,59 @@
+// DiffDrive: a differential-drive robot's two force-limited wheels acting on its Box2D body.
+//
+// Each physics substep of h seconds:
+//   1. traction (before the world step): at each wheel, at +-b/2 along the body's left normal, a
+//      force along the heading that would bring that wheel's forward speed to its target in one
+//      substep (solving the body's mass and inertia together), capped at max_wheel_force;
+//   2. grip (after the world step): at each wheel an impulse along the normal that cancels the
+//      wheel's sideways speed, capped at lateral_friction * (m/2) * g * h — the nonholonomic
+//      constraint; past the cap the wheel skids and a skid event is counted when it starts.
+#pragma once
+
+#include <box2d/box2d.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sim/physics/backend.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace swarmbox {
+
+/// Standard gravity for the wheels' normal load, m/s^2.
+inline constexpr double kGravity = 9.81;
+
+/// Wheel rim speeds, m/s.
+struct WheelSpeeds {
+  double left = 0.0;
+  double right = 0.0;
+};
+
+/// v_L = u - omega b/2, v_R = u + omega b/2, both scaled down together when either exceeds
+/// max_wheel_speed, so the curvature omega/u of the command is kept.
+WheelSpeeds wheel_speeds(const Command& command, const RobotModel& model);
+
+/// The body velocity (u, omega) the wheel speeds give.
+Command body_velocity(const WheelSpeeds& wheels, const RobotModel& model);
+
+class DiffDrive {
+ public:
+  DiffDrive(const RobotModel& model, int robot_count);
+
+  /// Stage 1 of a substep: traction forces toward the commanded wheel speeds.
+  void apply_traction(std::span<b2Body* const> bodies, std::span<const Command> commands, double h);
+  /// Stage 2 of a substep, after the world step: lateral grip impulses (and skid counting).
+  void apply_grip(std::span<b2Body* const> bodies, double h);
+
+  std::int64_t skid_events() const { return skid_events_; }
+  /// Largest sideways speed left at a body centre after grip, m/s.
+  double max_slip() const { return max_slip_; }
+
+ private:
+  RobotModel model_;
+  std::vector<std::uint8_t> skidding_;  ///< per wheel (2 per robot): grip saturated last substep
+  std::int64_t skid_events_ = 0;
+  double max_slip_ = 0.0;
+};
+
+}  // namespace swarmbox

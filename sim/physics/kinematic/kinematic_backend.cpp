@@ -1,0 +1,214 @@
+// The kinematic backend: the paper's unicycle model (1),
+//   x' = u cos(theta),  y' = u sin(theta),  theta' = omega,
+// with the control law evaluated continuously (closed loop), as in the paper's analysis. Each
+// control period is integrated by an adaptive Dormand-Prince 5(4) method, so the stiff start of
+// REPRODUCTION.md #7 (|u| of tens of m/s, k_d down to -e^c) is taken in as many small internal
+// steps as accuracy needs while calm stretches take one step per period. No contacts, no
+// saturation unless `kinematic.saturate` asks for the wheel-speed limit of the robot model.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim/base/errors.hpp"
+#include "sim/physics/kinematic/kinematic_backend.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+// Dormand-Prince 5(4) tableau.
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                 a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+                 b6 = 11.0 / 84;
+// Error weights: b - b_hat (the 4th-order solution).
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                 e6 = 22.0 / 525, e7 = -1.0 / 40;
+static_assert(c2 > 0 && c3 > 0 && c4 > 0 && c5 > 0);  // stages are only used through a_ij
+
+/// Bearing jumps per control period that are located in time (see advance()).
+constexpr int kLocatedJumpsPerPeriod = 2;
+
+/// Internal steps allowed in one control period before the run is declared too stiff.
+constexpr int kMaxInternalSteps = 200000;
+
+class KinematicBackend final : public Backend {
+ public:
+  explicit KinematicBackend(const Scenario& scenario)
+      : n_(scenario.robot_count()),
+        tolerance_(scenario.kinematic.tolerance),
+        min_step_(scenario.kinematic.min_step),
+        locate_jumps_(scenario.robot_count() <= scenario.kinematic.locate_jumps_up_to),
+        saturate_(scenario.kinematic.saturate),
+        half_wheel_base_(0.5 * scenario.model.wheel_base),
+        max_wheel_speed_(scenario.model.max_wheel_speed),
+        h_(scenario.dt) {
+    const std::size_t size = 3 * static_cast<std::size_t>(n_);
+    y_.resize(size);
+    for (auto* k : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_}) k->resize(size);
+    states_.resize(n_);
+    scratch_states_.resize(n_);
+    commands_.resize(n_);
+    for (int i = 0; i < n_; ++i) {
+      const Pose& p = scenario.poses[i];
+      y_[3 * i] = p.x;
+      y_[3 * i + 1] = p.y;
+      y_[3 * i + 2] = p.theta;
+      states_[i] = {p.x, p.y, p.theta, 0.0, 0.0, 0.0};
+    }
+  }
+
+  std::span<const RobotState> states() const override { return states_; }
+
+  BackendCounters counters() const override { return {}; }
+
+  void advance(double dt, std::span<const Command> commands, ClosedLoop& loop) override {
+    // k1 at the period's start is the command the step loop already computed.
+    for (int i = 0; i < n_; ++i) derivative(i, commands[i], y_, k1_);
+    double t = 0.0;
+    int steps = 0;
+    int jumps = 0;
+    while (t < dt) {
+      if (++steps > kMaxInternalSteps)
+        throw RuntimeFailure("kinematic integrator needed more than " +
+                             std::to_string(kMaxInternalSteps) +
+                             " internal steps in one control period: the closed loop is too "
+                             "stiff (try a smaller controller.c or set controller.gain_limit)");
+      const bool last = t + h_ >= dt * (1.0 - 1e-12);
+      const double h = last ? dt - t : h_;
+      double error = try_step(h, loop);
+      // A bearing jump inside this step: shrink the step until the jump is located to within
+      // min_step, then take it between two steps (event location by bisection). A law that
+      // chatters on its discontinuity would ask for this at every step, so only the first
+      // kLocatedJumpsPerPeriod jumps of a period are located; later ones happen at step ends.
+      // In a large swarm some bearing jumps in nearly every step, and locating each would hold
+      // the whole swarm's step at min_step: there (more than locate_jumps_up_to robots) jumps
+      // are taken at internal step ends, as a sampled controller would take them.
+      const bool jump = error <= 1.0 && loop.jump_due(publish(y_new_, scratch_states_));
+      if (jump && locate_jumps_ && h > min_step_ && jumps < kLocatedJumpsPerPeriod)
+        error = 2.0;  // reject; the step halves towards the jump
+      if (error <= 1.0 || h <= min_step_) {
+        t = last ? dt : t + h;
+        y_.swap(y_new_);
+        k1_.swap(k7_);  // first same as last ...
+        if (jump) {     // ... unless a bearing jumped: then the law changes here
+          ++jumps;
+          loop.rebranch(publish(y_, scratch_states_));
+          evaluate(y_, loop, k1_);
+        }
+        // A last step cut short to end the period must not shrink the carried step size.
+        const double proposal = std::min(next_step(h, error), dt);
+        h_ = last ? std::max(std::min(h_, dt), proposal) : proposal;
+      } else if (jump) {
+        h_ = std::max(0.5 * h, min_step_);
+      } else {
+        h_ = std::max(next_step(h, error), min_step_);
+      }
+    }
+    // Publish the state; the achieved velocities are the closed-loop command at the new state.
+    for (int i = 0; i < n_; ++i) {
+      const double x = y_[3 * i], y = y_[3 * i + 1], theta = y_[3 * i + 2];
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(theta))
+        throw RuntimeFailure("robot " + std::to_string(i) + " reached a non-finite state");
+      const double u = std::cos(theta) * k1_[3 * i] + std::sin(theta) * k1_[3 * i + 1];
+      states_[i] = {x, y, theta, u, k1_[3 * i + 2], 0.0};
+    }
+  }
+
+ private:
+  Command limited(Command c) const {
+    if (!saturate_) return c;
+    // Wheel speeds v = u -+ omega b/2, scaled together to keep the curvature.
+    const double largest = std::abs(c.u) + std::abs(c.omega) * half_wheel_base_;
+    if (largest > max_wheel_speed_) {
+      const double scale = max_wheel_speed_ / largest;
+      c.u *= scale;
+      c.omega *= scale;
+    }
+    return c;
+  }
+
+  void derivative(int i, Command c, const std::vector<double>& y, std::vector<double>& out) const {
+    c = limited(c);
+    const double theta = y[3 * i + 2];
+    out[3 * i] = c.u * std::cos(theta);
+    out[3 * i + 1] = c.u * std::sin(theta);
+    out[3 * i + 2] = c.omega;
+  }
+
+  std::span<const RobotState> publish(const std::vector<double>& y,
+                                      std::vector<RobotState>& out) const {
+    for (int i = 0; i < n_; ++i) out[i] = {y[3 * i], y[3 * i + 1], y[3 * i + 2], 0.0, 0.0, 0.0};
+    return out;
+  }
+
+  void evaluate(const std::vector<double>& y, const ClosedLoop& loop, std::vector<double>& out) {
+    loop.commands(publish(y, scratch_states_), commands_);
+    for (int i = 0; i < n_; ++i) derivative(i, commands_[i], y, out);
+  }
+
+  /// One Dormand-Prince step of size h from y_ (k1_ known); fills y_new_ and k7_ and returns
+  /// the scaled error norm (<= 1 accepts).
+  double try_step(double h, ClosedLoop& loop) {
+    const std::size_t size = y_.size();
+    for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + h * a21 * k1_[s];
+    evaluate(stage_, loop, k2_);
+    for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + h * (a31 * k1_[s] + a32 * k2_[s]);
+    evaluate(stage_, loop, k3_);
+    for (std::size_t s = 0; s < size; ++s)
+      stage_[s] = y_[s] + h * (a41 * k1_[s] + a42 * k2_[s] + a43 * k3_[s]);
+    evaluate(stage_, loop, k4_);
+    for (std::size_t s = 0; s < size; ++s)
+      stage_[s] = y_[s] + h * (a51 * k1_[s] + a52 * k2_[s] + a53 * k3_[s] + a54 * k4_[s]);
+    evaluate(stage_, loop, k5_);
+    for (std::size_t s = 0; s < size; ++s)
+      stage_[s] =
+          y_[s] + h * (a61 * k1_[s] + a62 * k2_[s] + a63 * k3_[s] + a64 * k4_[s] + a65 * k5_[s]);
+    evaluate(stage_, loop, k6_);
+    for (std::size_t s = 0; s < size; ++s)
+      y_new_[s] = y_[s] + h * (b1 * k1_[s] + b3 * k3_[s] + b4 * k4_[s] + b5 * k5_[s] + b6 * k6_[s]);
+    evaluate(y_new_, loop, k7_);
+    double error = 0.0;
+    for (std::size_t s = 0; s < size; ++s) {
+      const double e =
+          h * (e1 * k1_[s] + e3 * k3_[s] + e4 * k4_[s] + e5 * k5_[s] + e6 * k6_[s] + e7 * k7_[s]);
+      const double scale = tolerance_ * (1.0 + std::max(std::abs(y_[s]), std::abs(y_new_[s])));
+      error = std::max(error, std::abs(e) / scale);
+    }
+    if (!std::isfinite(error)) return 1e10;  // reject and shrink
+    return error;
+  }
+
+  static double next_step(double h, double error) {
+    const double factor = error == 0.0 ? 5.0 : 0.9 * std::pow(error, -0.2);
+    return h * std::clamp(factor, 0.2, 5.0);
+  }
+
+  int n_;
+  double tolerance_;
+  double min_step_;
+  bool locate_jumps_;
+  bool saturate_;
+  double half_wheel_base_;
+  double max_wheel_speed_;
+  double h_;  // internal step carried from period to period, s
+  std::vector<double> y_, y_new_, stage_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
+  std::vector<RobotState> states_, scratch_states_;
+  std::vector<Command> commands_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_kinematic_backend(const Scenario& scenario) {
+  return std::make_unique<KinematicBackend>(scenario);
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,161 @@
+#include "sim/recording/recording.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "sim/base/errors.hpp"
+
+namespace swarmbox {
+
+const char* const kTrajectoryCsvHeader = "t,robot,x,y,theta,u,omega,mode,u_cmd,omega_cmd,slip";
+
+const char* to_string(Mode mode) {
+  return mode == Mode::avoid ? "avoid" : "formation";
+}
+
+namespace {
+
+// Fixed precision: 1 us in time, 1 um in position, 1 urad in angle; enough for any plot or metric
+// and the same bytes for the same doubles. -0 is printed as 0 so that sign noise never shows.
+void append_fixed(std::string& line, double value, int decimals) {
+  char buffer[64];
+  if (!std::isfinite(value)) value = 0.0;  // unreachable: the run guards against non-finite state
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  std::string_view text(buffer, static_cast<std::size_t>(result.ptr - buffer));
+  bool all_zero = true;
+  for (char ch : text)
+    if (ch != '-' && ch != '0' && ch != '.') all_zero = false;
+  if (all_zero && !text.empty() && text.front() == '-') text.remove_prefix(1);
+  line.append(text);
+}
+
+}  // namespace
+
+void write_trajectory_csv(const Recording& recording, std::ostream& out) {
+  out << kTrajectoryCsvHeader << '\n';
+  std::string line;
+  for (int k = 0; k < recording.sample_count(); ++k) {
+    for (int i = 0; i < recording.robot_count; ++i) {
+      const RobotSample& s = recording.at(k, i);
+      line.clear();
+      append_fixed(line, recording.time[k], 6);
+      line += ',';
+      line += std::to_string(i);
+      for (double value : {s.x, s.y, s.theta, s.u, s.omega}) {
+        line += ',';
+        append_fixed(line, value, 6);
+      }
+      line += ',';
+      line += to_string(s.mode);
+      for (double value : {s.u_cmd, s.omega_cmd, s.slip}) {
+        line += ',';
+        append_fixed(line, value, 6);
+      }
+      line += '\n';
+      out << line;
+    }
+  }
+}
+
+namespace {
+
+std::vector<std::string_view> split_commas(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string_view::npos ? comma : comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+double parse_number(std::string_view field, const std::string& where) {
+  double value = 0.0;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (result.ec != std::errc() || result.ptr != field.data() + field.size() ||
+      !std::isfinite(value))
+    throw InputError(where + ": expected a number, got \"" + std::string(field) + "\"");
+  return value;
+}
+
+}  // namespace
+
+Recording read_trajectory_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the trajectory file");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path + ":1: empty file, expected a CSV header");
+  const std::vector<std::string_view> header = split_commas(line);
+  const std::vector<std::string_view> expected = split_commas(kTrajectoryCsvHeader);
+  if (header.size() < 8)
+    throw InputError(path + ":1: not a swarmbox trajectory.csv (header \"" + line + "\")");
+  for (std::size_t c = 0; c < 8; ++c)
+    if (header[c] != expected[c])
+      throw InputError(path + ":1: column " + std::to_string(c + 1) + " should be \"" +
+                       std::string(expected[c]) + "\", got \"" + std::string(header[c]) + "\"");
+  const bool has_extras = header.size() >= expected.size();
+
+  Recording recording;
+  int line_number = 1;
+  double current_time = -1.0;
+  int robot_count = -1;
+  int robots_in_sample = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(line_number);
+    const std::vector<std::string_view> fields = split_commas(line);
+    if (fields.size() < 8)
+      throw InputError(where + ": expected at least 8 fields, got " +
+                       std::to_string(fields.size()));
+    const double t = parse_number(fields[0], where);
+    const int robot = static_cast<int>(parse_number(fields[1], where));
+    if (robot == 0) {
+      if (current_time >= 0.0 && robot_count < 0) robot_count = robots_in_sample;
+      if (robot_count >= 0 && current_time >= 0.0 && robots_in_sample != robot_count)
+        throw InputError(where + ": sample at t=" + std::to_string(current_time) + " has " +
+                         std::to_string(robots_in_sample) + " robots, expected " +
+                         std::to_string(robot_count));
+      recording.time.push_back(t);
+      current_time = t;
+      robots_in_sample = 0;
+    }
+    if (robot != robots_in_sample)
+      throw InputError(where + ": expected robot " + std::to_string(robots_in_sample) + ", got " +
+                       std::to_string(robot));
+    ++robots_in_sample;
+    RobotSample s;
+    s.x = parse_number(fields[2], where);
+    s.y = parse_number(fields[3], where);
+    s.theta = parse_number(fields[4], where);
+    s.u = parse_number(fields[5], where);
+    s.omega = parse_number(fields[6], where);
+    if (fields[7] == "avoid")
+      s.mode = Mode::avoid;
+    else if (fields[7] == "formation")
+      s.mode = Mode::formation;
+    else
+      throw InputError(where + ": mode must be formation or avoid, got \"" +
+                       std::string(fields[7]) + "\"");
+    if (has_extras && fields.size() >= expected.size()) {
+      s.u_cmd = parse_number(fields[8], where);
+      s.omega_cmd = parse_number(fields[9], where);
+      s.slip = parse_number(fields[10], where);
+    }
+    recording.samples.push_back(s);
+  }
+  if (recording.time.empty()) throw InputError(path + ": no samples in the trajectory file");
+  if (robot_count < 0) robot_count = robots_in_sample;
+  if (robots_in_sample != robot_count)
+    throw InputError(path + ":" + std::to_string(line_number) + ": last sample is incomplete");
+  recording.robot_count = robot_count;
+  return recording;
+}
+
+}  // namespace swarmbox

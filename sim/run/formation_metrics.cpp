@@ -1,0 +1,124 @@
+#include "sim/run/formation_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "controllers/laws.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+}  // namespace
+
+double group_diameter(std::span<const Eigen::Vector2d> points) {
+  if (points.size() < 2) return 0.0;
+  std::vector<Eigen::Vector2d> sorted(points.begin(), points.end());
+  std::sort(sorted.begin(), sorted.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  // Andrew's monotone chain.
+  std::vector<Eigen::Vector2d> hull(2 * sorted.size());
+  std::size_t k = 0;
+  for (const auto& p : sorted) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = sorted.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], sorted[i]) <= 0) --k;
+    hull[k++] = sorted[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  double best = 0.0;
+  for (std::size_t a = 0; a < hull.size(); ++a)
+    for (std::size_t b = a + 1; b < hull.size(); ++b)
+      best = std::max(best, (hull[a] - hull[b]).squaredNorm());
+  return std::sqrt(best);
+}
+
+double formation_error(const Scenario& scenario, const CommunicationGraph& graph,
+                       std::span<const Eigen::Vector2d> positions, std::span<const int> nearest) {
+  const ControllerSpec& controller = scenario.controller;
+  if (controller.law == Law::rendezvous) return group_diameter(positions);
+  double worst = 0.0;
+  const int n = static_cast<int>(positions.size());
+  if (controller.law == Law::invariant && controller.sensing == Sensing::nearest) {
+    const double spacing = std::sqrt(controller.c);
+    for (int i = 0; i < n && i < static_cast<int>(nearest.size()); ++i)
+      if (nearest[i] >= 0)
+        worst = std::max(worst, std::abs((positions[i] - positions[nearest[i]]).norm() - spacing));
+    return worst;
+  }
+  for (int i = 0; i < n; ++i) {
+    const auto heard = graph.neighbours(i);
+    const auto c = graph.edge_c(i);
+    for (std::size_t e = 0; e < heard.size(); ++e)
+      worst =
+          std::max(worst, std::abs((positions[i] - positions[heard[e]]).norm() - std::sqrt(c[e])));
+  }
+  return worst;
+}
+
+std::optional<double> heading_error(const Scenario& scenario, std::span<const double> headings) {
+  const Law law = scenario.controller.law;
+  if (law == Law::invariant) return std::nullopt;
+  const double reference = law == Law::formation_travel ? scenario.controller.theta_d : 0.0;
+  double worst = 0.0;
+  for (double theta : headings) worst = std::max(worst, std::abs(wrap_angle(theta - reference)));
+  return worst;
+}
+
+double default_tolerance(const Scenario& scenario) {
+  if (scenario.metrics.tolerance) return *scenario.metrics.tolerance;
+  if (scenario.controller.law == Law::rendezvous)
+    return scenario.physics == Physics::box2d ? 0.1 + 4.0 * scenario.model.radius : 0.01;
+  double spacing = std::sqrt(scenario.controller.c);
+  if (scenario.graph.kind == GraphKind::edges)
+    for (const Edge& e : scenario.graph.edges)
+      if (!std::isnan(e.spacing)) spacing = std::min(spacing, e.spacing);
+  return 0.05 * spacing;
+}
+
+std::optional<double> convergence_time(std::span<const double> times,
+                                       std::span<const double> errors, double tolerance) {
+  std::optional<double> since;
+  for (std::size_t k = times.size(); k-- > 0;) {
+    if (!(errors[k] <= tolerance)) break;
+    since = times[k];
+  }
+  return since;
+}
+
+std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording) {
+  CommunicationGraph graph(scenario);
+  const int n = recording.robot_count;
+  std::vector<Eigen::Vector2d> positions(n);
+  std::vector<int> nearest(n, -1);
+  SpatialGrid grid;
+  std::vector<double> series;
+  for (int k = 0; k < recording.sample_count(); ++k) {
+    for (int i = 0; i < n; ++i) positions[i] = {recording.at(k, i).x, recording.at(k, i).y};
+    graph.update(positions);
+    if (scenario.controller.law == Law::invariant &&
+        scenario.controller.sensing == Sensing::nearest) {
+      grid.build(positions);
+      grid.nearest_of_each(nearest);
+    }
+    series.push_back(formation_error(scenario, graph, positions, nearest));
+  }
+  return series;
+}
+
+double lyapunov_V(const CommunicationGraph& graph, std::span<const Eigen::Vector2d> positions) {
+  double v = 0.0;
+  for (int i = 0; i < graph.robot_count(); ++i)
+    for (int j : graph.neighbours(i)) v += 0.5 * (positions[i] - positions[j]).squaredNorm();
+  return v;
+}
+
+}  // namespace swarmbox

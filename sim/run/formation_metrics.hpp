@@ -1,0 +1,48 @@
+// How far the group is from what its law asks for (summary.json's formation_error and
+// heading_error), and the paper's Lyapunov function of Section III-B. Used by the run's record
+// stage and by `swarmbox render` when it redraws a finished run.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/physics/backend.hpp"
+#include "sim/recording/recording.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/sensing/graph.hpp"
+
+namespace swarmbox {
+
+/// Largest distance between any two points (convex hull, then all hull pairs), m.
+double group_diameter(std::span<const Eigen::Vector2d> points);
+
+/// formation_error [m]: rendezvous -> group diameter; the other laws -> max over the edges the
+/// law acts on of | ||p_i - p_j|| - spacing_ij |. `nearest` (robot i's nearest robot) is used for
+/// the invariant law with `sensing: nearest`, otherwise ignored.
+double formation_error(const Scenario& scenario, const CommunicationGraph& graph,
+                       std::span<const Eigen::Vector2d> positions, std::span<const int> nearest);
+
+/// heading_error [rad]: max_i |wrap(theta_i - theta_ref)|, theta_ref = theta_d for
+/// formation_travel, 0 for rendezvous and formation; absent for the invariant law.
+std::optional<double> heading_error(const Scenario& scenario, std::span<const double> headings);
+
+/// The formation_error tolerance for `converged`: metrics.tolerance, else 0.05 sqrt(c) (the
+/// smallest edge spacing when edges carry their own), else for rendezvous 0.1 m + 4 radius on
+/// box2d (bodies cannot meet at a point) and 0.01 m on kinematic.
+double default_tolerance(const Scenario& scenario);
+
+/// Earliest sample time after which errors[k] <= tolerance up to the end; absent if never.
+std::optional<double> convergence_time(std::span<const double> times,
+                                       std::span<const double> errors, double tolerance);
+
+/// formation_error at every sample of a finished run (as the run's record stage computed it),
+/// for redrawing a run from its trajectory.csv.
+std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording);
+
+/// Section III-B: V = sum_i sum_{j in N_i} 1/2 ||d_i||^2 (d_i = r_i - r_j).
+double lyapunov_V(const CommunicationGraph& graph, std::span<const Eigen::Vector2d> positions);
+
+}  // namespace swarmbox

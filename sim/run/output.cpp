@@ -1,0 +1,75 @@
+// Outputs of `swarmbox run`: trajectory.csv, summary.json, scenario.yaml. Each file is written
+// under a temporary name and renamed into place, so an interrupted or failed write never leaves
+// a half-written file that looks finished.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/base/errors.hpp"
+#include "sim/base/json.hpp"
+#include "sim/run/output.hpp"
+#include "sim/scenario/scenario_yaml.hpp"
+
+namespace swarmbox {
+
+std::string summary_json(const Scenario& scenario, const RunResult& result) {
+  std::ostringstream out;
+  const double simulated = static_cast<double>(result.steps) * scenario.dt;
+  out << "{\n";
+  out << "  \"scenario\": " << json::quote(scenario.name) << ",\n";
+  out << "  \"physics\": " << json::quote(to_string(scenario.physics)) << ",\n";
+  out << "  \"law\": " << json::quote(to_string(scenario.controller.law)) << ",\n";
+  out << "  \"seed\": " << scenario.seed << ",\n";
+  out << "  \"robots\": " << scenario.robot_count() << ",\n";
+  out << "  \"duration\": " << json::number(scenario.duration) << ",\n";
+  out << "  \"dt\": " << json::number(scenario.dt) << ",\n";
+  out << "  \"steps\": " << result.steps << ",\n";
+  out << "  \"wall_seconds\": " << json::number(result.wall_seconds) << ",\n";
+  out << "  \"real_time_factor\": "
+      << json::number(result.wall_seconds > 0.0 ? simulated / result.wall_seconds : 0.0) << ",\n";
+  out << "  \"metrics\": {\n";
+  const std::vector<MetricField> fields = metric_fields(result.metrics);
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const MetricField& field = fields[f];
+    out << "    " << json::quote(field.name) << ": ";
+    if (field.is_boolean)
+      out << (field.value && *field.value != 0.0 ? "true" : "false");
+    else
+      out << json::number(field.value);
+    out << (f + 1 < fields.size() ? ",\n" : "\n");
+  }
+  out << "  }\n}\n";
+  return out.str();
+}
+
+namespace {
+
+template <class Write>
+void write_atomically(const std::filesystem::path& path, Write&& write) {
+  const std::filesystem::path temporary = path.string() + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw RuntimeFailure("cannot write " + temporary.string());
+    write(out);
+    out.flush();
+    if (!out) throw RuntimeFailure("writing " + temporary.string() + " failed (disk full?)");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace
+
+void write_run_outputs(const std::string& dir, const Scenario& scenario, const RunResult& result) {
+  const std::filesystem::path folder(dir);
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw RuntimeFailure("cannot create output folder " + dir + ": " + error.message());
+  write_atomically(folder / "trajectory.csv",
+                   [&](std::ostream& out) { write_trajectory_csv(result.recording, out); });
+  write_atomically(folder / "summary.json",
+                   [&](std::ostream& out) { out << summary_json(scenario, result); });
+  write_atomically(folder / "scenario.yaml",
+                   [&](std::ostream& out) { out << write_scenario_yaml(scenario); });
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,97 @@
+#include "sim/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmbox {
+
+std::int64_t Scenario::step_count() const {
+  return static_cast<std::int64_t>(std::llround(duration / dt));
+}
+
+std::int64_t Scenario::record_stride() const {
+  return std::max<std::int64_t>(1, std::llround(record.every / dt));
+}
+
+const char* to_string(Physics value) {
+  switch (value) {
+    case Physics::box2d:
+      return "box2d";
+    case Physics::kinematic:
+      return "kinematic";
+  }
+  return "?";
+}
+
+const char* to_string(Law value) {
+  switch (value) {
+    case Law::rendezvous:
+      return "rendezvous";
+    case Law::formation:
+      return "formation";
+    case Law::formation_travel:
+      return "formation_travel";
+    case Law::invariant:
+      return "invariant";
+  }
+  return "?";
+}
+
+const char* to_string(Bearing value) {
+  return value == Bearing::atan2 ? "atan2" : "arctan";
+}
+
+const char* to_string(ThetaDSign value) {
+  return value == ThetaDSign::corrected ? "corrected" : "printed";
+}
+
+const char* to_string(Sensing value) {
+  return value == Sensing::graph ? "graph" : "nearest";
+}
+
+const char* to_string(GraphKind value) {
+  switch (value) {
+    case GraphKind::complete:
+      return "complete";
+    case GraphKind::ring:
+      return "ring";
+    case GraphKind::edges:
+      return "edges";
+    case GraphKind::k_nearest:
+      return "k_nearest";
+    case GraphKind::disk:
+      return "disk";
+  }
+  return "?";
+}
+
+const char* to_string(Layout value) {
+  switch (value) {
+    case Layout::random_disk:
+      return "random_disk";
+    case Layout::grid:
+      return "grid";
+    case Layout::circle:
+      return "circle";
+  }
+  return "?";
+}
+
+const char* to_string(ObstacleShape value) {
+  switch (value) {
+    case ObstacleShape::circle:
+      return "circle";
+    case ObstacleShape::box:
+      return "box";
+    case ObstacleShape::polygon:
+      return "polygon";
+  }
+  return "?";
+}
+
+const char* to_string(AlphaConvention value) {
+  return value == AlphaConvention::heading_to_obstacle ? "heading_to_obstacle"
+                                                       : "obstacle_to_heading";
+}
+
+}  // namespace swarmbox

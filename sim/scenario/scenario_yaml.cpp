@@ -1,0 +1,955 @@
+// Scenario files: the schema (which keys, which types, which limits), overrides and loading.
+// The generic checked reading lives in yaml_reader.hpp, robots.generate is expanded by
+// layout.hpp, and write_scenario_yaml is in scenario_yaml_writer.cpp.
+//
+// Loading is four stages: check the bytes are text -> parse YAML -> apply `--set` overrides onto
+// the node tree -> read and validate every section, collecting all problems -> expand
+// robots.generate. The sanity limits below are documented in scenarios/README.md.
+#include "sim/scenario/scenario_yaml.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
+#include "sim/scenario/layout.hpp"
+#include "sim/scenario/obstacle_geometry.hpp"
+#include "sim/scenario/yaml_reader.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+using yaml::Field;
+using yaml::Limits;
+using yaml::MapReader;
+using yaml::Problems;
+
+// Sanity limits: far beyond any sensible scenario, tight enough to catch a slipped exponent.
+constexpr double kMaxCoordinate = 1e6;  ///< any position, m
+constexpr double kMaxLength = 1e6;      ///< any length or distance, m
+constexpr double kMaxAngle = 1000.0;    ///< |angle|, rad (about 159 turns)
+constexpr double kMaxDuration = 1e7;    ///< s
+constexpr double kMaxDt = 1.0;          ///< s
+constexpr double kMaxSteps = 1e8;       ///< duration / dt
+constexpr int kMaxRobots = 100000;
+constexpr int kMaxRays = 1024;
+constexpr std::size_t kMaxObstacles = 100000;
+constexpr std::size_t kMaxPolygonVertices = 1024;
+constexpr std::size_t kMaxFootprintVertices = 8;  ///< Box2D's b2_maxPolygonVertices
+constexpr double kMaxRobotSize = 100.0;           ///< robot radius, wheel base, footprint, m
+constexpr double kMaxSpeed = 1000.0;              ///< m/s
+constexpr std::size_t kMaxFileBytes = 256u * 1024 * 1024;
+constexpr double kMinPolygonArea = 1e-9;  ///< m^2
+
+constexpr Physics kPhysics[] = {Physics::box2d, Physics::kinematic};
+constexpr Law kLaws[] = {Law::rendezvous, Law::formation, Law::formation_travel, Law::invariant};
+constexpr Bearing kBearings[] = {Bearing::atan2, Bearing::arctan};
+constexpr ThetaDSign kThetaDSigns[] = {ThetaDSign::corrected, ThetaDSign::printed};
+constexpr Sensing kSensings[] = {Sensing::graph, Sensing::nearest};
+constexpr Layout kLayouts[] = {Layout::random_disk, Layout::grid, Layout::circle};
+constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
+                                       AlphaConvention::obstacle_to_heading};
+
+// The keys of each map of the schema (scenarios/README.md has the table).
+constexpr std::string_view kTopKeys[] = {
+    "name",      "duration", "dt",        "seed",  "physics", "robots",  "graph",    "controller",
+    "avoidance", "sensor",   "obstacles", "arena", "record",  "metrics", "kinematic"};
+constexpr std::string_view kRobotsKeys[] = {"model", "poses", "generate"};
+constexpr std::string_view kModelKeys[] = {"radius",          "wheel_base",      "mass",
+                                           "max_wheel_speed", "max_wheel_force", "lateral_friction",
+                                           "footprint"};
+constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
+                                              "min_spacing", "center", "heading"};
+constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
+constexpr std::string_view kControllerKeys[] = {
+    "law", "c", "spacing", "u_d", "theta_d", "bearing", "theta_d_sign", "sensing", "gain_limit"};
+constexpr std::string_view kAvoidanceKeys[] = {"enabled", "r_detection", "k_u",
+                                               "r_exit",  "min_dwell",   "alpha"};
+constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
+                                            "noise_std", "detect_robots", "period"};
+constexpr std::string_view kObstacleKeys[] = {"circle", "box", "polygon"};
+constexpr std::string_view kCircleKeys[] = {"center", "radius"};
+constexpr std::string_view kBoxKeys[] = {"center", "size", "angle"};
+constexpr std::string_view kArenaKeys[] = {"enabled", "min", "max", "wall_thickness"};
+constexpr std::string_view kRecordKeys[] = {"every"};
+constexpr std::string_view kMetricsKeys[] = {"tolerance"};
+constexpr std::string_view kKinematicKeys[] = {"tolerance", "min_step", "locate_jumps_up_to",
+                                               "saturate"};
+/// Where a misplaced top-level key belongs (`--set c=4` -> `controller.c`).
+constexpr yaml::Section kSections[] = {
+    {"robots.model", kModelKeys},  {"robots.generate", kGenerateKeys},
+    {"graph", kGraphKeys},         {"controller", kControllerKeys},
+    {"avoidance", kAvoidanceKeys}, {"sensor", kSensorKeys},
+    {"arena", kArenaKeys},         {"record", kRecordKeys},
+    {"metrics", kMetricsKeys},     {"kinematic", kKinematicKeys}};
+
+template <class E, std::size_t N>
+std::span<const E> all(const E (&values)[N]) {
+  return std::span<const E>(values, N);
+}
+
+std::string vec2_text(const Eigen::Vector2d& v) {
+  return "[" + number_text(v.x()) + ", " + number_text(v.y()) + "]";
+}
+
+/// parent.key if parent is a map holding key. A read-only lookup: yaml-cpp's non-const
+/// operator[] would add the key to the tree.
+std::optional<Field> lookup(const std::optional<Field>& parent, std::string_view key) {
+  if (!parent || !parent->node.IsMap()) return std::nullopt;
+  const YAML::Node& map = parent->node;
+  const YAML::Node child = map[std::string(key)];
+  if (!child.IsDefined()) return std::nullopt;
+  return Field{child,
+               parent->path.empty() ? std::string(key) : parent->path + "." + std::string(key),
+               child.IsNull() || child.Mark().is_null() ? parent->mark : child.Mark()};
+}
+
+/// The scenario name becomes the output folder out/<name>/, so it must be a plain folder name.
+bool is_usable_name(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  return std::none_of(name.begin(), name.end(), [](char c) {
+    return c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sections
+
+void read_polygon_vertices(Problems& problems, const Field& field,
+                           std::vector<Eigen::Vector2d>& out, std::size_t max_vertices,
+                           double max_coordinate, bool require_convex, std::string_view what) {
+  if (!field.node.IsSequence()) {
+    problems.report(field, "expected a list of [x, y] vertices, got " + yaml::describe(field.node));
+    return;
+  }
+  std::vector<Eigen::Vector2d> vertices;
+  bool all_read = true;
+  for (const Field& item : yaml::items(field)) {
+    if (const auto v = yaml::read_vec2(problems, item, Limits::symmetric(max_coordinate)))
+      vertices.push_back(*v);
+    else
+      all_read = false;
+  }
+  if (!all_read) return;
+  if (vertices.size() < 3 || vertices.size() > max_vertices) {
+    problems.report(field, "expected a " + std::string(what) + " with 3 to " +
+                               std::to_string(max_vertices) + " vertices, got " +
+                               std::to_string(vertices.size()));
+    return;
+  }
+  if (std::abs(polygon_signed_area(vertices)) < kMinPolygonArea) {
+    problems.report(field, "expected a " + std::string(what) + " with a non-zero area, got area " +
+                               number_text(std::abs(polygon_signed_area(vertices))) +
+                               " (are the vertices collinear?)");
+    return;
+  }
+  if (!polygon_is_simple(vertices)) {
+    problems.report(field, "expected a " + std::string(what) +
+                               " whose edges do not cross, got a self-intersecting polygon "
+                               "(list the vertices in order around the boundary)");
+    return;
+  }
+  if (require_convex && !polygon_is_convex(vertices)) {
+    problems.report(field, "expected a convex " + std::string(what) + ", got a concave one");
+    return;
+  }
+  out = std::move(vertices);
+}
+
+void read_model(const MapReader& m, RobotModel& model) {
+  m.number("radius", model.radius, Limits::positive(kMaxRobotSize));
+  m.number("wheel_base", model.wheel_base, Limits::positive(kMaxRobotSize));
+  m.number("mass", model.mass, Limits::positive(1e6));
+  m.number("max_wheel_speed", model.max_wheel_speed, Limits::positive(kMaxSpeed));
+  m.number("max_wheel_force", model.max_wheel_force, Limits::positive(1e7));
+  m.number("lateral_friction", model.lateral_friction, Limits::non_negative(100.0));
+  if (const auto footprint = m.get("footprint")) {
+    model.footprint.clear();
+    const bool empty =
+        footprint->node.IsNull() || (footprint->node.IsSequence() && footprint->node.size() == 0);
+    if (!empty)
+      read_polygon_vertices(m.problems(), *footprint, model.footprint, kMaxFootprintVertices,
+                            kMaxRobotSize, /*require_convex=*/true, "footprint polygon");
+  }
+}
+
+void read_poses(Problems& problems, const Field& field, std::vector<Pose>& poses) {
+  if (!field.node.IsSequence()) {
+    problems.report(field,
+                    "expected a list of poses [x, y, theta], got " + yaml::describe(field.node));
+    return;
+  }
+  const std::size_t n = field.node.size();
+  if (n == 0 || n > static_cast<std::size_t>(kMaxRobots)) {
+    problems.report(field, "expected 1 to " + std::to_string(kMaxRobots) +
+                               " poses [x, y, theta], got " + yaml::describe(field.node));
+    return;
+  }
+  poses.clear();
+  poses.reserve(n);
+  for (const Field& item : yaml::items(field)) {
+    if (!item.node.IsSequence() || item.node.size() != 3) {
+      problems.report(item, "expected [x, y, theta], got " + yaml::describe(item.node));
+      continue;
+    }
+    const auto parts = yaml::items(item);
+    const auto x = yaml::read_number(problems, parts[0], Limits::symmetric(kMaxCoordinate));
+    const auto y = yaml::read_number(problems, parts[1], Limits::symmetric(kMaxCoordinate));
+    const auto theta = yaml::read_angle(problems, parts[2], Limits::symmetric(kMaxAngle));
+    if (x && y && theta) poses.push_back({*x, *y, *theta});
+  }
+}
+
+void read_generate(const MapReader& m, GenerateSpec& spec) {
+  if (const auto count = m.require("count", "the number of robots, 1 to 100000"))
+    if (const auto value = yaml::read_integer(m.problems(), *count, 1, kMaxRobots))
+      spec.count = static_cast<int>(*value);
+  m.choice("layout", spec.layout, all(kLayouts));
+  m.number("radius", spec.radius, Limits::positive(kMaxLength));
+  m.number("min_spacing", spec.min_spacing, Limits::non_negative(kMaxLength));
+  m.vec2("center", spec.center, Limits::symmetric(kMaxCoordinate));
+  m.optional_angle("heading", spec.heading, Limits::symmetric(kMaxAngle));
+}
+
+void read_robots(Problems& problems, const Field& field, Scenario& s) {
+  const MapReader robots(problems, field, kRobotsKeys);
+  if (!robots.is_map()) return;
+  if (const auto model = robots.get("model"))
+    read_model(MapReader(problems, *model, kModelKeys), s.model);
+  const auto poses = robots.get("poses");
+  const auto generate = robots.get("generate");
+  if (poses && generate) {
+    problems.report(*generate, "give either poses or generate, not both");
+  } else if (!poses && !generate) {
+    problems.report(field.mark, field.path,
+                    "expected poses: [[x, y, theta], ...] or generate: {count: N, ...}, got "
+                    "neither");
+  }
+  if (poses) read_poses(problems, *poses, s.poses);
+  if (generate && !poses) {
+    GenerateSpec spec;
+    read_generate(MapReader(problems, *generate, kGenerateKeys), spec);
+    s.generate = spec;
+  }
+}
+
+void read_edges(Problems& problems, const Field& field, GraphSpec& graph,
+                std::optional<int> robot_count) {
+  if (!field.node.IsSequence()) {
+    problems.report(field, "expected a list of edges [i, j] or [i, j, spacing], got " +
+                               yaml::describe(field.node));
+    return;
+  }
+  struct SeenEdge {
+    int i, j;
+    std::string path;
+  };
+  std::vector<SeenEdge> seen;
+  graph.edges.clear();
+  for (const Field& item : yaml::items(field)) {
+    if (!item.node.IsSequence() || (item.node.size() != 2 && item.node.size() != 3)) {
+      problems.report(item, "expected [i, j] or [i, j, spacing], got " + yaml::describe(item.node));
+      continue;
+    }
+    const auto parts = yaml::items(item);
+    bool ok = true;
+    int ids[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const auto id = yaml::read_integer(problems, parts[k], 0, kMaxRobots - 1);
+      if (!id) {
+        ok = false;
+        continue;
+      }
+      ids[k] = static_cast<int>(*id);
+      if (robot_count && ids[k] >= *robot_count) {
+        problems.report(parts[k], "robot " + std::to_string(ids[k]) + " does not exist (there " +
+                                      (*robot_count == 1 ? "is 1 robot, id 0"
+                                                         : "are " + std::to_string(*robot_count) +
+                                                               " robots, ids 0 to " +
+                                                               std::to_string(*robot_count - 1)) +
+                                      ")");
+        ok = false;
+      }
+    }
+    Edge edge;
+    if (parts.size() == 3) {
+      if (const auto spacing = yaml::read_number(problems, parts[2], Limits::positive(kMaxLength)))
+        edge.spacing = *spacing;
+      else
+        ok = false;
+    }
+    if (!ok) continue;
+    edge.i = ids[0];
+    edge.j = ids[1];
+    const std::string pair = "[" + std::to_string(edge.i) + ", " + std::to_string(edge.j) + "]";
+    if (edge.i == edge.j) {
+      problems.report(item, "self-loop " + pair + ": a robot cannot hear itself");
+      continue;
+    }
+    bool repeated = false;
+    for (const SeenEdge& other : seen) {
+      if (other.i == edge.i && other.j == edge.j) {
+        problems.report(item, "duplicate edge " + pair + ", already given as " + other.path);
+        repeated = true;
+      } else if (graph.undirected && other.i == edge.j && other.j == edge.i) {
+        problems.report(item, "edge " + pair + " is the reverse of " + other.path +
+                                  ", which undirected: true already adds");
+        repeated = true;
+      }
+      if (repeated) break;
+    }
+    if (repeated) continue;
+    seen.push_back({edge.i, edge.j, item.path});
+    graph.edges.push_back(edge);
+  }
+}
+
+void read_graph(Problems& problems, const Field& field, GraphSpec& graph,
+                std::optional<int> robot_count) {
+  static constexpr std::string_view kNames[] = {"complete", "ring"};
+  const std::string expected =
+      "complete, ring, or a map {edges: [[i, j], ...]}, {k_nearest: k} or {disk: r}";
+  if (field.node.IsScalar()) {
+    const std::string& text = field.node.Scalar();
+    if (text == "complete") {
+      graph.kind = GraphKind::complete;
+    } else if (text == "ring") {
+      graph.kind = GraphKind::ring;
+    } else {
+      std::string what = "expected " + expected + ", got " + yaml::describe(field.node);
+      if (const auto suggestion = yaml::closest_name(text, kNames))
+        what += ", did you mean `" + std::string(*suggestion) + "`?";
+      problems.report(field, what);
+    }
+    return;
+  }
+  if (!field.node.IsMap()) {
+    problems.report(field, "expected " + expected + ", got " + yaml::describe(field.node));
+    return;
+  }
+  const MapReader m(problems, field, kGraphKeys);
+  const int kinds = int{m.has("edges")} + int{m.has("k_nearest")} + int{m.has("disk")};
+  if (kinds != 1) {
+    problems.report(
+        field, "expected exactly one of edges, k_nearest or disk, got " + std::to_string(kinds));
+    return;
+  }
+  if (const auto edges = m.get("edges")) {
+    graph.kind = GraphKind::edges;
+    m.boolean("undirected", graph.undirected);
+    read_edges(problems, *edges, graph, robot_count);
+    return;
+  }
+  if (const auto undirected = m.get("undirected"))
+    problems.report(*undirected, "undirected only applies to an edges list");
+  if (const auto k = m.get("k_nearest")) {
+    graph.kind = GraphKind::k_nearest;
+    if (const auto value = yaml::read_integer(problems, *k, 1, kMaxRobots - 1)) {
+      const int most = robot_count ? std::max(1, *robot_count - 1) : kMaxRobots - 1;
+      if (*value > most)
+        problems.report(*k, "expected at most " + std::to_string(most) +
+                                " neighbours (the other robots), got " + std::to_string(*value));
+      else
+        graph.k = static_cast<int>(*value);
+    }
+  }
+  if (m.has("disk")) {
+    graph.kind = GraphKind::disk;
+    m.number("disk", graph.radius, Limits::positive(kMaxLength));
+  }
+}
+
+void read_controller(const MapReader& m, ControllerSpec& controller) {
+  m.choice("law", controller.law, all(kLaws));
+  m.number("c", controller.c, Limits::positive(1e12));
+  if (const auto spacing = m.get("spacing")) {
+    if (m.has("c")) {
+      m.problems().report(*spacing, "give either c or spacing, not both (c = spacing^2)");
+    } else if (const auto value =
+                   yaml::read_number(m.problems(), *spacing, Limits::positive(kMaxLength))) {
+      controller.c = *value * *value;
+    }
+  }
+  m.number("u_d", controller.u_d, Limits::symmetric(kMaxSpeed));
+  m.angle("theta_d", controller.theta_d, Limits::symmetric(kMaxAngle));
+  m.choice("bearing", controller.bearing, all(kBearings));
+  m.choice("theta_d_sign", controller.theta_d_sign, all(kThetaDSigns));
+  m.choice("sensing", controller.sensing, all(kSensings));
+  m.optional_number("gain_limit", controller.gain_limit, Limits::positive(1e6));
+}
+
+void read_avoidance(const MapReader& m, AvoidanceSpec& avoidance) {
+  avoidance.enabled = true;  // present = on
+  m.boolean("enabled", avoidance.enabled);
+  m.number("r_detection", avoidance.r_detection, Limits::positive(kMaxLength));
+  m.number("k_u", avoidance.k_u, Limits::positive(kMaxSpeed));
+  m.optional_number("r_exit", avoidance.r_exit, Limits::positive(kMaxLength));
+  m.number("min_dwell", avoidance.min_dwell, Limits::non_negative(kMaxDuration));
+  m.choice("alpha", avoidance.alpha, all(kAlphas));
+  if (avoidance.r_exit && *avoidance.r_exit < avoidance.r_detection) {
+    m.problems().report(*m.get("r_exit"),
+                        "expected r_exit >= r_detection = " + number_text(avoidance.r_detection) +
+                            ", got " + number_text(*avoidance.r_exit));
+    avoidance.r_exit.reset();
+  }
+}
+
+void read_sensor(const MapReader& m, SensorSpec& sensor) {
+  m.integer("rays", sensor.rays, 1, kMaxRays);
+  m.number("range", sensor.range, Limits::positive(kMaxLength));
+  m.angle("fov", sensor.fov, Limits::positive(2.0 * std::numbers::pi));
+  m.number("noise_std", sensor.noise_std, Limits::non_negative(kMaxLength));
+  m.boolean("detect_robots", sensor.detect_robots);
+  m.number("period", sensor.period, Limits::non_negative(kMaxDuration));
+}
+
+void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bool& ok) {
+  ok = false;
+  if (item.node.IsNull()) {
+    problems.report(item, "expected {circle: ...}, {box: ...} or {polygon: ...}, got nothing");
+    return;
+  }
+  const MapReader m(problems, item, kObstacleKeys);
+  if (!m.is_map()) return;
+  const int shapes = int{m.has("circle")} + int{m.has("box")} + int{m.has("polygon")};
+  if (shapes != 1) {
+    if (shapes > 1)
+      problems.report(item, "expected one shape per obstacle (circle, box or polygon), got " +
+                                std::to_string(shapes));
+    else if (item.node.size() == 0)
+      problems.report(item,
+                      "expected {circle: ...}, {box: ...} or {polygon: ...}, got an empty map");
+    return;
+  }
+  const std::size_t before = problems.count();
+  if (const auto circle = m.get("circle")) {
+    obstacle.shape = ObstacleShape::circle;
+    const MapReader c(problems, *circle, kCircleKeys);
+    if (c.is_map()) {
+      c.require("center", "[x, y]");
+      c.require("radius", "a number > 0");
+      c.vec2("center", obstacle.center, Limits::symmetric(kMaxCoordinate));
+      c.number("radius", obstacle.radius, Limits::positive(kMaxLength));
+    }
+  } else if (const auto box = m.get("box")) {
+    obstacle.shape = ObstacleShape::box;
+    const MapReader b(problems, *box, kBoxKeys);
+    if (b.is_map()) {
+      b.require("center", "[x, y]");
+      b.require("size", "[width, height]");
+      b.vec2("center", obstacle.center, Limits::symmetric(kMaxCoordinate));
+      b.vec2("size", obstacle.size, Limits::positive(kMaxLength));
+      b.angle("angle", obstacle.angle, Limits::symmetric(kMaxAngle));
+    }
+  } else if (const auto polygon = m.get("polygon")) {
+    obstacle.shape = ObstacleShape::polygon;
+    read_polygon_vertices(problems, *polygon, obstacle.vertices, kMaxPolygonVertices,
+                          kMaxCoordinate, /*require_convex=*/false, "polygon");
+  }
+  ok = problems.count() == before;
+}
+
+void read_obstacles(Problems& problems, const Field& field, std::vector<Obstacle>& obstacles) {
+  if (field.node.IsNull()) return;
+  if (!field.node.IsSequence()) {
+    problems.report(field,
+                    "expected a list of obstacles ({circle: ...}, {box: ...}, "
+                    "{polygon: ...}), got " +
+                        yaml::describe(field.node));
+    return;
+  }
+  if (field.node.size() > kMaxObstacles) {
+    problems.report(field, "expected at most " + std::to_string(kMaxObstacles) +
+                               " obstacles, got " + std::to_string(field.node.size()));
+    return;
+  }
+  obstacles.clear();
+  for (const Field& item : yaml::items(field)) {
+    Obstacle obstacle;
+    bool ok = false;
+    read_obstacle(problems, item, obstacle, ok);
+    if (ok) obstacles.push_back(std::move(obstacle));
+  }
+}
+
+void read_arena(const MapReader& m, ArenaSpec& arena) {
+  arena.enabled = true;  // present = on
+  m.boolean("enabled", arena.enabled);
+  m.vec2("min", arena.min, Limits::symmetric(kMaxCoordinate));
+  m.vec2("max", arena.max, Limits::symmetric(kMaxCoordinate));
+  m.number("wall_thickness", arena.wall_thickness, Limits::positive(kMaxLength));
+  if (!(arena.min.x() < arena.max.x() && arena.min.y() < arena.max.y())) {
+    const auto at = m.get("max") ? *m.get("max") : m.field();
+    m.problems().report(at, "expected max > min in both x and y, got min " + vec2_text(arena.min) +
+                                " and max " + vec2_text(arena.max));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The whole file
+
+Scenario read_scenario(Problems& problems, const YAML::Node& root,
+                       const std::string& default_name) {
+  Scenario s;
+  s.name = default_name;
+  const Field top_field{root, "", root.Mark().is_null() ? YAML::Mark() : root.Mark()};
+  const MapReader top(problems, top_field, kTopKeys, kSections);
+
+  if (const auto name = top.get("name")) {
+    if (const auto text = yaml::read_string(problems, *name)) {
+      if (is_usable_name(*text))
+        s.name = *text;
+      else
+        problems.report(*name,
+                        "expected a name usable as a folder name (not empty, no '/', '\\' "
+                        "or control characters), got " +
+                            yaml::quoted(*text));
+    }
+  }
+  top.number("duration", s.duration, Limits::positive(kMaxDuration));
+  top.number("dt", s.dt, Limits::positive(kMaxDt));
+  if (const auto seed = top.get("seed"))
+    if (const auto value = yaml::read_unsigned(problems, *seed)) s.seed = *value;
+  top.choice("physics", s.physics, all(kPhysics));
+
+  // Robots, obstacles and arena decide where generated robots can go.
+  const std::size_t before_placement = problems.count();
+  if (const auto robots =
+          top.require("robots", "a map {model: ..., poses: [...] or generate: ...}"))
+    read_robots(problems, *robots, s);
+  std::optional<int> robot_count;
+  if (problems.count() == before_placement) {
+    robot_count = s.generate ? s.generate->count : s.robot_count();
+  }
+  if (const auto obstacles = top.get("obstacles"))
+    read_obstacles(problems, *obstacles, s.obstacles);
+  if (const auto arena = top.get("arena"))
+    read_arena(MapReader(problems, *arena, kArenaKeys), s.arena);
+  const bool placement_ok = problems.count() == before_placement;
+
+  if (const auto graph = top.get("graph")) read_graph(problems, *graph, s.graph, robot_count);
+  if (const auto controller = top.get("controller"))
+    read_controller(MapReader(problems, *controller, kControllerKeys), s.controller);
+  if (const auto avoidance = top.get("avoidance"))
+    read_avoidance(MapReader(problems, *avoidance, kAvoidanceKeys), s.avoidance);
+  if (const auto sensor = top.get("sensor"))
+    read_sensor(MapReader(problems, *sensor, kSensorKeys), s.sensor);
+  if (const auto record = top.get("record")) {
+    const MapReader m(problems, *record, kRecordKeys);
+    m.number("every", s.record.every, Limits::positive(kMaxDuration));
+  }
+  if (const auto metrics = top.get("metrics")) {
+    const MapReader m(problems, *metrics, kMetricsKeys);
+    m.optional_number("tolerance", s.metrics.tolerance, Limits::positive(kMaxLength));
+  }
+  if (const auto kinematic = top.get("kinematic")) {
+    const MapReader m(problems, *kinematic, kKinematicKeys);
+    m.number("tolerance", s.kinematic.tolerance, Limits{1e-15, 1.0});
+    m.number("min_step", s.kinematic.min_step, Limits{1e-12, 1.0});
+    m.integer("locate_jumps_up_to", s.kinematic.locate_jumps_up_to, 0, 100000);
+    m.boolean("saturate", s.kinematic.saturate);
+  }
+
+  // Rules across keys.
+  const auto place_of = [&](std::string_view key) {
+    const auto f = top.get(key);
+    return f ? *f : Field{YAML::Node(), std::string(key), top_field.mark};
+  };
+  const double steps = s.duration / s.dt;
+  if (steps > kMaxSteps) {
+    problems.report(place_of("duration"), "expected duration / dt <= 1e8 steps, got " +
+                                              number_text(s.duration) + " / " + number_text(s.dt) +
+                                              " = " + number_text(steps) + " steps");
+  } else if (s.step_count() < 1) {
+    problems.report(place_of("duration"), "expected duration >= dt = " + number_text(s.dt) +
+                                              " (at least one step), got " +
+                                              number_text(s.duration));
+  }
+  if (s.record.every < 1e-5 && s.record.every >= s.dt) {
+    if (const auto every = lookup(top.get("record"), "every"))
+      problems.report(*every,
+                      "expected record.every >= 1e-05 s (trajectory.csv gives t to the "
+                      "microsecond), got " +
+                          number_text(s.record.every));
+  }
+  if (s.record.every < s.dt) {
+    if (const auto every = lookup(top.get("record"), "every")) {
+      problems.report(*every, "expected record.every >= dt = " + number_text(s.dt) + ", got " +
+                                  number_text(s.record.every));
+    } else {
+      s.record.every = s.dt;  // the default sample period is finer than a step: every step
+    }
+  }
+  if (s.sensor.period > 0.0 && s.sensor.period < s.dt) {
+    const Field at = lookup(top.get("sensor"), "period").value_or(place_of("dt"));
+    problems.report(at, "expected 0 (every control step) or a period >= dt = " + number_text(s.dt) +
+                            ", got " + number_text(s.sensor.period));
+  }
+  if (placement_ok && s.arena.enabled && !s.generate) {
+    const double r = robot_bounding_radius(s.model);
+    const auto poses = lookup(top.get("robots"), "poses");
+    const auto pose_items = poses ? yaml::items(*poses) : std::vector<Field>{};
+    for (std::size_t k = 0; k < s.poses.size() && k < pose_items.size(); ++k) {
+      const Pose& p = s.poses[k];
+      if (p.x - r < s.arena.min.x() || p.x + r > s.arena.max.x() || p.y - r < s.arena.min.y() ||
+          p.y + r > s.arena.max.y())
+        problems.report(pose_items[k],
+                        "robot " + std::to_string(k) + " at (" + number_text(p.x) + ", " +
+                            number_text(p.y) + ") does not fit inside the arena " +
+                            vec2_text(s.arena.min) + " to " + vec2_text(s.arena.max));
+    }
+  }
+
+  // robots.generate -> poses, once the rest of the placement input is known to be valid.
+  if (placement_ok && s.generate) {
+    try {
+      s.poses = generate_poses(*s.generate, s.model, s.obstacles, s.arena, s.seed);
+    } catch (const InputError& error) {
+      problems.report(lookup(top.get("robots"), "generate").value_or(place_of("robots")),
+                      error.what());
+    }
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Text, YAML and overrides
+
+/// The first byte that makes this not a UTF-8 text file (invalid UTF-8, or a control character
+/// other than tab, newline and carriage return), with its 0-based line and column.
+std::optional<std::pair<YAML::Mark, std::string>> find_non_text(std::string_view text) {
+  YAML::Mark mark;
+  std::size_t k = 0;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") k = 3;  // UTF-8 byte order mark
+  const auto problem = [&](const std::string& what) {
+    return std::optional<std::pair<YAML::Mark, std::string>>({mark, what});
+  };
+  while (k < text.size()) {
+    const auto byte = static_cast<unsigned char>(text[k]);
+    std::size_t length = 1;
+    if (byte < 0x80) {
+      if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", byte);
+        return problem(std::string("not a text file: control character ") + hex +
+                       " (is this a binary file?)");
+      }
+    } else {
+      std::uint32_t code = 0;
+      if ((byte & 0xE0) == 0xC0) {
+        length = 2;
+        code = byte & 0x1F;
+      } else if ((byte & 0xF0) == 0xE0) {
+        length = 3;
+        code = byte & 0x0F;
+      } else if ((byte & 0xF8) == 0xF0) {
+        length = 4;
+        code = byte & 0x07;
+      } else {
+        length = 0;
+      }
+      bool valid = length > 0 && k + length <= text.size();
+      for (std::size_t c = 1; valid && c < length; ++c) {
+        const auto continuation = static_cast<unsigned char>(text[k + c]);
+        valid = (continuation & 0xC0) == 0x80;
+        code = (code << 6) | (continuation & 0x3F);
+      }
+      static constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+      valid = valid && code >= kSmallest[length] && code <= 0x10FFFF &&
+              !(code >= 0xD800 && code <= 0xDFFF);
+      if (!valid) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", byte);
+        return problem(std::string("not a UTF-8 text file: invalid byte ") + hex +
+                       " (save the file as UTF-8)");
+      }
+    }
+    if (byte == '\n') {
+      ++mark.line;
+      mark.column = 0;
+    } else {
+      ++mark.column;
+    }
+    k += length;
+  }
+  return std::nullopt;
+}
+
+/// yaml-cpp's message for a tab in the indentation ("illegal map value") does not say so.
+std::string tab_hint(std::string_view text, const YAML::Mark& mark) {
+  if (mark.is_null()) return {};
+  std::size_t start = 0;
+  for (int line = 0; line < mark.line && start != std::string_view::npos; ++line) {
+    start = text.find('\n', start);
+    if (start != std::string_view::npos) ++start;
+  }
+  if (start == std::string_view::npos) return {};
+  const std::string_view line = text.substr(start, text.find('\n', start) - start);
+  const auto indent_end = line.find_first_not_of(" \t");
+  if (line.substr(0, indent_end).find('\t') == std::string_view::npos) return {};
+  return " (this line is indented with a tab; YAML allows only spaces)";
+}
+
+/// The text's lines, without their line breaks.
+std::vector<std::string_view> lines_of(std::string_view text) {
+  std::vector<std::string_view> lines;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto end = text.find('\n', start);
+    std::string_view line =
+        text.substr(start, end == std::string_view::npos ? text.npos : end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return lines;
+}
+
+bool is_blank_or_comment(std::string_view line) {
+  const auto first = line.find_first_not_of(" \t");
+  return first == std::string_view::npos || line[first] == '#';
+}
+
+/// `---` or `...` at the start of a line, alone or followed by a space.
+bool is_marker(std::string_view line, std::string_view marker) {
+  return line.substr(0, 3) == marker && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+}
+
+/// Where a second YAML document starts: a `---` after content, or content after a `...`.
+std::optional<YAML::Mark> second_document(std::string_view text) {
+  bool content = false;
+  bool ended = false;
+  const auto lines = lines_of(text);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const std::string_view line = lines[k];
+    YAML::Mark mark;
+    mark.line = static_cast<int>(k);
+    if (is_marker(line, "---")) {
+      if (content || ended) return mark;
+      content = !is_blank_or_comment(line.substr(3));
+      continue;
+    }
+    if (is_marker(line, "...")) {
+      ended = true;
+      continue;
+    }
+    if (is_blank_or_comment(line) || (!content && line.starts_with('%'))) continue;
+    if (ended) return mark;
+    content = true;
+  }
+  return std::nullopt;
+}
+
+/// Anything but blank lines, comments and document markers.
+bool has_content(std::string_view text) {
+  for (const std::string_view line : lines_of(text))
+    if (!is_blank_or_comment(line) && !is_marker(line, "---") && !is_marker(line, "..."))
+      return true;
+  return false;
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+std::optional<std::size_t> parse_index(const std::string& text) {
+  std::size_t value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size())
+    return std::nullopt;
+  return value;
+}
+
+/// Puts the override's value into the tree at its path, creating the maps it needs (a scalar in
+/// the way, such as `graph: ring` under `--set graph.k_nearest=3`, is replaced by a map).
+void apply_override(YAML::Node& root, const Override& override_, Problems& problems) {
+  const std::string label = "--set " + override_.path + "=" + override_.value;
+  if (const auto bad = find_non_text(override_.value)) {
+    problems.report_override(label, override_.path, bad->second);
+    return;
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(override_.value);
+  } catch (const YAML::Exception& error) {
+    problems.report_override(label, override_.path,
+                             "expected a YAML value, got a syntax error: " + error.msg);
+    return;
+  }
+  const std::vector<std::string> parts = split_path(override_.path);
+  std::vector<std::string> created;
+  std::string path;
+  YAML::Node current;
+  current.reset(root);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::string& part = parts[k];
+    path += (k == 0 ? "" : ".") + part;
+    const bool last = k + 1 == parts.size();
+    if (current.IsSequence()) {
+      const auto index = parse_index(part);
+      if (!index || *index > current.size()) {
+        problems.report_override(
+            label, path,
+            "expected an item index from 0 to " + std::to_string(current.size()) + " (" +
+                std::to_string(current.size()) + " appends an item to the list of " +
+                std::to_string(current.size()) + "), got " + yaml::quoted(part));
+        return;
+      }
+      if (*index == current.size()) {
+        current.push_back(last ? value : YAML::Node(YAML::NodeType::Map));
+        if (!last) created.push_back(path);
+      } else if (last) {
+        current[*index] = value;
+      } else if (!current[*index].IsMap() && !current[*index].IsSequence()) {
+        current[*index] = YAML::Node(YAML::NodeType::Map);
+        created.push_back(path);
+      }
+      if (!last) {
+        YAML::Node next = current[*index];
+        current.reset(next);
+      }
+    } else {
+      if (last) {
+        current[part] = value;
+      } else {
+        if (!current[part].IsMap() && !current[part].IsSequence()) {
+          current[part] = YAML::Node(YAML::NodeType::Map);
+          created.push_back(path);
+        }
+        YAML::Node next = current[part];
+        current.reset(next);
+      }
+    }
+  }
+  problems.add_override(label, override_.path, std::move(created));
+}
+
+std::string stem_name(const std::string& path) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  return is_usable_name(stem) ? stem : std::string("unnamed");
+}
+
+Scenario load(const std::string& text, const std::string& display_name,
+              const std::vector<Override>& overrides, const std::string& default_name) {
+  Problems problems(display_name);
+  // Stage 1: text.
+  if (const auto bad = find_non_text(text)) {
+    problems.report_file(bad->first, bad->second);
+    problems.throw_if_any();
+  }
+  // Stage 2: YAML. One document only; YAML::LoadAll is avoided on purpose: yaml-cpp 0.7 loops
+  // forever, allocating, on a stray ',', ']' or '}' there (jbeder/yaml-cpp PR #1319), while
+  // YAML::Load reports it as a syntax error.
+  if (const auto second = second_document(text)) {
+    problems.report_file(*second,
+                         "expected one YAML document, got a second one (remove the "
+                         "'---' or '...' line before it)");
+    problems.throw_if_any();
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    problems.report_file(error.mark,
+                         "YAML syntax error: " + error.msg + tab_hint(text, error.mark));
+    problems.throw_if_any();
+  }
+  if (!root.IsDefined() || root.IsNull()) {
+    problems.report_file(YAML::Mark(),
+                         has_content(text)
+                             ? "expected a map of scenario keys (name, duration, dt, robots, "
+                               "graph, controller, ...), got no value"
+                             : "empty scenario file: expected a map of scenario keys "
+                               "(name, duration, dt, robots, graph, controller, ...)");
+    problems.throw_if_any();
+  }
+  if (!root.IsMap()) {
+    problems.report_file(root.Mark(),
+                         "expected a map of scenario keys (name, duration, dt, "
+                         "robots, graph, controller, ...), got " +
+                             yaml::describe(root));
+    problems.throw_if_any();
+  }
+  // Stage 3: overrides onto the tree, so they are validated exactly like the file's values.
+  for (const Override& override_ : overrides) apply_override(root, override_, problems);
+  // Stage 4: read, validate and expand robots.generate.
+  Scenario scenario = read_scenario(problems, root, default_name);
+  problems.throw_if_any();
+  scenario.source = display_name;
+  return scenario;
+}
+
+}  // namespace
+
+Override parse_override(const std::string& text) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos)
+    throw InputError("--set " + text +
+                     ": expected key.path=value (e.g. controller.c=4), got no '='");
+  Override result{text.substr(0, equals), text.substr(equals + 1)};
+  const auto first = result.path.find_first_not_of(" \t");
+  const auto last = result.path.find_last_not_of(" \t");
+  result.path =
+      first == std::string::npos ? std::string() : result.path.substr(first, last - first + 1);
+  if (result.path.empty())
+    throw InputError("--set " + text + ": expected key.path=value, got an empty key path");
+  for (const std::string& part : split_path(result.path))
+    if (part.empty())
+      throw InputError("--set " + text +
+                       ": expected key.path=value, got an empty part in key path " +
+                       yaml::quoted(result.path));
+  return result;
+}
+
+Scenario load_scenario_text(const std::string& text, const std::string& display_name,
+                            const std::vector<Override>& overrides) {
+  return load(text, display_name, overrides, stem_name(display_name));
+}
+
+Scenario load_scenario_file(const std::string& path, const std::vector<Override>& overrides) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError("cannot open " + path + ": is a directory, expected a scenario file (.yaml)");
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw InputError("cannot open " + path + ": " + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  std::size_t got = 0;
+  bool too_large = false;
+  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) {
+    text.append(buffer, got);
+    if (text.size() > kMaxFileBytes) {
+      too_large = true;
+      break;
+    }
+  }
+  const bool failed = std::ferror(file) != 0;
+  const int read_errno = errno;
+  std::fclose(file);
+  if (failed) throw InputError("cannot read " + path + ": " + std::strerror(read_errno));
+  if (too_large)
+    throw InputError("cannot read " + path + ": larger than 256 MiB, not a scenario file");
+  return load(text, path, overrides, stem_name(path));
+}
+
+}  // namespace swarmbox

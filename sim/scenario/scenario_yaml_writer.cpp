@@ -1,0 +1,170 @@
+// write_scenario_yaml: the fully resolved scenario as YAML, every key written, doubles in their
+// shortest round-trip form, so that loading the text gives back the same Scenario.
+#include <cmath>
+#include <sstream>
+
+#include "sim/base/json.hpp"
+#include "sim/base/number_text.hpp"
+#include "sim/scenario/scenario_yaml.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+std::string vec2_text(const Eigen::Vector2d& v) {
+  // Appends, not "[" + ...: GCC 12 warns falsely (-Wrestrict, bug 105329) on that form here.
+  std::string text = "[";
+  text += number_text(v.x());
+  text += ", ";
+  text += number_text(v.y());
+  text += "]";
+  return text;
+}
+
+/// A double-quoted YAML string: a JSON string literal is one (YAML 1.2 reads \uXXXX escapes).
+std::string yaml_string(const std::string& text) {
+  return json::quote(text);
+}
+
+std::string optional_text(const std::optional<double>& value) {
+  return value ? number_text(*value) : std::string("null");
+}
+
+std::string bool_text(bool value) {
+  return value ? "true" : "false";
+}
+
+std::string vertices_text(const std::vector<Eigen::Vector2d>& vertices) {
+  std::string text = "[";
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+    text += (k ? ", " : "") + vec2_text(vertices[k]);
+  return text + "]";
+}
+
+}  // namespace
+
+std::string write_scenario_yaml(const Scenario& s) {
+  std::ostringstream out;
+  const auto& m = s.model;
+  out << "# swarmbox scenario, fully resolved: every key, defaults and --set applied, angles in\n"
+         "# radians. Running this file repeats the run exactly.\n";
+  if (!s.source.empty()) {
+    std::string source = s.source;
+    for (char& c : source)
+      if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    out << "# Resolved from " << source << "\n";
+  }
+  out << "name: " << yaml_string(s.name) << "\n";
+  out << "duration: " << number_text(s.duration) << "  # s\n";
+  out << "dt: " << number_text(s.dt) << "  # s\n";
+  out << "seed: " << s.seed << "\n";
+  out << "physics: " << to_string(s.physics) << "\n";
+  out << "robots:\n";
+  out << "  model:\n";
+  out << "    radius: " << number_text(m.radius) << "  # m\n";
+  out << "    wheel_base: " << number_text(m.wheel_base) << "  # m\n";
+  out << "    mass: " << number_text(m.mass) << "  # kg\n";
+  out << "    max_wheel_speed: " << number_text(m.max_wheel_speed) << "  # m/s\n";
+  out << "    max_wheel_force: " << number_text(m.max_wheel_force) << "  # N\n";
+  out << "    lateral_friction: " << number_text(m.lateral_friction) << "\n";
+  out << "    footprint: " << vertices_text(m.footprint) << "  # m, [] = circle\n";
+  if (s.generate) {
+    const GenerateSpec& g = *s.generate;
+    out << "  # These poses came from robots.generate: {count: " << g.count
+        << ", layout: " << to_string(g.layout) << ", radius: " << number_text(g.radius)
+        << ", min_spacing: " << number_text(g.min_spacing) << ", center: " << vec2_text(g.center)
+        << ", heading: " << optional_text(g.heading) << "} with seed " << s.seed
+        << ";\n  # they are written out so this file does not depend on the layout code.\n";
+  }
+  out << "  poses:  # [x m, y m, theta rad]\n";
+  if (s.poses.empty()) out << "    []\n";
+  for (const Pose& p : s.poses)
+    out << "    - [" << number_text(p.x) << ", " << number_text(p.y) << ", " << number_text(p.theta)
+        << "]\n";
+  switch (s.graph.kind) {
+    case GraphKind::complete:
+      out << "graph: complete\n";
+      break;
+    case GraphKind::ring:
+      out << "graph: ring\n";
+      break;
+    case GraphKind::k_nearest:
+      out << "graph: {k_nearest: " << s.graph.k << "}\n";
+      break;
+    case GraphKind::disk:
+      out << "graph: {disk: " << number_text(s.graph.radius) << "}  # m\n";
+      break;
+    case GraphKind::edges: {
+      out << "graph:  # edge [i, j] = robot i hears robot j; [i, j, spacing m]\n";
+      out << "  undirected: " << bool_text(s.graph.undirected) << "\n";
+      out << "  edges: [";
+      for (std::size_t k = 0; k < s.graph.edges.size(); ++k) {
+        const Edge& e = s.graph.edges[k];
+        out << (k ? ", " : "") << "[" << e.i << ", " << e.j;
+        if (!std::isnan(e.spacing)) out << ", " << number_text(e.spacing);
+        out << "]";
+      }
+      out << "]\n";
+      break;
+    }
+  }
+  const ControllerSpec& c = s.controller;
+  out << "controller:\n";
+  out << "  law: " << to_string(c.law) << "\n";
+  out << "  c: " << number_text(c.c) << "  # m^2, squared spacing\n";
+  out << "  u_d: " << number_text(c.u_d) << "  # m/s\n";
+  out << "  theta_d: " << number_text(c.theta_d) << "  # rad\n";
+  out << "  bearing: " << to_string(c.bearing) << "\n";
+  out << "  theta_d_sign: " << to_string(c.theta_d_sign) << "\n";
+  out << "  sensing: " << to_string(c.sensing) << "\n";
+  out << "  gain_limit: " << optional_text(c.gain_limit) << "\n";
+  const AvoidanceSpec& a = s.avoidance;
+  out << "avoidance:\n";
+  out << "  enabled: " << bool_text(a.enabled) << "\n";
+  out << "  r_detection: " << number_text(a.r_detection) << "  # m\n";
+  out << "  k_u: " << number_text(a.k_u) << "  # m/s\n";
+  out << "  r_exit: " << optional_text(a.r_exit) << "  # m, null = r_detection\n";
+  out << "  min_dwell: " << number_text(a.min_dwell) << "  # s\n";
+  out << "  alpha: " << to_string(a.alpha) << "\n";
+  const SensorSpec& r = s.sensor;
+  out << "sensor:\n";
+  out << "  rays: " << r.rays << "\n";
+  out << "  range: " << number_text(r.range) << "  # m\n";
+  out << "  fov: " << number_text(r.fov) << "  # rad\n";
+  out << "  noise_std: " << number_text(r.noise_std) << "  # m\n";
+  out << "  detect_robots: " << bool_text(r.detect_robots) << "\n";
+  out << "  period: " << number_text(r.period) << "  # s, 0 = every step\n";
+  out << "obstacles:" << (s.obstacles.empty() ? " []" : "") << "\n";
+  for (const Obstacle& o : s.obstacles) {
+    switch (o.shape) {
+      case ObstacleShape::circle:
+        out << "  - {circle: {center: " << vec2_text(o.center)
+            << ", radius: " << number_text(o.radius) << "}}\n";
+        break;
+      case ObstacleShape::box:
+        out << "  - {box: {center: " << vec2_text(o.center) << ", size: " << vec2_text(o.size)
+            << ", angle: " << number_text(o.angle) << "}}\n";
+        break;
+      case ObstacleShape::polygon:
+        out << "  - {polygon: " << vertices_text(o.vertices) << "}\n";
+        break;
+    }
+  }
+  out << "arena:\n";
+  out << "  enabled: " << bool_text(s.arena.enabled) << "\n";
+  out << "  min: " << vec2_text(s.arena.min) << "  # m\n";
+  out << "  max: " << vec2_text(s.arena.max) << "  # m\n";
+  out << "  wall_thickness: " << number_text(s.arena.wall_thickness) << "  # m\n";
+  out << "record:\n";
+  out << "  every: " << number_text(s.record.every) << "  # s\n";
+  out << "metrics:\n";
+  out << "  tolerance: " << optional_text(s.metrics.tolerance) << "  # m, null = default\n";
+  out << "kinematic:\n";
+  out << "  tolerance: " << number_text(s.kinematic.tolerance) << "\n";
+  out << "  min_step: " << number_text(s.kinematic.min_step) << "\n";
+  out << "  locate_jumps_up_to: " << s.kinematic.locate_jumps_up_to << "\n";
+  out << "  saturate: " << bool_text(s.kinematic.saturate) << "\n";
+  return out.str();
+}
+
+}  // namespace swarmbox

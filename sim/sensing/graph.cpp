@@ -1,0 +1,187 @@
+#include "sim/sensing/graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sim/base/errors.hpp"
+
+namespace swarmbox {
+
+namespace {
+constexpr int kMaxNearest = 64;
+}
+
+CommunicationGraph::CommunicationGraph(const Scenario& scenario)
+    : kind_(scenario.graph.kind),
+      robot_count_(scenario.robot_count()),
+      k_(scenario.graph.k),
+      disk_radius_(scenario.graph.radius),
+      default_c_(scenario.controller.c) {
+  const int n = robot_count_;
+  offsets_.assign(n + 1, 0);
+  switch (kind_) {
+    case GraphKind::complete:
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j)
+          if (j != i) targets_.push_back(j);
+        offsets_[i + 1] = static_cast<int>(targets_.size());
+      }
+      edge_c_.assign(targets_.size(), default_c_);
+      break;
+    case GraphKind::ring:
+      for (int i = 0; i < n; ++i) {
+        if (n > 1) targets_.push_back((i + 1) % n);
+        offsets_[i + 1] = static_cast<int>(targets_.size());
+      }
+      edge_c_.assign(targets_.size(), default_c_);
+      break;
+    case GraphKind::edges: {
+      std::vector<Edge> edges = scenario.graph.edges;
+      if (scenario.graph.undirected)
+        for (const Edge& e : scenario.graph.edges) edges.push_back({e.j, e.i, e.spacing});
+      for (const Edge& e : edges)
+        if (e.i < 0 || e.i >= n || e.j < 0 || e.j >= n || e.i == e.j)
+          throw InputError("graph.edges: edge [" + std::to_string(e.i) + ", " +
+                           std::to_string(e.j) + "] does not join two different robots of 0.." +
+                           std::to_string(n - 1));
+      std::stable_sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) {
+        return a.i < b.i || (a.i == b.i && a.j < b.j);
+      });
+      // A repeated edge keeps its first spacing: it is one edge, not two.
+      edges.erase(
+          std::unique(edges.begin(), edges.end(),
+                      [](const Edge& a, const Edge& b) { return a.i == b.i && a.j == b.j; }),
+          edges.end());
+      for (const Edge& e : edges) {
+        targets_.push_back(e.j);
+        edge_c_.push_back(std::isnan(e.spacing) ? default_c_ : e.spacing * e.spacing);
+        offsets_[e.i + 1] = static_cast<int>(targets_.size());
+      }
+      for (int i = 0; i < n; ++i) offsets_[i + 1] = std::max(offsets_[i + 1], offsets_[i]);
+      break;
+    }
+    case GraphKind::k_nearest:
+      if (k_ < 1 || k_ > kMaxNearest)
+        throw InputError("graph.k_nearest: expected a whole number from 1 to " +
+                         std::to_string(kMaxNearest) + ", got " + std::to_string(k_));
+      k_ = std::min(k_, std::max(0, n - 1));
+      targets_.resize(static_cast<std::size_t>(n) * k_);
+      edge_c_.assign(targets_.size(), default_c_);
+      for (int i = 0; i <= n; ++i) offsets_[i] = i * k_;
+      scratch_.resize(kMaxNearest);
+      break;
+    case GraphKind::disk:
+      targets_.reserve(static_cast<std::size_t>(n) * 8);
+      edge_c_.reserve(static_cast<std::size_t>(n) * 8);
+      break;
+  }
+  if (time_varying()) {
+    std::vector<Eigen::Vector2d> positions;
+    for (const Pose& p : scenario.poses) positions.emplace_back(p.x, p.y);
+    update(positions);
+  }
+}
+
+void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
+  if (!time_varying()) return;
+  const int n = robot_count_;
+  grid_.build(positions);
+  if (kind_ == GraphKind::k_nearest) {
+    for (int i = 0; i < n; ++i)
+      grid_.nearest(i, k_, {targets_.data() + offsets_[i], static_cast<std::size_t>(k_)});
+    return;
+  }
+  targets_.clear();
+  offsets_[0] = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::size_t row_start = targets_.size();
+    grid_.for_each_within(i, disk_radius_, [&](int j) { targets_.push_back(j); });
+    std::sort(targets_.begin() + static_cast<std::ptrdiff_t>(row_start), targets_.end());
+    offsets_[i + 1] = static_cast<int>(targets_.size());
+  }
+  edge_c_.assign(targets_.size(), default_c_);
+}
+
+namespace {
+
+std::vector<bool> reachable(const std::vector<std::vector<int>>& adjacency, int start) {
+  std::vector<bool> seen(adjacency.size(), false);
+  std::vector<int> stack{start};
+  seen[start] = true;
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    for (int w : adjacency[v])
+      if (!seen[w]) {
+        seen[w] = true;
+        stack.push_back(w);
+      }
+  }
+  return seen;
+}
+
+bool all_of(const std::vector<bool>& v) {
+  return std::all_of(v.begin(), v.end(), [](bool b) { return b; });
+}
+
+}  // namespace
+
+GraphReport analyse_graph(const Scenario& scenario) {
+  const CommunicationGraph graph(scenario);
+  const int n = graph.robot_count();
+  GraphReport report;
+  report.time_varying = graph.time_varying();
+  report.edges = graph.edge_count();
+  std::vector<int> in_degree(n, 0);
+  // Information flows from j to i along (i hears j): direction j -> i.
+  std::vector<std::vector<int>> flow(n), reverse(n), both(n);
+  for (int i = 0; i < n; ++i)
+    for (int j : graph.neighbours(i)) {
+      ++in_degree[j];
+      flow[j].push_back(i);
+      reverse[i].push_back(j);
+      both[i].push_back(j);
+      both[j].push_back(i);
+    }
+  report.balanced = true;
+  for (int i = 0; i < n; ++i)
+    if (static_cast<int>(graph.neighbours(i).size()) != in_degree[i]) report.balanced = false;
+  if (n <= 1) {
+    report.strongly_connected = report.weakly_connected = true;
+  } else {
+    report.strongly_connected = all_of(reachable(flow, 0)) && all_of(reachable(reverse, 0));
+    report.weakly_connected = all_of(reachable(both, 0));
+  }
+  return report;
+}
+
+std::vector<std::string> feasibility_warnings(const Scenario& scenario, const GraphReport& report) {
+  std::vector<std::string> warnings;
+  const int n = scenario.robot_count();
+  const std::string when = report.time_varying ? " at the initial poses" : "";
+  if (!report.balanced)
+    warnings.push_back("graph is not balanced" + when +
+                       " (in-degree != out-degree somewhere): Assumption 1 of the paper does not "
+                       "hold, so its stability proof does not apply");
+  if (!report.strongly_connected)
+    warnings.push_back("graph is not strongly connected" + when +
+                       ": some robots cannot hear (even indirectly) others, so the group need not "
+                       "agree on one formation");
+  if (report.time_varying)
+    warnings.push_back("graph." + std::string(to_string(scenario.graph.kind)) +
+                       " is time-varying; the paper's analysis assumes a static graph");
+  const Law law = scenario.controller.law;
+  const bool one_spacing = law == Law::formation || law == Law::formation_travel ||
+                           (law == Law::invariant && scenario.controller.sensing == Sensing::graph);
+  if (one_spacing && scenario.graph.kind == GraphKind::complete && n > 3)
+    warnings.push_back("a complete graph of " + std::to_string(n) +
+                       " robots cannot hold one spacing sqrt(c) on every edge in the plane (at "
+                       "most 3 robots can be pairwise equidistant): law " +
+                       std::string(to_string(law)) +
+                       " will settle in a frustrated shape; use a ring or explicit edges "
+                       "(REPRODUCTION.md #4)");
+  return warnings;
+}
+
+}  // namespace swarmbox

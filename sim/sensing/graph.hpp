@@ -1,0 +1,71 @@
+// The communication graph of Section II-B with the paper's g_ij semantics: an edge (i, j) means
+// robot i hears robot j. Stored as compressed rows (CSR): neighbours(i) lists whom i hears, with
+// each edge's equilibrium squared distance c_ij. complete / ring / edges are static; k_nearest
+// and disk are recomputed from positions every step through a SpatialGrid (linear in n).
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/geometry/spatial_grid.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace swarmbox {
+
+class CommunicationGraph {
+ public:
+  /// Throws InputError for edges naming robots that do not exist.
+  explicit CommunicationGraph(const Scenario& scenario);
+
+  bool time_varying() const { return kind_ == GraphKind::k_nearest || kind_ == GraphKind::disk; }
+
+  /// Recomputes a time-varying graph for these positions; a no-op for static graphs.
+  void update(std::span<const Eigen::Vector2d> positions);
+
+  int robot_count() const { return robot_count_; }
+  std::span<const int> neighbours(int i) const {
+    return {targets_.data() + offsets_[i], targets_.data() + offsets_[i + 1]};
+  }
+  /// Squared equilibrium distance of each edge of neighbours(i), m^2.
+  std::span<const double> edge_c(int i) const {
+    return {edge_c_.data() + offsets_[i], edge_c_.data() + offsets_[i + 1]};
+  }
+  std::size_t edge_count() const { return targets_.size(); }
+  /// Index of robot i's first edge in the graph's edge order (for per-edge data).
+  std::size_t row_start(int i) const { return static_cast<std::size_t>(offsets_[i]); }
+
+ private:
+  void finish_rows();
+
+  GraphKind kind_;
+  int robot_count_ = 0;
+  int k_ = 0;
+  double disk_radius_ = 0.0;
+  double default_c_ = 0.0;
+  std::vector<int> offsets_;    // size n + 1
+  std::vector<int> targets_;    // heard robots, row by row
+  std::vector<double> edge_c_;  // per edge
+  SpatialGrid grid_;
+  std::vector<int> scratch_;
+};
+
+/// Assumption 1 of the paper, as `check` reports it.
+struct GraphReport {
+  bool time_varying = false;
+  std::size_t edges = 0;
+  bool balanced = false;            ///< in-degree == out-degree at every vertex
+  bool strongly_connected = false;  ///< every robot reaches every other along edges
+  bool weakly_connected = false;
+};
+
+/// Analyses the graph as it is at the initial poses.
+GraphReport analyse_graph(const Scenario& scenario);
+
+/// Warnings `check` prints about a law asked for something it cannot do (REPRODUCTION.md #4):
+/// e.g. a complete graph of more than 3 robots asked to hold one spacing, or Assumption 1 broken.
+std::vector<std::string> feasibility_warnings(const Scenario& scenario, const GraphReport& report);
+
+}  // namespace swarmbox

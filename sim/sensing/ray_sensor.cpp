@@ -1,0 +1,250 @@
+// The sensor casts its own rays against sim/geometry's convex pieces instead of calling
+// b2World::RayCast: a uniform grid of the static obstacle pieces, built once, tells which pieces
+// lie within range of a robot; a robot with none (and no robot nearby when detect_robots) casts
+// nothing. test_ray_sensor checks every hit against Box2D's own RayCast.
+#include "sim/sensing/ray_sensor.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <thread>
+#include <vector>
+
+#include "sim/base/random.hpp"
+#include "sim/scenario/scenario_geometry.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+using Eigen::Vector2d;
+
+/// Fewer robots than this per thread are scanned on the calling thread alone.
+constexpr std::size_t kMinRobotsPerThread = 256;
+
+double box_distance(const Aabb& box, const Vector2d& p) {
+  const Vector2d outside = (box.min - p).cwiseMax(p - box.max).cwiseMax(Vector2d::Zero());
+  return outside.norm();
+}
+
+}  // namespace
+
+double ray_angle(const SensorSpec& sensor, int ray) {
+  constexpr double kFullCircle = 2.0 * std::numbers::pi;
+  if (sensor.fov >= kFullCircle - 1e-12) return kFullCircle * ray / sensor.rays;
+  if (sensor.rays == 1) return 0.0;
+  return -0.5 * sensor.fov + sensor.fov * ray / (sensor.rays - 1);
+}
+
+struct RaySensor::Impl {
+  SensorSpec spec;
+  std::uint64_t seed = 0;
+  double robot_radius = 0.0;
+  std::vector<ConvexPiece> pieces;
+  PieceGrid grid;
+  std::vector<Vector2d> directions;  ///< body-frame beam directions
+  bool full_circle = true;           ///< beams all round (else first_beam .. -first_beam)
+  double first_beam = 0.0;           ///< angle of beam 0 from the heading, rad
+  double beam_spacing = 1.0;         ///< angle between neighbouring beams, rad
+  int threads = 2;
+
+  // Robots as sensed shapes (detect_robots): rebuilt every scan, sorted by grid cell.
+  double robot_cell = 1.0;
+  std::vector<std::pair<std::uint64_t, int>> robot_cells;
+
+  static std::uint64_t cell_key(std::int64_t cx, std::int64_t cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffu);
+  }
+  std::int64_t cell_of(double v) const {
+    return static_cast<std::int64_t>(std::floor(v / robot_cell));
+  }
+
+  void index_robots(std::span<const RobotState> robots) {
+    robot_cells.clear();
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      robot_cells.push_back(
+          {cell_key(cell_of(robots[i].x), cell_of(robots[i].y)), static_cast<int>(i)});
+    std::sort(robot_cells.begin(), robot_cells.end());
+  }
+
+  /// Calls visit(k) for every beam k that could meet a circle of radius `bound` around
+  /// `center`, seen from p with heading theta (a few beams more at the sector edges is fine).
+  template <typename Visit>
+  void for_each_beam_near(const Vector2d& p, double theta, const Vector2d& center, double bound,
+                          Visit&& visit) const {
+    const int rays = static_cast<int>(directions.size());
+    const Vector2d to_center = center - p;
+    const double distance = to_center.norm();
+    if (distance <= bound * (1.0 + 1e-9) || rays == 1) {
+      for (int k = 0; k < rays; ++k) visit(static_cast<std::size_t>(k));
+      return;
+    }
+    constexpr double kMargin = 1e-7;  // rad: beams on the sector edge are always tried
+    const double half_width = std::asin(bound / distance) + kMargin;
+    // Bearing of the centre from the heading, in (-pi, pi].
+    const double bearing =
+        std::remainder(std::atan2(to_center.y(), to_center.x()) - theta, 2.0 * std::numbers::pi);
+    if (full_circle) {
+      const int first = static_cast<int>(std::ceil((bearing - half_width) / beam_spacing));
+      const int last = static_cast<int>(std::floor((bearing + half_width) / beam_spacing));
+      if (last - first + 1 >= rays) {
+        for (int k = 0; k < rays; ++k) visit(static_cast<std::size_t>(k));
+        return;
+      }
+      for (int k = first; k <= last; ++k)
+        visit(static_cast<std::size_t>(((k % rays) + rays) % rays));
+      return;
+    }
+    // A limited field of view: beams at first_beam + k * beam_spacing, k = 0..rays-1, all
+    // inside (-pi, pi); the sector may wrap around +-pi, so try it shifted by one turn too.
+    for (const double shift : {-2.0 * std::numbers::pi, 0.0, 2.0 * std::numbers::pi}) {
+      const double low = bearing + shift - half_width - first_beam;
+      const double high = bearing + shift + half_width - first_beam;
+      const int first = std::max(0, static_cast<int>(std::ceil(low / beam_spacing)));
+      const int last = std::min(rays - 1, static_cast<int>(std::floor(high / beam_spacing)));
+      for (int k = first; k <= last; ++k) visit(static_cast<std::size_t>(k));
+    }
+  }
+
+  /// Scans robots [first, last) with its own scratch space.
+  void scan_range(std::span<const RobotState> robots, std::int64_t step, std::size_t first,
+                  std::size_t last, std::span<ObstacleReading> out) const {
+    std::vector<int> candidates;
+    std::vector<const ConvexPiece*> shapes;  // obstacle pieces within range
+    std::vector<Vector2d> others;            // other robots' centres within range
+    std::vector<Vector2d> world_directions;  // beams of the current robot
+    std::vector<double> nearest;             // per beam: nearest entry so far, m
+    std::vector<std::uint8_t> hit;           // per beam: something was hit
+    const double range = spec.range;
+    for (std::size_t i = first; i < last; ++i) {
+      const RobotState& robot = robots[i];
+      const Vector2d p(robot.x, robot.y);
+      shapes.clear();
+      others.clear();
+      candidates.clear();
+      grid.query({p - Vector2d(range, range), p + Vector2d(range, range)}, candidates);
+      for (int c : candidates) {
+        const ConvexPiece& piece = pieces[static_cast<std::size_t>(c)];
+        if (box_distance(piece.bounds, p) > range) continue;
+        if ((piece.center - p).norm() - piece.radius > range) continue;
+        shapes.push_back(&piece);
+      }
+      if (spec.detect_robots) {
+        const double reach = range + robot_radius;
+        const std::int64_t x0 = cell_of(p.x() - reach), x1 = cell_of(p.x() + reach);
+        const std::int64_t y0 = cell_of(p.y() - reach), y1 = cell_of(p.y() + reach);
+        for (std::int64_t cy = y0; cy <= y1; ++cy)
+          for (std::int64_t cx = x0; cx <= x1; ++cx) {
+            const auto key = std::make_pair(cell_key(cx, cy), -1);
+            for (auto it = std::lower_bound(robot_cells.begin(), robot_cells.end(), key);
+                 it != robot_cells.end() && it->first == key.first; ++it) {
+              const std::size_t j = static_cast<std::size_t>(it->second);
+              if (j == i) continue;
+              const Vector2d q(robots[j].x, robots[j].y);
+              if ((q - p).norm() - robot_radius <= range) others.push_back(q);
+            }
+          }
+      }
+      ObstacleReading reading;
+      if (!shapes.empty() || !others.empty()) {
+        const double c = std::cos(robot.theta), s = std::sin(robot.theta);
+        const std::size_t rays = directions.size();
+        world_directions.resize(rays);
+        nearest.assign(rays, range);
+        hit.assign(rays, 0);
+        for (std::size_t k = 0; k < rays; ++k) {
+          const Vector2d& local = directions[k];
+          world_directions[k] = {c * local.x() - s * local.y(), s * local.x() + c * local.y()};
+        }
+        // Each shape is tried only by the beams inside the angular sector of its bounding
+        // circle; the nearest entry of each beam is then the same as trying every shape.
+        auto cast = [&](const Vector2d& center, double bound, auto&& entry) {
+          for_each_beam_near(p, robot.theta, center, bound, [&](std::size_t k) {
+            if (const auto t = entry(world_directions[k], nearest[k])) {
+              nearest[k] = *t;
+              hit[k] = 1;
+            }
+          });
+        };
+        for (const ConvexPiece* shape : shapes)
+          cast(shape->center, shape->radius, [&](const Vector2d& direction, double limit) {
+            return ray_entry_distance(*shape, p, direction, limit);
+          });
+        for (const Vector2d& other : others)
+          cast(other, robot_radius, [&](const Vector2d& direction, double limit) {
+            return ray_circle_entry(other, robot_radius, p, direction, limit);
+          });
+        for (std::size_t k = 0; k < rays; ++k) {
+          if (!hit[k]) continue;  // a beam that hits nothing reports nothing, noise or not
+          double measured = nearest[k];
+          if (spec.noise_std > 0.0) {
+            const auto counter = static_cast<std::uint64_t>(step) * rays + k;
+            measured +=
+                spec.noise_std * random_gaussian(seed, i, RandomPurpose::sensor_noise, counter);
+            measured = std::clamp(measured, 0.0, range);
+          }
+          if (!reading.detected || measured < reading.distance) {
+            reading.detected = true;
+            reading.distance = measured;
+            reading.d_o = measured * world_directions[k];
+          }
+        }
+      }
+      out[i] = reading;
+    }
+  }
+};
+
+RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
+  Impl& impl = *impl_;
+  impl.spec = scenario.sensor;
+  impl.seed = scenario.seed;
+  impl.robot_radius = scenario.model.radius;
+  impl.pieces = scenario_pieces(scenario);
+  // Cells two ranges wide: a robot's query box touches at most 2 x 2 cells.
+  impl.grid = PieceGrid(impl.pieces, std::max(2.0 * scenario.sensor.range, 0.5));
+  impl.robot_cell = std::max(scenario.sensor.range + scenario.model.radius, 0.1);
+  const int rays = std::max(0, scenario.sensor.rays);
+  impl.full_circle = scenario.sensor.fov >= 2.0 * std::numbers::pi - 1e-12;
+  impl.first_beam = rays > 0 ? ray_angle(scenario.sensor, 0) : 0.0;
+  impl.beam_spacing = impl.full_circle ? 2.0 * std::numbers::pi / std::max(1, rays)
+                                       : scenario.sensor.fov / std::max(1, rays - 1);
+  for (int k = 0; k < rays; ++k) {
+    const double angle = ray_angle(scenario.sensor, k);
+    impl.directions.emplace_back(std::cos(angle), std::sin(angle));
+  }
+}
+
+RaySensor::~RaySensor() {
+  delete impl_;
+}
+
+void RaySensor::set_thread_count(int threads) {
+  impl_->threads = std::max(1, threads);
+}
+
+void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
+                     std::span<ObstacleReading> out) {
+  assert(robots.size() == out.size());
+  Impl& impl = *impl_;
+  if (impl.spec.detect_robots) impl.index_robots(robots);
+  const std::size_t n = robots.size();
+  const std::size_t threads = std::min<std::size_t>(
+      static_cast<std::size_t>(impl.threads), std::max<std::size_t>(1, n / kMinRobotsPerThread));
+  if (threads <= 1) {
+    impl.scan_range(robots, step, 0, n, out);
+    return;
+  }
+  // Contiguous blocks; each robot's reading depends only on the pre-step states and its own
+  // random stream, so the split cannot change the results.
+  std::vector<std::thread> workers;
+  const std::size_t block = (n + threads - 1) / threads;
+  for (std::size_t t = 1; t < threads; ++t)
+    workers.emplace_back(
+        [&, t] { impl.scan_range(robots, step, t * block, std::min(n, (t + 1) * block), out); });
+  impl.scan_range(robots, step, 0, std::min(n, block), out);
+  for (std::thread& worker : workers) worker.join();
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,46 @@
+// RaySensor: every robot's 360-degree raycast scan of the obstacles (Section V's sensing),
+// giving the nearest-obstacle vector d_o. Works on the scenario's geometry, so both backends use
+// the same sensor.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <span>
+
+#include <Eigen/Core>
+
+#include "sim/physics/backend.hpp"
+#include "sim/scenario/scenario.hpp"
+
+namespace swarmbox {
+
+struct ObstacleReading {
+  bool detected = false;                                      ///< some ray hit within range
+  double distance = std::numeric_limits<double>::infinity();  ///< ||d_o||, m
+  Eigen::Vector2d d_o{0.0, 0.0};  ///< robot centre -> nearest hit point, world frame, m
+};
+
+/// Angle of beam `ray` from the heading, rad: 2 pi k / rays over a full circle, otherwise evenly
+/// from -fov/2 to +fov/2 (both edges included; a single beam looks straight ahead).
+double ray_angle(const SensorSpec& sensor, int ray);
+
+class RaySensor {
+ public:
+  explicit RaySensor(const Scenario& scenario);
+  ~RaySensor();
+  RaySensor(const RaySensor&) = delete;
+  RaySensor& operator=(const RaySensor&) = delete;
+
+  /// Scans from every robot's pose, all from the same pre-step states. `step` selects the noise
+  /// draw, so results depend only on (seed, robot, step), never on thread count or order.
+  void scan(std::span<const RobotState> robots, std::int64_t step, std::span<ObstacleReading> out);
+
+  /// Worker threads for scan (default 2; results never depend on it).
+  void set_thread_count(int threads);
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace swarmbox

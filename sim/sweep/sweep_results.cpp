@@ -1,0 +1,136 @@
+#include "sim/sweep/sweep_results.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "sim/base/errors.hpp"
+#include "sim/sweep/sweep_text.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+std::string format_wall(double seconds) {
+  return format_number(std::round(seconds * 1e6) / 1e6);
+}
+
+}  // namespace
+
+std::vector<std::string> metric_names() {
+  std::vector<std::string> names;
+  for (const auto& field : metric_fields(Metrics{})) names.push_back(field.name);
+  return names;
+}
+
+std::vector<std::string> results_header(const SweepPlan& plan) {
+  std::vector<std::string> header{"run_id"};
+  for (const auto& param : plan.request.params) header.push_back(param.path);
+  header.push_back("seed");
+  for (auto& name : metric_names()) header.push_back(std::move(name));
+  for (const char* name : {"wall_seconds", "status", "error"}) header.emplace_back(name);
+  return header;
+}
+
+ResultRow ok_row(const PlannedRun& run, const Metrics& metrics, double wall_seconds) {
+  ResultRow row{run.id, run.values, std::to_string(run.seed), {}, format_wall(wall_seconds),
+                true,   {}};
+  for (const auto& field : metric_fields(metrics))
+    row.metrics.push_back(field.value ? format_number(*field.value) : std::string());
+  return row;
+}
+
+ResultRow error_row(const PlannedRun& run, const std::string& message, double wall_seconds) {
+  ResultRow row{run.id,
+                run.values,
+                std::to_string(run.seed),
+                std::vector<std::string>(metric_names().size()),
+                format_wall(wall_seconds),
+                false,
+                {}};
+  for (char c : message) {
+    if (c == '\r') continue;
+    row.error += c == '\n' ? std::string("; ") : std::string(1, c);
+  }
+  if (row.error.empty()) row.error = "unknown error";
+  return row;
+}
+
+std::string result_record(const ResultRow& row) {
+  std::vector<std::string> fields{row.run_id};
+  fields.insert(fields.end(), row.values.begin(), row.values.end());
+  fields.push_back(row.seed);
+  fields.insert(fields.end(), row.metrics.begin(), row.metrics.end());
+  fields.push_back(row.wall_seconds);
+  fields.emplace_back(row.ok ? "ok" : "error");
+  fields.push_back(row.error);
+  return csv_record(fields);
+}
+
+std::vector<ResultRow> read_results(const std::string& path, const SweepPlan& plan) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open");
+  const auto header = results_header(plan);
+  const auto first = read_csv_record(in);
+  if (!first) return {};  // empty, or the header itself was torn
+  if (*first != header)
+    throw InputError(path + ":1: the header does not match this sweep's plan (expected " +
+                     csv_record(header) + ")");
+  std::map<std::string, const PlannedRun*> by_id;
+  for (const auto& run : plan.runs) by_id[run.id] = &run;
+  const std::size_t key_count = plan.request.params.size();
+  const std::size_t metric_count = metric_names().size();
+  std::map<std::string, std::size_t> seen;
+  std::vector<ResultRow> rows;
+  std::size_t record_number = 1;
+  while (auto fields = read_csv_record(in)) {
+    ++record_number;
+    const std::string where = path + ": record " + std::to_string(record_number);
+    if (fields->size() == 1 && fields->front().empty()) continue;  // blank line
+    if (fields->size() != header.size())
+      throw InputError(where + ": expected " + std::to_string(header.size()) + " fields, got " +
+                       std::to_string(fields->size()));
+    ResultRow row;
+    auto field = fields->begin();
+    row.run_id = *field++;
+    row.values.assign(field, field + static_cast<std::ptrdiff_t>(key_count));
+    field += static_cast<std::ptrdiff_t>(key_count);
+    row.seed = *field++;
+    row.metrics.assign(field, field + static_cast<std::ptrdiff_t>(metric_count));
+    field += static_cast<std::ptrdiff_t>(metric_count);
+    row.wall_seconds = *field++;
+    const std::string status = *field++;
+    row.error = *field++;
+    if (status != "ok" && status != "error")
+      throw InputError(where + ": status must be ok or error, got \"" + status + "\"");
+    row.ok = status == "ok";
+    const auto run = by_id.find(row.run_id);
+    if (run == by_id.end())
+      throw InputError(where + ": run id \"" + row.run_id + "\" is not in this sweep's plan");
+    if (row.values != run->second->values || row.seed != std::to_string(run->second->seed))
+      throw InputError(where + ": run " + row.run_id +
+                       " has other swept values or seed than this sweep's plan");
+    if (const auto [it, fresh] = seen.emplace(row.run_id, record_number); !fresh)
+      throw InputError(where + ": run " + row.run_id + " appears twice (first in record " +
+                       std::to_string(it->second) + ")");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+void write_results(const std::string& path, const SweepPlan& plan,
+                   const std::vector<ResultRow>& rows) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(temporary + ": cannot write");
+    out << csv_record(results_header(plan)) << '\n';
+    for (const auto& row : rows) out << result_record(row) << '\n';
+    out.flush();
+    if (!out) throw InputError(temporary + ": write failed");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,36 @@
+#include "sim/sweep/sweep_runner.hpp"
+
+#include <filesystem>
+
+#include "sim/base/errors.hpp"
+#include "sim/run/output.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/scenario/scenario_yaml.hpp"
+
+namespace swarmbox {
+
+std::vector<Override> parse_sets(const std::vector<std::string>& texts) {
+  std::vector<Override> overrides;
+  for (const auto& text : texts) overrides.push_back(parse_override(text));
+  return overrides;
+}
+
+Scenario load_base_scenario(const std::string& scenario_file, const std::vector<Override>& sets) {
+  return load_scenario_file(scenario_file, sets);
+}
+
+SweepRunner scenario_runner(const std::string& scenario_file,
+                            const std::optional<std::string>& save_runs_dir) {
+  return [scenario_file, save_runs_dir](const PlannedRun& run, const std::atomic<bool>& cancel) {
+    const Scenario scenario = load_scenario_file(scenario_file, run.overrides);
+    RunOptions options;
+    options.cancel = &cancel;
+    const RunResult result = run_scenario(scenario, options);
+    if (save_runs_dir)
+      write_run_outputs((std::filesystem::path(*save_runs_dir) / run.id).string(), scenario,
+                        result);
+    return result.metrics;
+  };
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,1 @@
+swarmbox_add_test(test_geometry SOURCES test_box2d_geometry.cpp LIBS swarmbox_scenario)

@@ -1,0 +1,1 @@
+swarmbox_add_test(test_recording SOURCES test_recording.cpp LIBS swarmbox_recording)

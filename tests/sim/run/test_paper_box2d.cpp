@@ -1,0 +1,220 @@
+// The shipped paper scenarios on the box2d backend: Fig. 7 (obstacles, issue 3 item 6), Fig. 3
+// and Fig. 2 as rigid bodies with wheels, determinism and the chattering of REPRODUCTION.md #6.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/recording/recording.hpp"
+#include "sim/run/simulation.hpp"
+#include "sim/scenario/scenario_yaml.hpp"
+
+namespace swarmbox {
+namespace {
+
+const std::string kFig7 = SWARMBOX_SCENARIO_DIR "/paper/fig7_obstacles.yaml";
+const std::string kFig3 = SWARMBOX_SCENARIO_DIR "/paper/fig3_formation_travel.yaml";
+const std::string kFig2 = SWARMBOX_SCENARIO_DIR "/paper/fig2_rendezvous.yaml";
+
+/// Box2D 2.4.1's b2_linearSlop: the overlap its contact solver tolerates, m.
+constexpr double kBox2dLinearSlop = 0.005;
+
+std::string trajectory_csv(const RunResult& result) {
+  std::ostringstream out;
+  write_trajectory_csv(result.recording, out);
+  return out.str();
+}
+
+/// Projection of the centroid of sample k on the unit vector (cos 45deg, sin 45deg), m.
+double centroid_along_45deg(const Recording& recording, int sample) {
+  double along = 0.0;
+  for (int i = 0; i < recording.robot_count; ++i) {
+    const RobotSample& s = recording.at(sample, i);
+    along += (s.x + s.y) / std::sqrt(2.0);
+  }
+  return along / recording.robot_count;
+}
+
+/// Farthest obstacle point along the 45deg direction, m (vertices, box corners, circle rims).
+double farthest_obstacle_along_45deg(const Scenario& scenario) {
+  const Eigen::Vector2d dir(std::sqrt(0.5), std::sqrt(0.5));
+  double farthest = -std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : scenario.obstacles) {
+    switch (o.shape) {
+      case ObstacleShape::circle:
+        farthest = std::max(farthest, o.center.dot(dir) + o.radius);
+        break;
+      case ObstacleShape::box:
+        // The half-diagonal bounds every corner, whatever the angle.
+        farthest = std::max(farthest, o.center.dot(dir) + 0.5 * o.size.norm());
+        break;
+      case ObstacleShape::polygon:
+        for (const Eigen::Vector2d& v : o.vertices) farthest = std::max(farthest, v.dot(dir));
+        break;
+    }
+  }
+  return farthest;
+}
+
+class Fig7OnBox2d : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scenario_ = new Scenario(load_scenario_file(kFig7));
+    result_ = new RunResult(run_scenario(*scenario_));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete scenario_;
+  }
+  static Scenario* scenario_;
+  static RunResult* result_;
+};
+Scenario* Fig7OnBox2d::scenario_ = nullptr;
+RunResult* Fig7OnBox2d::result_ = nullptr;
+
+TEST_F(Fig7OnBox2d, IsTheFig3FormationOnBox2dWithAvoidance) {
+  EXPECT_EQ(scenario_->physics, Physics::box2d);
+  EXPECT_TRUE(scenario_->avoidance.enabled);
+  EXPECT_EQ(scenario_->obstacles.size(), 3u);
+  const Scenario fig3 = load_scenario_file(kFig3);
+  ASSERT_EQ(scenario_->robot_count(), fig3.robot_count());
+  for (int i = 0; i < fig3.robot_count(); ++i) {
+    EXPECT_EQ(scenario_->poses[i].x, fig3.poses[i].x);
+    EXPECT_EQ(scenario_->poses[i].y, fig3.poses[i].y);
+    EXPECT_EQ(scenario_->poses[i].theta, fig3.poses[i].theta);
+  }
+  EXPECT_EQ(scenario_->graph.kind, fig3.graph.kind);
+  EXPECT_EQ(scenario_->controller.c, fig3.controller.c);
+  EXPECT_EQ(scenario_->controller.u_d, fig3.controller.u_d);
+  EXPECT_EQ(scenario_->controller.theta_d, fig3.controller.theta_d);
+}
+
+TEST_F(Fig7OnBox2d, NoRobotTouchesAnObstacle) {
+  EXPECT_EQ(result_->metrics.obstacle_contacts, 0);
+}
+
+TEST_F(Fig7OnBox2d, EveryRobotSwitchesToAvoidanceAtLeastOnce) {
+  const Recording& rec = result_->recording;
+  for (int i = 0; i < rec.robot_count; ++i) {
+    int avoid_samples = 0;
+    for (int k = 0; k < rec.sample_count(); ++k) avoid_samples += rec.at(k, i).mode == Mode::avoid;
+    EXPECT_GT(avoid_samples, 0) << "robot " << i << " never avoided";
+  }
+  EXPECT_GE(result_->metrics.avoidance_switches, 2 * rec.robot_count);
+}
+
+TEST_F(Fig7OnBox2d, FormationIsReestablishedAfterTheLastAvoidance) {
+  const Recording& rec = result_->recording;
+  double last_avoid = -1.0;
+  for (int k = 0; k < rec.sample_count(); ++k)
+    for (int i = 0; i < rec.robot_count; ++i)
+      if (rec.at(k, i).mode == Mode::avoid) last_avoid = rec.time[k];
+  ASSERT_GT(last_avoid, 0.0);
+  ASSERT_TRUE(result_->metrics.converged);
+  ASSERT_TRUE(result_->metrics.convergence_time.has_value());
+  EXPECT_GT(*result_->metrics.convergence_time, last_avoid);
+  EXPECT_NEAR(result_->metrics.centroid_speed, 0.5, 0.05);
+}
+
+TEST_F(Fig7OnBox2d, GroupEndsBeyondTheObstacles) {
+  const Recording& rec = result_->recording;
+  const double farthest = farthest_obstacle_along_45deg(*scenario_);
+  EXPECT_GT(centroid_along_45deg(rec, rec.sample_count() - 1), farthest);
+  // ...and every robot, not only the centroid.
+  for (int i = 0; i < rec.robot_count; ++i) {
+    const RobotSample& s = rec.at(rec.sample_count() - 1, i);
+    EXPECT_GT((s.x + s.y) / std::sqrt(2.0), farthest) << "robot " << i;
+  }
+}
+
+TEST_F(Fig7OnBox2d, TwoRunsGiveIdenticalTrajectoryBytes) {
+  const RunResult again = run_scenario(*scenario_);
+  EXPECT_EQ(trajectory_csv(*result_), trajectory_csv(again));
+}
+
+TEST_F(Fig7OnBox2d, ResultsDoNotDependOnTheSensorThreadCount) {
+  Scenario one_thread = *scenario_;
+  one_thread.sensor.threads = 1;
+  EXPECT_EQ(trajectory_csv(*result_), trajectory_csv(run_scenario(one_thread)));
+}
+
+TEST_F(Fig7OnBox2d, ASlowerSensorChangesTheRunAndAPeriodOfOneStepDoesNot) {
+  Scenario every_step = *scenario_;
+  every_step.sensor.period = every_step.dt;  // one scan per control step: the default
+  EXPECT_EQ(trajectory_csv(*result_), trajectory_csv(run_scenario(every_step)));
+  Scenario slow = *scenario_;
+  slow.sensor.period = 0.2;  // 5 Hz: the supervisor sees a scan 20 steps old at worst
+  const RunResult slow_run = run_scenario(slow);
+  EXPECT_NE(trajectory_csv(*result_), trajectory_csv(slow_run));
+  EXPECT_NE(result_->metrics.avoidance_switches, slow_run.metrics.avoidance_switches);
+}
+
+// RaySensor only splits a scan across threads above a few hundred robots, so the check above
+// alone would pass even if threading broke. The same obstacles with 600 generated robots and
+// sensor noise do use both threads.
+TEST(Fig7Crowd, ResultsDoNotDependOnTheSensorThreadCount) {
+  // Replaces the whole robots map: fig7's model, 600 generated poses around the obstacles.
+  Scenario crowd = load_scenario_file(
+      kFig7, {{"robots",
+               "{model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0},"
+               " generate: {count: 600, layout: random_disk, radius: 22, center: [20, 28],"
+               " min_spacing: 1.2}}"},
+              {"duration", "2.0"},
+              {"sensor.noise_std", "0.02"},
+              {"avoidance.r_detection", "2.0"}});
+  crowd.sensor.threads = 1;
+  const RunResult one = run_scenario(crowd);
+  crowd.sensor.threads = 2;
+  const RunResult two = run_scenario(crowd);
+  EXPECT_GT(one.metrics.time_in_avoidance, 0.0);  // the sensor does steer robots
+  EXPECT_EQ(trajectory_csv(one), trajectory_csv(two));
+}
+
+// REPRODUCTION.md #6: the predicate's heading part turns false exactly where law (14) steers
+// the robot (obstacle abeam), so the pure switch flips almost every step. Measured: 8055
+// switches with min_dwell 0 against 104 with the default 0.5 s dwell.
+TEST(Fig7Chattering, PureSwitchFlipsFarMoreOftenThanTheDefaultHysteresis) {
+  const Scenario defaults = load_scenario_file(kFig7);
+  ASSERT_GT(defaults.avoidance.min_dwell, 0.0);
+  const Scenario pure = load_scenario_file(
+      kFig7, {{"avoidance.min_dwell", "0"}, {"avoidance.r_exit", ""}});  // r_exit = r_detection
+  const std::int64_t with_hysteresis = run_scenario(defaults).metrics.avoidance_switches;
+  const std::int64_t pure_switches = run_scenario(pure).metrics.avoidance_switches;
+  ASSERT_GT(with_hysteresis, 0);
+  EXPECT_GT(pure_switches, 20 * with_hysteresis);
+}
+
+TEST(Fig3OnBox2d, ClosesTheFormationAndTravelsAtUd) {
+  const Scenario fig3 = load_scenario_file(kFig3, {{"physics", "box2d"}});
+  ASSERT_EQ(fig3.physics, Physics::box2d);
+  const Metrics m = run_scenario(fig3).metrics;
+  EXPECT_LE(m.formation_error, 0.05 * std::sqrt(8.0));
+  EXPECT_LE(m.heading_error, 0.05);
+  EXPECT_NEAR(m.centroid_speed, 0.5, 0.05);
+}
+
+TEST(Fig2OnBox2d, GathersIntoAClusterWithoutDeepPenetration) {
+  const Scenario fig2 = load_scenario_file(kFig2, {{"physics", "box2d"}});
+  ASSERT_EQ(fig2.physics, Physics::box2d);
+  const RunResult result = run_scenario(fig2);
+  const double r = fig2.model.radius;
+  EXPECT_LE(result.metrics.formation_error, 0.1 + 4.0 * r);
+  // Resting bodies overlap by up to about b2_linearSlop (~5 mm measured); transient overlaps in
+  // the pile-up reach ~11 mm, so the bound is checked on the final, settled state.
+  const Recording& rec = result.recording;
+  const int last = rec.sample_count() - 1;
+  for (int i = 0; i < rec.robot_count; ++i)
+    for (int j = i + 1; j < rec.robot_count; ++j) {
+      const RobotSample& a = rec.at(last, i);
+      const RobotSample& b = rec.at(last, j);
+      const double distance = std::hypot(a.x - b.x, a.y - b.y);
+      EXPECT_LE(2.0 * r - distance, kBox2dLinearSlop) << "robots " << i << " and " << j;
+    }
+}
+
+}  // namespace
+}  // namespace swarmbox

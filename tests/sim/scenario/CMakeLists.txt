@@ -1,0 +1,1 @@
+swarmbox_add_test(test_scenario_yaml SOURCES test_scenario_yaml.cpp LIBS swarmbox_scenario yaml-cpp)
