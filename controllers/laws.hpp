@@ -3,9 +3,9 @@
 // Eigen only: no Box2D, no GL, no I/O, so the same functions could drive a real robot.
 //
 // Notation follows the paper: robot i at r_i = (x_i, y_i) with heading theta_i (UNWRAPPED, as
-// integrated: the laws use theta_i - phi_ij on the raw angle, REPRODUCTION.md #8), unit heading
-// t_i = (cos theta_i, sin theta_i), normal n_i = (-sin theta_i, cos theta_i), and for each heard
-// neighbour j the difference d_i = r_i - r_j.
+// integrated: the laws use theta_i - phi_ij on the raw angle, docs/reproduction.md #8), unit
+// heading t_i = (cos theta_i, sin theta_i), normal n_i = (-sin theta_i, cos theta_i), and for each
+// heard neighbour j the difference d_i = r_i - r_j.
 #pragma once
 
 #include <limits>
@@ -24,13 +24,13 @@ enum class Law {
   invariant,         ///< eq. (13)
 };
 
-/// Bearing phi_ij of eq. (4). REPRODUCTION.md #1.
+/// Bearing phi_ij of eq. (4). docs/reproduction.md #1.
 enum class Bearing {
   atan2,   ///< two-argument bearing atan2(y_j - y_i, x_j - x_i): points at the neighbour
   arctan,  ///< eq. (4) as printed: arctan((y_j - y_i)/(x_j - x_i)), a line direction
 };
 
-/// Sign of the theta_d term of eq. (11). REPRODUCTION.md #3.
+/// Sign of the theta_d term of eq. (11). docs/reproduction.md #3.
 enum class ThetaDSign {
   corrected,  ///< +(1 - k_d) theta_d: headings converge to +theta_d (default)
   printed,    ///< +(k_d - 1) theta_d as printed: pulls headings towards -theta_d
@@ -71,7 +71,7 @@ struct LawParameters {
   ThetaDSign theta_d_sign = ThetaDSign::corrected;
   double u_d = 0.0;      ///< eq. (11) offset speed, m/s
   double theta_d = 0.0;  ///< eq. (11) desired heading, rad
-  /// Clamp |k_d| to this (REPRODUCTION.md #7); absent = the law as printed.
+  /// Clamp |k_d| to this (docs/reproduction.md #7); absent = the law as printed.
   std::optional<double> gain_limit;
 };
 
@@ -105,9 +105,10 @@ UnicycleCommand formation_eq9(const RobotObservation& robot, const LawParameters
 /// rest of omega's sum so that theta_i -> theta_d at the formation.
 UnicycleCommand formation_travel_eq11(const RobotObservation& robot, const LawParameters& params);
 
-/// Eq. (13), invariant local law, with phi_i made concrete (REPRODUCTION.md #5): for each sensed
-/// neighbour e = unit vector from i to j in i's frame, u_i += k_d (e . t_i), omega_i += e . n_i.
-/// Drives towards the neighbour when farther than sqrt(c), away when closer, turning towards it.
+/// Eq. (13), invariant local law, with phi_i made concrete (docs/reproduction.md #5): for each
+/// sensed neighbour e = unit vector from i to j in i's frame, u_i += k_d (e . t_i), omega_i += e .
+/// n_i. Drives towards the neighbour when farther than sqrt(c), away when closer, turning towards
+/// it.
 UnicycleCommand invariant_eq13(std::span<const LocalNeighbourObservation> neighbours,
                                const LawParameters& params);
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages swarmbox needs to build, test and render (DESIGN.md), when
+# Installs the Debian 12 packages swarmbox needs to build, test and render, when
 # missing. Idempotent; needs root (or sudo). Set SWARMBOX_WITH_SLURM=1 to also install the
 # one-node Slurm cluster the sweep-shard test uses.
 set -euo pipefail

@@ -1,7 +1,7 @@
 # Fig. 2: rendezvous of four unicycles with law (6), complete graph, two-argument bearing.
 # The paper's figures are simulations of the ideal model, so this runs on the kinematic
 # backend; `--physics box2d` runs the same group as bodies with wheels.
-# REPRODUCTION.md #1: with `controller.bearing: arctan` (eq. 4 as printed) the robots end on a
+# docs/reproduction.md #1: with `controller.bearing: arctan` (eq. 4 as printed) the robots end on a
 # vertical line instead of at a point.
 name: fig2-rendezvous
 duration: 10.0

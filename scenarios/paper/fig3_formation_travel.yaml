@@ -1,7 +1,7 @@
 # Fig. 3: four robots on a ring close a formation at spacing sqrt(c) and travel along theta_d, law (11).
-# c is a SQUARED distance (REPRODUCTION.md #2): c = 8 gives a spacing of 2.83 m.
+# c is a SQUARED distance (docs/reproduction.md #2): c = 8 gives a spacing of 2.83 m.
 # theta_d_sign: corrected is the sign that makes the figure true; `printed` (eq. 11 as printed)
-# pulls headings towards -theta_d and the group does not travel (REPRODUCTION.md #3).
+# pulls headings towards -theta_d and the group does not travel (docs/reproduction.md #3).
 name: fig3-formation-travel
 duration: 40.0
 dt: 0.01

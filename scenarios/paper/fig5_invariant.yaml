@@ -1,6 +1,6 @@
 # Fig. 5: invariant local law (13), cyclic sensing (robot i senses robot i+1), c = 1 m^2.
 # The four robots close a polygon of side 1 m around a common point.
-# With `controller.sensing: nearest` (the paper's text) they pair off instead (REPRODUCTION.md #5).
+# With `controller.sensing: nearest` (the paper's text) they pair off instead (docs/reproduction.md #5).
 name: fig5-invariant
 duration: 60.0
 dt: 0.01

@@ -36,7 +36,7 @@ struct Recording {
   }
 };
 
-/// Header of trajectory.csv: DESIGN.md's columns, then the extra ones.
+/// Header of trajectory.csv: the columns of docs/formats.md, in order.
 extern const char* const kTrajectoryCsvHeader;
 
 /// Writes trajectory.csv (long format, one row per robot per sample). Fixed-precision decimal

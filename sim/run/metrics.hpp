@@ -1,4 +1,4 @@
-// Run metrics of summary.json (DESIGN.md, "Outputs of run"). One list, metric_fields(), names
+// Run metrics of summary.json (docs/metrics.md). One list, metric_fields(), names
 // them all in order, so summary.json and a sweep's results.csv can never disagree.
 #pragma once
 

@@ -18,7 +18,7 @@ namespace swarmbox {
 
 enum class Physics { box2d, kinematic };
 
-/// Whom the invariant law (13) senses. REPRODUCTION.md #5.
+/// Whom the invariant law (13) senses. docs/reproduction.md #5.
 enum class Sensing {
   graph,    ///< the robots of the communication graph (ring = cyclic sensing)
   nearest,  ///< the single nearest robot, as the paper's text says
@@ -80,12 +80,13 @@ struct ControllerSpec {
   Bearing bearing = Bearing::atan2;
   ThetaDSign theta_d_sign = ThetaDSign::corrected;
   Sensing sensing = Sensing::graph;  ///< invariant law only
-  /// |k_d| is clamped to this, 1; absent = no clamp (the laws as printed). REPRODUCTION.md #7.
+  /// |k_d| is clamped to this, 1; absent = no clamp (the laws as printed). docs/reproduction.md #7.
   std::optional<double> gain_limit;
 };
 
 enum class AlphaConvention {
-  heading_to_obstacle,  ///< alpha_o = angle(d_o) - theta_i: from t_i to d_o (REPRODUCTION.md #6)
+  heading_to_obstacle,  ///< alpha_o = angle(d_o) - theta_i: from t_i to d_o (docs/reproduction.md
+                        ///< #6)
   /// alpha_o = theta_i - angle(d_o) (default): law (14) then settles with the obstacle on the
   /// right and u = +k_u, i.e. the robot drives forwards around it; with heading_to_obstacle it
   /// settles with u = -k_u and reverses around it (scenarios/README.md, avoidance.alpha).
@@ -101,7 +102,7 @@ struct AvoidanceSpec {
   /// min_dwell; r_exit defaults to r_detection (no distance hysteresis). m
   std::optional<double> r_exit;
   double min_dwell = 0.5;  ///< minimum time in avoidance before switching back, s
-  /// Sign convention of alpha_o fed to law (14) and the predicate (REPRODUCTION.md #6 defines
+  /// Sign convention of alpha_o fed to law (14) and the predicate (docs/reproduction.md #6 defines
   /// alpha_o as heading_to_obstacle; the default flips it so the robot drives forwards around).
   AlphaConvention alpha = AlphaConvention::obstacle_to_heading;
 };

@@ -180,7 +180,7 @@ std::vector<std::string> feasibility_warnings(const Scenario& scenario, const Gr
                        "most 3 robots can be pairwise equidistant): law " +
                        std::string(to_string(law)) +
                        " will settle in a frustrated shape; use a ring or explicit edges "
-                       "(REPRODUCTION.md #4)");
+                       "(docs/reproduction.md #4)");
   return warnings;
 }
 

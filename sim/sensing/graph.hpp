@@ -64,7 +64,7 @@ struct GraphReport {
 /// Analyses the graph as it is at the initial poses.
 GraphReport analyse_graph(const Scenario& scenario);
 
-/// Warnings `check` prints about a law asked for something it cannot do (REPRODUCTION.md #4):
+/// Warnings `check` prints about a law asked for something it cannot do (docs/reproduction.md #4):
 /// e.g. a complete graph of more than 3 robots asked to hold one spacing, or Assumption 1 broken.
 std::vector<std::string> feasibility_warnings(const Scenario& scenario, const GraphReport& report);
 

@@ -314,7 +314,7 @@ TEST(CliCheck, WarnsThatACompleteGraphOfFourCannotHoldOneSpacingButExitsZero) {
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("warning"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("complete graph of 4 robots"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("REPRODUCTION.md #4"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("docs/reproduction.md #4"), std::string::npos) << result.err;
   EXPECT_NE(result.out.find("law formation"), std::string::npos) << "--set applied: " << result.out;
 }
 

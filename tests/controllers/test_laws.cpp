@@ -32,7 +32,8 @@ TEST(BearingEq4, Atan2PointsAtTheNeighbourAndArctanIsALineDirection) {
 TEST(KdEq10, ZeroAtTheSquaredSpacingOneFarAwayVeryNegativeClose) {
   EXPECT_DOUBLE_EQ(k_d_eq10(8.0, 8.0), 0.0);
   EXPECT_NEAR(k_d_eq10(100.0, 8.0), 1.0, 1e-30);
-  EXPECT_NEAR(k_d_eq10(0.0, 8.0), 1.0 - std::exp(8.0), 1e-9);  // about -2980 (REPRODUCTION #7)
+  EXPECT_NEAR(k_d_eq10(0.0, 8.0), 1.0 - std::exp(8.0),
+              1e-9);  // about -2980 (docs/reproduction.md #7)
   EXPECT_DOUBLE_EQ(k_d_eq10(0.0, 8.0, 50.0), -50.0);
   EXPECT_DOUBLE_EQ(k_d_eq10(100.0, 8.0, 0.5), 0.5);
 }
@@ -64,7 +65,7 @@ TEST(RendezvousEq6, DrivesTowardsANeighbourAheadAndTurnsTowardsItsBearing) {
 TEST(RendezvousEq6, UsesTheRawUnwrappedHeading) {
   const std::vector<NeighbourObservation> ahead{{{3.0, 0.0}, 0.0}};
   const UnicycleCommand wound = rendezvous_eq6(observe({0, 0}, 2 * pi, ahead), {});
-  EXPECT_NEAR(wound.omega, -2 * pi, 1e-12);  // not wrapped to 0 (REPRODUCTION #8)
+  EXPECT_NEAR(wound.omega, -2 * pi, 1e-12);  // not wrapped to 0 (docs/reproduction.md #8)
 }
 
 TEST(FormationEq9, RestsAtTheSpacingAndRepelsWhenTooClose) {

@@ -1,4 +1,4 @@
-// The switching logic of Section V and its hysteresis (REPRODUCTION.md #6).
+// The switching logic of Section V and its hysteresis (docs/reproduction.md #6).
 #include <numbers>
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 //   x' = u cos(theta),  y' = u sin(theta),  theta' = omega,
 // with the control law evaluated continuously (closed loop), as in the paper's analysis. Each
 // control period is integrated by an adaptive Dormand-Prince 5(4) method, so the stiff start of
-// REPRODUCTION.md #7 (|u| of tens of m/s, k_d down to -e^c) is taken in as many small internal
+// docs/reproduction.md #7 (|u| of tens of m/s, k_d down to -e^c) is taken in as many small internal
 // steps as accuracy needs while calm stretches take one step per period. No contacts, no
 // saturation unless `kinematic.saturate` asks for the wheel-speed limit of the robot model.
 #include <algorithm>

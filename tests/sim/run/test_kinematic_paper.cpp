@@ -1,5 +1,5 @@
 // The paper's figures on the kinematic backend (the reference for the equations), and the
-// findings of REPRODUCTION.md that they show.
+// findings of docs/reproduction.md that they show.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -46,7 +46,7 @@ TEST(KinematicFig2, RendezvousMeetsAtOnePointWithAtan2) {
   for (std::size_t i = 0; i < p.size(); ++i)
     for (std::size_t j = i + 1; j < p.size(); ++j) EXPECT_LT((p[i] - p[j]).norm(), 0.01);
   EXPECT_TRUE(result.metrics.converged);
-  // The meeting point is not the centroid of the initial positions (REPRODUCTION #1).
+  // The meeting point is not the centroid of the initial positions (docs/reproduction.md #1).
   const Eigen::Vector2d initial_centroid(11.0 / 4, -7.0 / 4);
   EXPECT_GT((p[0] - initial_centroid).norm(), 0.5);
 }
@@ -146,7 +146,7 @@ TEST(KinematicFig5, NearestSensingPairsTheRobotsOff) {
 TEST(KinematicFormationEq9, CompleteGraphOfFourIsFrustrated) {
   Scenario scenario = testing::paper_scenario(Law::formation, 40.0);
   const RunResult result = run_scenario(scenario);
-  EXPECT_GT(result.metrics.formation_error, 0.5);  // REPRODUCTION #4
+  EXPECT_GT(result.metrics.formation_error, 0.5);  // docs/reproduction.md #4
   EXPECT_FALSE(result.metrics.converged);
 }
 
@@ -186,7 +186,7 @@ TEST(KinematicIntegration, TwoRunsGiveIdenticalBytes) {
 }
 
 TEST(KinematicIntegration, StiffStartStaysFinite) {
-  // Two robots started 1 cm apart with c = 8: k_d ~ -3000 at the start (REPRODUCTION #7).
+  // Two robots started 1 cm apart with c = 8: k_d ~ -3000 at the start (docs/reproduction.md #7).
   Scenario scenario = testing::paper_scenario(Law::formation, 5.0);
   scenario.poses = {{0.0, 0.0, 0.0}, {0.01, 0.0, pi}};
   const RunResult result = run_scenario(scenario);

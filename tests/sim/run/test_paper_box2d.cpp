@@ -1,5 +1,6 @@
 // The shipped paper scenarios on the box2d backend: Fig. 7 (obstacles, issue 3 item 6), Fig. 3
-// and Fig. 2 as rigid bodies with wheels, determinism and the chattering of REPRODUCTION.md #6.
+// and Fig. 2 as rigid bodies with wheels, determinism and the chattering of docs/reproduction.md
+// #6.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -174,7 +175,7 @@ TEST(Fig7Crowd, ResultsDoNotDependOnTheSensorThreadCount) {
   EXPECT_EQ(trajectory_csv(one), trajectory_csv(two));
 }
 
-// REPRODUCTION.md #6: the predicate's heading part turns false exactly where law (14) steers
+// docs/reproduction.md #6: the predicate's heading part turns false exactly where law (14) steers
 // the robot (obstacle abeam), so the pure switch flips almost every step. Measured: 8055
 // switches with min_dwell 0 against 104 with the default 0.5 s dwell.
 TEST(Fig7Chattering, PureSwitchFlipsFarMoreOftenThanTheDefaultHysteresis) {
