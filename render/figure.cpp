@@ -183,6 +183,348 @@ AxisTicks value_bar_ticks(const ValueScale& scale, double bar_h, double ui) {
   return ticks;
 }
 
+/// Where the frame's parts go, px: the plot area's edges (before the y tick labels are measured)
+/// and the legend column right of it.
+struct FrameLayout {
+  double gap = 0.0;         ///< the spacing unit between parts
+  double swatch_w = 0.0;    ///< legend swatch width
+  double legend_pad = 0.0;  ///< inner padding of the legend box
+  double row_h = 0.0;       ///< legend row height
+  double bar_w = 0.0;       ///< colour bar width
+  double legend_w = 0.0;    ///< legend box width, padding included; 0 without a legend
+  bool has_legend = false;
+  double top = 0.0;     ///< plot top: below the title
+  double bottom = 0.0;  ///< plot bottom: above the x tick labels and the x label
+  double right = 0.0;   ///< plot right: left of the legend column
+  double value_bar_h = 0.0;
+  AxisTicks value_ticks;  ///< the value colour bar's ticks (empty without one)
+};
+
+/// The legend column's width from its rows, colour bar and value bar (their widest text).
+double legend_width(const FrameSpec& spec, const FigureStyle& style, const TextMeasure& text,
+                    const FrameLayout& layout) {
+  double legend_w = 0.0;
+  for (const LegendItem& item : spec.legend)
+    legend_w = std::max(legend_w,
+                        layout.swatch_w + layout.gap + text.width_px(item.text, style.legend_px));
+  if (spec.colour_bar) {
+    const std::string widest = std::to_string(std::max(0, spec.colour_bar->count - 1));
+    legend_w =
+        std::max(legend_w, layout.bar_w + layout.gap + text.width_px(widest, style.legend_px));
+    legend_w = std::max(legend_w, text.width_px(spec.colour_bar->title, style.legend_px));
+  }
+  if (spec.value_bar) {
+    double widest = 0.0;
+    for (const TickText& t : layout.value_ticks.texts)
+      widest = std::max(widest, text_width(t, style.legend_px, text));
+    legend_w = std::max(legend_w, layout.bar_w + layout.gap + widest);
+    legend_w = std::max(legend_w, text.width_px(spec.value_bar->title, style.legend_px));
+  }
+  return legend_w;
+}
+
+FrameLayout lay_out_frame(const DrawList& list, const FrameSpec& spec, const FigureStyle& style,
+                          const TextMeasure& text) {
+  const double ui = style.ui;
+  FrameLayout layout;
+  layout.gap = 8.0 * ui;
+  layout.swatch_w = 36.0 * ui;
+  layout.legend_pad = 10.0 * ui;
+  layout.row_h = std::max(style.legend_px * 1.6, 18.0 * ui);
+  layout.bar_w = 18.0 * ui;
+  layout.top = style.margin_px + (spec.title.empty() ? 0.0 : style.title_px * 1.9);
+  layout.bottom = list.height - style.margin_px - style.label_px * 1.25 - layout.gap -
+                  style.tick_px * 1.2 - style.tick_length_px - 0.5 * layout.gap;
+  // The value bar's ticks depend only on its height, which depends only on the plot's height.
+  layout.value_bar_h = value_bar_height(layout.bottom - layout.top, ui);
+  if (spec.value_bar)
+    layout.value_ticks = value_bar_ticks(spec.value_bar->scale, layout.value_bar_h, ui);
+  layout.legend_w = legend_width(spec, style, text, layout);
+  layout.has_legend = layout.legend_w > 0;
+  if (layout.has_legend) layout.legend_w += 2 * layout.legend_pad;
+  layout.right =
+      list.width - style.margin_px - (layout.has_legend ? layout.legend_w + 2.0 * layout.gap : 0.0);
+  return layout;
+}
+
+/// The data viewport and the ticks along its axes.
+struct PlotAxes {
+  Viewport viewport;
+  AxisTicks x_ticks, y_ticks;
+};
+
+/// Fits the data into the plot area and picks the ticks. Two passes: the y tick labels' width
+/// decides the left edge, which moves the ticks.
+PlotAxes fit_axes(const FrameSpec& spec, const FigureStyle& style, const TextMeasure& text,
+                  const FrameLayout& layout) {
+  const double ui = style.ui;
+  const double gap = layout.gap;
+  const double ticks_left_of_label = style.margin_px + style.label_px * 1.25 + gap;
+  double y_tick_width = text.width_px("0.0", style.tick_px);
+  PlotAxes axes;
+  for (int pass = 0; pass < 2; ++pass) {
+    const PixelRect area{ticks_left_of_label + y_tick_width + 0.75 * gap + style.tick_length_px,
+                         layout.top, layout.right, layout.bottom};
+    Viewport& viewport = axes.viewport;
+    viewport = spec.equal_aspect
+                   ? Viewport::fit_equal_aspect(spec.data, area, spec.padding_px, spec.min_extent)
+                   : Viewport::fit_independent(spec.data, area, spec.padding_px, spec.min_extent);
+    const Box& w = viewport.world();
+    const double x_spacing = spec.equal_aspect ? 90.0 * ui : 110.0 * ui;
+    const double y_spacing = spec.equal_aspect ? 90.0 * ui : 60.0 * ui;
+    axes.x_ticks = make_ticks(spec.x_format, w.x_min, w.x_max, 1.0 / viewport.scale_x(), x_spacing);
+    axes.y_ticks = make_ticks(spec.y_format, w.y_min, w.y_max, 1.0 / viewport.scale_y(), y_spacing);
+    if (spec.equal_aspect && spec.x_format == TickFormat::decimal &&
+        spec.y_format == TickFormat::decimal) {
+      // One scale, so one step: the grid is made of squares.
+      axes.x_ticks = make_ticks(spec.x_format, w.x_min, w.x_max, 1.0 / viewport.scale_x(),
+                                std::max(x_spacing, y_spacing));
+      axes.y_ticks = make_ticks(spec.y_format, w.y_min, w.y_max, 1.0 / viewport.scale_x(),
+                                std::max(x_spacing, y_spacing));
+    }
+    if (spec.x_ticks)
+      axes.x_ticks = fixed_ticks(*spec.x_ticks, viewport.scale_x(), true, style.tick_px, gap, text);
+    if (spec.y_ticks)
+      axes.y_ticks =
+          fixed_ticks(*spec.y_ticks, viewport.scale_y(), false, style.tick_px, gap, text);
+    double widest = 0.0;
+    for (const TickText& t : axes.y_ticks.texts)
+      widest = std::max(widest, text_width(t, style.tick_px, text));
+    if (pass == 0) y_tick_width = widest;
+  }
+  return axes;
+}
+
+/// Grid lines at the major ticks, at the front of the data layer (under everything it draws).
+void add_grid(DrawList& list, const FigureStyle& style, const PlotAxes& axes) {
+  const Box& world = axes.viewport.world();
+  std::vector<Shape> grid;
+  for (double x : axes.x_ticks.values)
+    grid.push_back(
+        segment({x, world.y_min}, {x, world.y_max}, palette::kGrid, style.grid_width_px));
+  for (double y : axes.y_ticks.values)
+    grid.push_back(
+        segment({world.x_min, y}, {world.x_max, y}, palette::kGrid, style.grid_width_px));
+  list.data.insert(list.data.begin(), grid.begin(), grid.end());
+}
+
+/// The axes box, the major ticks with their texts and the unlabelled minor ticks.
+void add_axes(DrawList& list, const FigureStyle& style, const PlotAxes& axes, double gap,
+              const TextMeasure& text) {
+  const Viewport& viewport = axes.viewport;
+  const PixelRect& plot = viewport.pixels();
+  list.overlay.push_back(Polyline{{{plot.left, plot.top},
+                                   {plot.right, plot.top},
+                                   {plot.right, plot.bottom},
+                                   {plot.left, plot.bottom}},
+                                  Stroke{palette::kAxes, style.axis_width_px, std::nullopt},
+                                  true});
+  const AxisTicks& x_ticks = axes.x_ticks;
+  const AxisTicks& y_ticks = axes.y_ticks;
+  for (std::size_t k = 0; k < x_ticks.values.size(); ++k) {
+    const double px = viewport.to_pixel({x_ticks.values[k], 0.0}).x;
+    list.overlay.push_back(segment({px, plot.bottom}, {px, plot.bottom + style.tick_length_px},
+                                   palette::kAxes, style.axis_width_px));
+    add_tick_text(list, x_ticks.texts[k], {px, plot.bottom + style.tick_length_px + 0.5 * gap},
+                  HAlign::centre, VAlign::top, style.tick_px, text);
+  }
+  for (std::size_t k = 0; k < y_ticks.values.size(); ++k) {
+    const double py = viewport.to_pixel({0.0, y_ticks.values[k]}).y;
+    list.overlay.push_back(segment({plot.left - style.tick_length_px, py}, {plot.left, py},
+                                   palette::kAxes, style.axis_width_px));
+    add_tick_text(list, y_ticks.texts[k], {plot.left - style.tick_length_px - 0.75 * gap, py},
+                  HAlign::right, VAlign::middle, style.tick_px, text);
+  }
+  for (double x : x_ticks.minor) {
+    const double px = viewport.to_pixel({x, 0.0}).x;
+    list.overlay.push_back(segment({px, plot.bottom},
+                                   {px, plot.bottom + 0.55 * style.tick_length_px}, palette::kAxes,
+                                   style.axis_width_px));
+  }
+  for (double y : y_ticks.minor) {
+    const double py = viewport.to_pixel({0.0, y}).y;
+    list.overlay.push_back(segment({plot.left - 0.55 * style.tick_length_px, py}, {plot.left, py},
+                                   palette::kAxes, style.axis_width_px));
+  }
+}
+
+/// The axis labels and the title (a long title shrinks to the figure's width, never below 10 px,
+/// rather than being cut).
+void add_axis_labels_and_title(DrawList& list, const FrameSpec& spec, const FigureStyle& style,
+                               const PixelRect& plot, const TextMeasure& text) {
+  list.labels.push_back({spec.x_label,
+                         {0.5 * (plot.left + plot.right), list.height - style.margin_px},
+                         style.label_px,
+                         palette::kText,
+                         HAlign::centre,
+                         VAlign::bottom,
+                         false});
+  list.labels.push_back({spec.y_label,
+                         {style.margin_px, 0.5 * (plot.top + plot.bottom)},
+                         style.label_px,
+                         palette::kText,
+                         HAlign::left,
+                         VAlign::middle,
+                         true});
+  if (spec.title.empty()) return;
+  const double width = list.width;
+  const double room = width - 2 * style.margin_px;
+  const double natural = text.width_px(spec.title, style.title_px);
+  const double title_px =
+      natural > room ? std::max(10.0, style.title_px * room / natural) : style.title_px;
+  list.labels.push_back({spec.title,
+                         {0.5 * width, style.margin_px},
+                         title_px,
+                         palette::kText,
+                         HAlign::centre,
+                         VAlign::top,
+                         false});
+}
+
+/// The legend column as it is filled top to bottom: its left edge, the next row's top, and what
+/// it draws (added to the overlay over the legend box once the box's height is known).
+struct LegendColumn {
+  double x = 0.0;
+  double y = 0.0;
+  std::vector<Shape> shapes;
+  std::vector<Label> labels;
+};
+
+Label legend_text(const std::string& text, Point at, VAlign v_align, const FigureStyle& style) {
+  return {text, at, style.legend_px, palette::kText, HAlign::left, v_align, false};
+}
+
+/// The continuous value colour bar: title, viridis bands (dark end at the bottom, like a y axis),
+/// outline and ticks. Its tick texts go straight to list.labels.
+void add_value_bar(DrawList& list, LegendColumn& column, const ValueColourBar& value_bar,
+                   const FrameLayout& layout, const FigureStyle& style, const TextMeasure& text) {
+  const double ui = style.ui;
+  const double bar_w = layout.bar_w;
+  const double bx = column.x + layout.legend_pad;
+  double& y = column.y;
+  column.labels.push_back(legend_text(value_bar.title, {bx, y}, VAlign::top, style));
+  y += style.legend_px * 1.6;
+  const double bar_h = layout.value_bar_h;
+  constexpr int bands = 128;
+  for (int b = 0; b < bands; ++b) {
+    // Bands overlap a little so no seam shows.
+    const double y1 = y + bar_h - bar_h * b / bands;
+    const double y0 = std::max(y, y + bar_h - bar_h * (b + 1) / bands - 0.5);
+    column.shapes.push_back(Polygon{{{bx, y0}, {bx + bar_w, y0}, {bx + bar_w, y1}, {bx, y1}},
+                                    viridis((b + 0.5) / bands),
+                                    std::nullopt});
+  }
+  column.shapes.push_back(
+      Polyline{{{bx, y}, {bx + bar_w, y}, {bx + bar_w, y + bar_h}, {bx, y + bar_h}},
+               Stroke{palette::kAxes, style.grid_width_px, std::nullopt},
+               true});
+  const BarAxis axis = bar_axis(value_bar.scale);
+  const auto bar_y = [&](double v) {
+    return y + bar_h * (1.0 - (v - axis.lo) / (axis.hi - axis.lo));
+  };
+  const AxisTicks& ticks = layout.value_ticks;
+  for (std::size_t k = 0; k < ticks.values.size(); ++k) {
+    const double py = bar_y(ticks.values[k]);
+    column.shapes.push_back(
+        segment({bx + bar_w - 5 * ui, py}, {bx + bar_w, py}, palette::kAxes, style.grid_width_px));
+    add_tick_text(list, ticks.texts[k], {bx + bar_w + layout.gap, py}, HAlign::left, VAlign::middle,
+                  style.legend_px, text);
+  }
+  for (double v : ticks.minor) {
+    const double py = bar_y(v);
+    column.shapes.push_back(
+        segment({bx + bar_w - 3 * ui, py}, {bx + bar_w, py}, palette::kAxes, style.grid_width_px));
+  }
+  y += bar_h + 0.8 * layout.row_h;
+}
+
+/// The robot-id colour bar: title, one band per id (at most 128; id 0 at the bottom, like a y
+/// axis), outline and a few labelled ids, the last id always among them.
+void add_colour_bar(LegendColumn& column, const ColourBar& colour_bar, const PixelRect& plot,
+                    const FrameLayout& layout, const FigureStyle& style) {
+  const double ui = style.ui;
+  const double lx = column.x;
+  const double legend_pad = layout.legend_pad;
+  const double bar_w = layout.bar_w;
+  double& y = column.y;
+  const int count = std::max(1, colour_bar.count);
+  column.labels.push_back(legend_text(colour_bar.title, {lx + legend_pad, y}, VAlign::top, style));
+  y += style.legend_px * 1.6;
+  const double bar_h = std::clamp(plot.height() * 0.35, 80.0 * ui, 260.0 * ui);
+  const int bands = std::min(count, 128);
+  for (int b = 0; b < bands; ++b) {
+    const double y1 = y + bar_h - bar_h * b / bands;
+    const double y0 = y + bar_h - bar_h * (b + 1) / bands;
+    const int id = static_cast<int>((static_cast<long>(b) * count + count / (2 * bands)) / bands);
+    column.shapes.push_back(Polygon{{{lx + legend_pad, y0},
+                                     {lx + legend_pad + bar_w, y0},
+                                     {lx + legend_pad + bar_w, y1},
+                                     {lx + legend_pad, y1}},
+                                    robot_colour(std::min(id, count - 1), count),
+                                    std::nullopt});
+  }
+  column.shapes.push_back(Polyline{{{lx + legend_pad, y},
+                                    {lx + legend_pad + bar_w, y},
+                                    {lx + legend_pad + bar_w, y + bar_h},
+                                    {lx + legend_pad, y + bar_h}},
+                                   Stroke{palette::kAxes, style.grid_width_px, std::nullopt},
+                                   true});
+  const double step = nice_step(std::max(1.0, (count - 1) / 4.0));
+  std::vector<double> ids = ticks_in(0, count - 1, step);
+  if (ids.empty() || ids.back() < count - 1 - 0.35 * step)
+    ids.push_back(count - 1);
+  else
+    ids.back() = count - 1;
+  for (double id : ids) {
+    const double py = y + bar_h - bar_h * (id + 0.5) / count;
+    column.labels.push_back(legend_text(std::to_string(static_cast<long>(id)),
+                                        {lx + legend_pad + bar_w + layout.gap, py}, VAlign::middle,
+                                        style));
+    column.shapes.push_back(segment({lx + legend_pad + bar_w - 4 * ui, py},
+                                    {lx + legend_pad + bar_w, py}, palette::kAxes,
+                                    style.grid_width_px));
+  }
+  y += bar_h + 0.8 * layout.row_h;
+}
+
+/// One row per legend item: the builder's swatch, then its text.
+void add_legend_rows(LegendColumn& column, const std::vector<LegendItem>& items,
+                     const FrameLayout& layout, const FigureStyle& style) {
+  const double lx = column.x;
+  for (const LegendItem& item : items) {
+    const PixelRect box{lx + layout.legend_pad, column.y, lx + layout.legend_pad + layout.swatch_w,
+                        column.y + layout.row_h};
+    DrawList swatch_list;
+    item.draw_swatch(swatch_list, box, style);
+    column.shapes.insert(column.shapes.end(), swatch_list.overlay.begin(),
+                         swatch_list.overlay.end());
+    column.labels.push_back(legend_text(
+        item.text, {box.right + layout.gap, column.y + 0.5 * layout.row_h}, VAlign::middle, style));
+    column.y += layout.row_h;
+  }
+}
+
+/// The legend box right of the plot: value bar first, then the colour bar, then one row per
+/// item, on a background box as tall as they need.
+void add_legend(DrawList& list, const FrameSpec& spec, const FrameLayout& layout,
+                const PixelRect& plot, const FigureStyle& style, const TextMeasure& text) {
+  LegendColumn column;
+  column.x = layout.right + 2.0 * layout.gap;
+  column.y = plot.top + layout.legend_pad;
+  if (spec.value_bar) add_value_bar(list, column, *spec.value_bar, layout, style, text);
+  if (spec.colour_bar) add_colour_bar(column, *spec.colour_bar, plot, layout, style);
+  add_legend_rows(column, spec.legend, layout, style);
+  const double lx = column.x;
+  const double legend_w = layout.legend_w;
+  const double y = column.y + layout.legend_pad;
+  list.overlay.push_back(
+      Polygon{{{lx, plot.top}, {lx + legend_w, plot.top}, {lx + legend_w, y}, {lx, y}},
+              palette::kBackground,
+              Stroke{palette::kLegendEdge, style.grid_width_px, std::nullopt}});
+  list.overlay.insert(list.overlay.end(), column.shapes.begin(), column.shapes.end());
+  list.labels.insert(list.labels.end(), column.labels.begin(), column.labels.end());
+}
+
 }  // namespace
 
 FigureStyle FigureStyle::for_size(int width, int height) {
@@ -203,279 +545,14 @@ FigureStyle FigureStyle::for_size(int width, int height) {
 
 Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& style,
                    const TextMeasure& text) {
-  const double ui = style.ui;
-  const double gap = 8.0 * ui;
-  const double width = list.width;
-  const double height = list.height;
-
-  // Legend column, right of the axes.
-  const double swatch_w = 36.0 * ui;
-  const double legend_pad = 10.0 * ui;
-  const double row_h = std::max(style.legend_px * 1.6, 18.0 * ui);
-  double legend_w = 0.0;
-  for (const LegendItem& item : spec.legend)
-    legend_w = std::max(legend_w, swatch_w + gap + text.width_px(item.text, style.legend_px));
-  const double bar_w = 18.0 * ui;
-  if (spec.colour_bar) {
-    const std::string widest = std::to_string(std::max(0, spec.colour_bar->count - 1));
-    legend_w = std::max(legend_w, bar_w + gap + text.width_px(widest, style.legend_px));
-    legend_w = std::max(legend_w, text.width_px(spec.colour_bar->title, style.legend_px));
-  }
-  const double top = style.margin_px + (spec.title.empty() ? 0.0 : style.title_px * 1.9);
-  const double bottom = height - style.margin_px - style.label_px * 1.25 - gap -
-                        style.tick_px * 1.2 - style.tick_length_px - 0.5 * gap;
-  // The value bar's ticks depend only on its height, which depends only on the plot's height.
-  const double value_bar_h = value_bar_height(bottom - top, ui);
-  AxisTicks value_ticks;
-  if (spec.value_bar) {
-    value_ticks = value_bar_ticks(spec.value_bar->scale, value_bar_h, ui);
-    double widest = 0.0;
-    for (const TickText& t : value_ticks.texts)
-      widest = std::max(widest, text_width(t, style.legend_px, text));
-    legend_w = std::max(legend_w, bar_w + gap + widest);
-    legend_w = std::max(legend_w, text.width_px(spec.value_bar->title, style.legend_px));
-  }
-  const bool has_legend = legend_w > 0;
-  if (has_legend) legend_w += 2 * legend_pad;
-
-  const double right = width - style.margin_px - (has_legend ? legend_w + 2.0 * gap : 0.0);
-  const double ticks_left_of_label = style.margin_px + style.label_px * 1.25 + gap;
-
-  // Two passes: the y tick labels' width decides the left edge, which moves the ticks.
-  double y_tick_width = text.width_px("0.0", style.tick_px);
-  Viewport viewport;
-  AxisTicks x_ticks, y_ticks;
-  for (int pass = 0; pass < 2; ++pass) {
-    const PixelRect area{ticks_left_of_label + y_tick_width + 0.75 * gap + style.tick_length_px,
-                         top, right, bottom};
-    viewport = spec.equal_aspect
-                   ? Viewport::fit_equal_aspect(spec.data, area, spec.padding_px, spec.min_extent)
-                   : Viewport::fit_independent(spec.data, area, spec.padding_px, spec.min_extent);
-    const Box& w = viewport.world();
-    const double x_spacing = spec.equal_aspect ? 90.0 * ui : 110.0 * ui;
-    const double y_spacing = spec.equal_aspect ? 90.0 * ui : 60.0 * ui;
-    x_ticks = make_ticks(spec.x_format, w.x_min, w.x_max, 1.0 / viewport.scale_x(), x_spacing);
-    y_ticks = make_ticks(spec.y_format, w.y_min, w.y_max, 1.0 / viewport.scale_y(), y_spacing);
-    if (spec.equal_aspect && spec.x_format == TickFormat::decimal &&
-        spec.y_format == TickFormat::decimal) {
-      // One scale, so one step: the grid is made of squares.
-      x_ticks = make_ticks(spec.x_format, w.x_min, w.x_max, 1.0 / viewport.scale_x(),
-                           std::max(x_spacing, y_spacing));
-      y_ticks = make_ticks(spec.y_format, w.y_min, w.y_max, 1.0 / viewport.scale_x(),
-                           std::max(x_spacing, y_spacing));
-    }
-    if (spec.x_ticks)
-      x_ticks = fixed_ticks(*spec.x_ticks, viewport.scale_x(), true, style.tick_px, gap, text);
-    if (spec.y_ticks)
-      y_ticks = fixed_ticks(*spec.y_ticks, viewport.scale_y(), false, style.tick_px, gap, text);
-    double widest = 0.0;
-    for (const TickText& t : y_ticks.texts)
-      widest = std::max(widest, text_width(t, style.tick_px, text));
-    if (pass == 0) y_tick_width = widest;
-  }
-  list.viewport = viewport;
-  const PixelRect& plot = viewport.pixels();
-  const Box& world = viewport.world();
-
-  // Grid, under everything the data layer draws.
-  std::vector<Shape> grid;
-  if (spec.grid) {
-    for (double x : x_ticks.values)
-      grid.push_back(
-          segment({x, world.y_min}, {x, world.y_max}, palette::kGrid, style.grid_width_px));
-    for (double y : y_ticks.values)
-      grid.push_back(
-          segment({world.x_min, y}, {world.x_max, y}, palette::kGrid, style.grid_width_px));
-  }
-  list.data.insert(list.data.begin(), grid.begin(), grid.end());
-
-  // Axes box and ticks.
-  list.overlay.push_back(Polyline{{{plot.left, plot.top},
-                                   {plot.right, plot.top},
-                                   {plot.right, plot.bottom},
-                                   {plot.left, plot.bottom}},
-                                  Stroke{palette::kAxes, style.axis_width_px, std::nullopt},
-                                  true});
-  for (std::size_t k = 0; k < x_ticks.values.size(); ++k) {
-    const double px = viewport.to_pixel({x_ticks.values[k], 0.0}).x;
-    list.overlay.push_back(segment({px, plot.bottom}, {px, plot.bottom + style.tick_length_px},
-                                   palette::kAxes, style.axis_width_px));
-    add_tick_text(list, x_ticks.texts[k], {px, plot.bottom + style.tick_length_px + 0.5 * gap},
-                  HAlign::centre, VAlign::top, style.tick_px, text);
-  }
-  for (std::size_t k = 0; k < y_ticks.values.size(); ++k) {
-    const double py = viewport.to_pixel({0.0, y_ticks.values[k]}).y;
-    list.overlay.push_back(segment({plot.left - style.tick_length_px, py}, {plot.left, py},
-                                   palette::kAxes, style.axis_width_px));
-    add_tick_text(list, y_ticks.texts[k], {plot.left - style.tick_length_px - 0.75 * gap, py},
-                  HAlign::right, VAlign::middle, style.tick_px, text);
-  }
-
-  for (double x : x_ticks.minor) {
-    const double px = viewport.to_pixel({x, 0.0}).x;
-    list.overlay.push_back(segment({px, plot.bottom},
-                                   {px, plot.bottom + 0.55 * style.tick_length_px}, palette::kAxes,
-                                   style.axis_width_px));
-  }
-  for (double y : y_ticks.minor) {
-    const double py = viewport.to_pixel({0.0, y}).y;
-    list.overlay.push_back(segment({plot.left - 0.55 * style.tick_length_px, py}, {plot.left, py},
-                                   palette::kAxes, style.axis_width_px));
-  }
-
-  // Axis labels and title.
-  list.labels.push_back({spec.x_label,
-                         {0.5 * (plot.left + plot.right), height - style.margin_px},
-                         style.label_px,
-                         palette::kText,
-                         HAlign::centre,
-                         VAlign::bottom,
-                         false});
-  list.labels.push_back({spec.y_label,
-                         {style.margin_px, 0.5 * (plot.top + plot.bottom)},
-                         style.label_px,
-                         palette::kText,
-                         HAlign::left,
-                         VAlign::middle,
-                         true});
-  if (!spec.title.empty()) {
-    // A long title shrinks to the figure's width (never below 10 px) rather than being cut.
-    const double room = width - 2 * style.margin_px;
-    const double natural = text.width_px(spec.title, style.title_px);
-    const double title_px =
-        natural > room ? std::max(10.0, style.title_px * room / natural) : style.title_px;
-    list.labels.push_back({spec.title,
-                           {0.5 * width, style.margin_px},
-                           title_px,
-                           palette::kText,
-                           HAlign::centre,
-                           VAlign::top,
-                           false});
-  }
-
-  if (!has_legend) return viewport;
-
-  // Legend box: colour bar first, then one row per item.
-  const double lx = right + 2.0 * gap;
-  double y = plot.top + legend_pad;
-  std::vector<Shape> legend_shapes;
-  std::vector<Label> legend_labels;
-  if (spec.value_bar) {
-    const double bx = lx + legend_pad;
-    legend_labels.push_back({spec.value_bar->title,
-                             {bx, y},
-                             style.legend_px,
-                             palette::kText,
-                             HAlign::left,
-                             VAlign::top,
-                             false});
-    y += style.legend_px * 1.6;
-    const double bar_h = value_bar_h;
-    constexpr int bands = 128;
-    for (int b = 0; b < bands; ++b) {
-      // The dark end at the bottom, like a y axis; bands overlap a little so no seam shows.
-      const double y1 = y + bar_h - bar_h * b / bands;
-      const double y0 = std::max(y, y + bar_h - bar_h * (b + 1) / bands - 0.5);
-      legend_shapes.push_back(Polygon{{{bx, y0}, {bx + bar_w, y0}, {bx + bar_w, y1}, {bx, y1}},
-                                      viridis((b + 0.5) / bands),
-                                      std::nullopt});
-    }
-    legend_shapes.push_back(
-        Polyline{{{bx, y}, {bx + bar_w, y}, {bx + bar_w, y + bar_h}, {bx, y + bar_h}},
-                 Stroke{palette::kAxes, style.grid_width_px, std::nullopt},
-                 true});
-    const BarAxis axis = bar_axis(spec.value_bar->scale);
-    const auto bar_y = [&](double v) {
-      return y + bar_h * (1.0 - (v - axis.lo) / (axis.hi - axis.lo));
-    };
-    for (std::size_t k = 0; k < value_ticks.values.size(); ++k) {
-      const double py = bar_y(value_ticks.values[k]);
-      legend_shapes.push_back(segment({bx + bar_w - 5 * ui, py}, {bx + bar_w, py}, palette::kAxes,
-                                      style.grid_width_px));
-      add_tick_text(list, value_ticks.texts[k], {bx + bar_w + gap, py}, HAlign::left,
-                    VAlign::middle, style.legend_px, text);
-    }
-    for (double v : value_ticks.minor) {
-      const double py = bar_y(v);
-      legend_shapes.push_back(segment({bx + bar_w - 3 * ui, py}, {bx + bar_w, py}, palette::kAxes,
-                                      style.grid_width_px));
-    }
-    y += bar_h + 0.8 * row_h;
-  }
-  if (spec.colour_bar) {
-    const int count = std::max(1, spec.colour_bar->count);
-    legend_labels.push_back({spec.colour_bar->title,
-                             {lx + legend_pad, y},
-                             style.legend_px,
-                             palette::kText,
-                             HAlign::left,
-                             VAlign::top,
-                             false});
-    y += style.legend_px * 1.6;
-    const double bar_h = std::clamp(plot.height() * 0.35, 80.0 * ui, 260.0 * ui);
-    const int bands = std::min(count, 128);
-    for (int b = 0; b < bands; ++b) {
-      // Id 0 at the bottom, like a y axis.
-      const double y1 = y + bar_h - bar_h * b / bands;
-      const double y0 = y + bar_h - bar_h * (b + 1) / bands;
-      const int id = static_cast<int>((static_cast<long>(b) * count + count / (2 * bands)) / bands);
-      legend_shapes.push_back(Polygon{{{lx + legend_pad, y0},
-                                       {lx + legend_pad + bar_w, y0},
-                                       {lx + legend_pad + bar_w, y1},
-                                       {lx + legend_pad, y1}},
-                                      robot_colour(std::min(id, count - 1), count),
-                                      std::nullopt});
-    }
-    legend_shapes.push_back(Polyline{{{lx + legend_pad, y},
-                                      {lx + legend_pad + bar_w, y},
-                                      {lx + legend_pad + bar_w, y + bar_h},
-                                      {lx + legend_pad, y + bar_h}},
-                                     Stroke{palette::kAxes, style.grid_width_px, std::nullopt},
-                                     true});
-    const double step = nice_step(std::max(1.0, (count - 1) / 4.0));
-    std::vector<double> ids = ticks_in(0, count - 1, step);
-    if (ids.empty() || ids.back() < count - 1 - 0.35 * step)
-      ids.push_back(count - 1);
-    else
-      ids.back() = count - 1;
-    for (double id : ids) {
-      const double py = y + bar_h - bar_h * (id + 0.5) / count;
-      legend_labels.push_back({std::to_string(static_cast<long>(id)),
-                               {lx + legend_pad + bar_w + gap, py},
-                               style.legend_px,
-                               palette::kText,
-                               HAlign::left,
-                               VAlign::middle,
-                               false});
-      legend_shapes.push_back(segment({lx + legend_pad + bar_w - 4 * ui, py},
-                                      {lx + legend_pad + bar_w, py}, palette::kAxes,
-                                      style.grid_width_px));
-    }
-    y += bar_h + 0.8 * row_h;
-  }
-  for (const LegendItem& item : spec.legend) {
-    const PixelRect box{lx + legend_pad, y, lx + legend_pad + swatch_w, y + row_h};
-    DrawList swatch_list;
-    item.draw_swatch(swatch_list, box, style);
-    legend_shapes.insert(legend_shapes.end(), swatch_list.overlay.begin(),
-                         swatch_list.overlay.end());
-    legend_labels.push_back({item.text,
-                             {box.right + gap, y + 0.5 * row_h},
-                             style.legend_px,
-                             palette::kText,
-                             HAlign::left,
-                             VAlign::middle,
-                             false});
-    y += row_h;
-  }
-  y += legend_pad;
-  list.overlay.push_back(
-      Polygon{{{lx, plot.top}, {lx + legend_w, plot.top}, {lx + legend_w, y}, {lx, y}},
-              palette::kBackground,
-              Stroke{palette::kLegendEdge, style.grid_width_px, std::nullopt}});
-  list.overlay.insert(list.overlay.end(), legend_shapes.begin(), legend_shapes.end());
-  list.labels.insert(list.labels.end(), legend_labels.begin(), legend_labels.end());
-  return viewport;
+  const FrameLayout layout = lay_out_frame(list, spec, style, text);
+  const PlotAxes axes = fit_axes(spec, style, text, layout);
+  list.viewport = axes.viewport;
+  if (spec.grid) add_grid(list, style, axes);
+  add_axes(list, style, axes, layout.gap, text);
+  add_axis_labels_and_title(list, spec, style, axes.viewport.pixels(), text);
+  if (layout.has_legend) add_legend(list, spec, layout, axes.viewport.pixels(), style, text);
+  return axes.viewport;
 }
 
 namespace swatch {
