@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""Does a law's outcome depend on the world frame? (docs/reproduction.md #9)
+
+Turns a whole scenario by an angle psi about the origin -- every pose (x, y rotated, theta + psi)
+and controller.theta_d + psi -- runs it, and counts the runs that end in the formation on
+heading: formation_error <= tolerance and heading_error < 0.05 rad (summary.json). A law that does
+not depend on the frame gives the same verdict for every psi.
+
+  scripts/frame-rotation.py build/app/swarmbox                       # paper/fig3, 30 random psi
+  scripts/frame-rotation.py build/app/swarmbox --count 60 --seed 2 --physics box2d
+  scripts/frame-rotation.py build/app/swarmbox --grid 36             # psi = k * 10deg
+
+Prints one line per psi and a closing count; exit 0 whatever the count.
+"""
+import argparse
+import json
+import math
+import os
+import random
+import subprocess
+import sys
+import re
+import tempfile
+
+HEADING_LIMIT = 0.05  # rad
+
+
+def read_poses_and_theta_d(scenario_yaml):
+    """Poses and theta_d from a resolved scenario.yaml (angles in radians, one pose per line)."""
+    poses, theta_d, in_poses = [], None, False
+    for line in open(scenario_yaml):
+        stripped = line.strip()
+        if stripped.startswith("poses:"):
+            in_poses = True
+            continue
+        if in_poses:
+            m = re.match(r"- \[([^,]+), ([^,]+), ([^\]]+)\]", stripped)
+            if m:
+                poses.append(tuple(float(v) for v in m.groups()))
+                continue
+            in_poses = False
+        m = re.match(r"theta_d: (\S+)", stripped)
+        if m:
+            theta_d = float(m.group(1))
+    if not poses or theta_d is None:
+        sys.exit(f"frame-rotation: cannot read poses and theta_d from {scenario_yaml}")
+    return poses, theta_d
+
+
+def run(exe, scenario, sets, out):
+    command = [exe, "run", scenario, "--no-png", "-q", "-o", out]
+    for s in sets:
+        command += ["--set", s]
+    subprocess.run(command, check=True)
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("swarmbox")
+    parser.add_argument("--scenario", default="paper/fig3")
+    parser.add_argument("--physics", default="kinematic", choices=["kinematic", "box2d"])
+    parser.add_argument("--count", type=int, default=30, help="random angles (default 30)")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the random angles")
+    parser.add_argument("--grid", type=int, help="instead: psi = k * 2pi/GRID, k = 0..GRID-1")
+    parser.add_argument("--set", action="append", default=[], help="extra --set for every run")
+    args = parser.parse_args()
+
+    exe = os.path.realpath(args.swarmbox)
+    base_sets = [f"physics={args.physics}"] + args.set
+    with tempfile.TemporaryDirectory() as work:
+        run(exe, args.scenario, base_sets + ["duration=0.01"], os.path.join(work, "base"))
+        poses, theta_d = read_poses_and_theta_d(os.path.join(work, "base", "scenario.yaml"))
+        if args.grid:
+            angles = [2 * math.pi * k / args.grid for k in range(args.grid)]
+        else:
+            rng = random.Random(args.seed)
+            angles = [rng.uniform(0.0, 2 * math.pi) for _ in range(args.count)]
+        reached = 0
+        for k, psi in enumerate(angles):
+            c, s = math.cos(psi), math.sin(psi)
+            sets = list(base_sets)
+            for i, (x, y, theta) in enumerate(poses):
+                sets += [f"robots.poses.{i}.0={c * x - s * y!r}", f"robots.poses.{i}.1={s * x + c * y!r}",
+                         f"robots.poses.{i}.2={theta + psi!r}"]
+            sets.append(f"controller.theta_d={theta_d + psi!r}")
+            m = run(exe, args.scenario, sets, os.path.join(work, f"psi{k}"))["metrics"]
+            heading = m["heading_error"]
+            ok = m["formation_error"] <= m["tolerance"] and heading is not None and heading < HEADING_LIMIT
+            reached += ok
+            print(f"psi = {math.degrees(psi):7.2f} deg  formation_error = {m['formation_error']:.3g} m"
+                  f"  heading_error = {'null' if heading is None else format(heading, '.3g')} rad  {'reached' if ok else 'NOT reached'}")
+        print(f"{reached} of {len(angles)} rotations reached the formation on heading "
+              f"(formation_error <= tolerance, heading_error < {HEADING_LIMIT} rad), "
+              f"{args.scenario} on {args.physics}")
+
+
+if __name__ == "__main__":
+    main()
