@@ -53,6 +53,12 @@ std::string OffscreenGl::renderer() const {
   return text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
 }
 
+void OffscreenGl::make_current() {
+  if (OSMesaGetCurrentContext() != context_ &&
+      !OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw RenderError("off-screen GL: OSMesaMakeCurrent failed");
+}
+
 void OffscreenGl::clear(Colour colour) {
   glClearColor(colour.r / 255.0f, colour.g / 255.0f, colour.b / 255.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);

@@ -30,6 +30,8 @@ class OffscreenGl {
   /// "Mesa ... llvmpipe ...", GL_VERSION: for the bench report.
   std::string renderer() const;
 
+  /// Makes this the current context again (another OffscreenGl may have been made since).
+  void make_current();
   void clear(Colour colour);
   /// Later triangles only touch pixels inside `rect` (px, y down); nullopt = whole image.
   void clip(const std::optional<PixelRect>& rect);

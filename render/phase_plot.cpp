@@ -30,13 +30,16 @@ Point rotate(Point body, double theta) {
   return {c * body.x - s * body.y, s * body.x + c * body.y};
 }
 
-/// Largest distance from the body centre to the footprint outline, m.
+}  // namespace
+
 double footprint_extent(const RenderScene& scene) {
   if (scene.footprint.empty()) return scene.robot_radius;
   double extent = 0.0;
   for (Point v : scene.footprint) extent = std::max(extent, std::hypot(v.x, v.y));
   return extent;
 }
+
+namespace {
 
 Box data_bounds(const Recording& recording, const RenderScene& scene,
                 const RenderOptions& options) {
@@ -97,7 +100,8 @@ Stroke halo_stroke(Colour colour, double width) {
   return Stroke{mix(colour, palette::kBackground, 0.68), 3.6 * width, std::nullopt};
 }
 
-/// A footprint (circle or polygon) at a pose with its heading tick, world units.
+}  // namespace
+
 void add_footprint(std::vector<Shape>& out, const RenderScene& scene, Point at, double theta,
                    double scale, double min_radius_px, Colour colour, double line_px) {
   const double extent = footprint_extent(scene);
@@ -120,6 +124,8 @@ void add_footprint(std::vector<Shape>& out, const RenderScene& scene, Point at, 
                          Stroke{mix(colour, Colour{0, 0, 0}, 0.45), 1.3 * line_px, std::nullopt},
                          false});
 }
+
+namespace {
 
 /// Legend rows: one per robot (small groups; large ones get a colour bar instead), then the
 /// marker and mode styles that appear in the figure.

@@ -103,8 +103,22 @@ int effective_supersample(int width, int height, int requested) {
 }
 
 Image rasterize(const DrawList& list, const Font& font, int supersample) {
+  return Rasterizer()(list, font, supersample);
+}
+
+Rasterizer::Rasterizer() = default;
+Rasterizer::~Rasterizer() = default;
+Rasterizer::Rasterizer(Rasterizer&&) noexcept = default;
+Rasterizer& Rasterizer::operator=(Rasterizer&&) noexcept = default;
+
+Image Rasterizer::operator()(const DrawList& list, const Font& font, int supersample) {
   const int s = effective_supersample(list.width, list.height, supersample);
-  OffscreenGl gl(list.width * s, list.height * s);
+  if (!gl_ || gl_->width() != list.width * s || gl_->height() != list.height * s) {
+    gl_.reset();  // one context at a time
+    gl_ = std::make_unique<OffscreenGl>(list.width * s, list.height * s);
+  }
+  OffscreenGl& gl = *gl_;
+  gl.make_current();
   gl.clear(list.background);
   std::vector<Point> scratch;
   {

@@ -2,6 +2,8 @@
 // `supersample` times the output size, box-filter down (anti-aliasing), then blend the labels.
 #pragma once
 
+#include <memory>
+
 #include "render/draw_list.hpp"
 #include "render/font.hpp"
 #include "render/image.hpp"
@@ -13,5 +15,21 @@ namespace swarmbox::render {
 int effective_supersample(int width, int height, int requested);
 
 Image rasterize(const DrawList& list, const Font& font, int supersample);
+
+class OffscreenGl;
+
+/// rasterize() for many draw lists of one size (the frames of a video): keeps its GL context and
+/// buffer from one call to the next instead of making them anew.
+class Rasterizer {
+ public:
+  Rasterizer();
+  ~Rasterizer();
+  Rasterizer(Rasterizer&&) noexcept;
+  Rasterizer& operator=(Rasterizer&&) noexcept;
+  Image operator()(const DrawList& list, const Font& font, int supersample);
+
+ private:
+  std::unique_ptr<OffscreenGl> gl_;
+};
 
 }  // namespace swarmbox::render
