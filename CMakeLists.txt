@@ -23,6 +23,20 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Video encoders (render --video): optional, see render/CMakeLists.txt and docs/render.md.
+option(SWARMBOX_REQUIRE_VIDEO "Fail the configure step when libavcodec or giflib is missing" OFF)
+pkg_check_modules(LIBAV IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+find_package(GIF 5)
+foreach(encoder LIBAV GIF)
+  if(NOT ${encoder}_FOUND)
+    if(SWARMBOX_REQUIRE_VIDEO)
+      message(FATAL_ERROR "SWARMBOX_REQUIRE_VIDEO: ${encoder} not found (scripts/install-deps.sh)")
+    endif()
+    message(WARNING "${encoder} not found: `swarmbox render --video` will not write "
+                    "${encoder}-encoded files (install libavcodec-dev libavformat-dev "
+                    "libswscale-dev libgif-dev)")
+  endif()
+endforeach()
 
 add_library(swarmbox_warnings INTERFACE)
 target_compile_options(swarmbox_warnings INTERFACE -Wall -Wextra -Wpedantic

@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/figures.hpp"
+#include "app/motion_outputs.hpp"
 #include "render/render.hpp"
 #include "sim/base/errors.hpp"
 #include "sim/run/formation_metrics.hpp"
@@ -20,11 +21,14 @@ struct RenderCommandOptions {
   int width = 1200;
   int height = 900;
   bool plots = false;
+  bool quiet = false;
+  MotionOutputOptions motion;  ///< --video, --html and their options
 };
 
 namespace {
 
 void render_command(const RenderCommandOptions& options) {
+  check_motion_options(options.motion);
   const fs::path dir(options.run_dir);
   if (!fs::is_directory(dir))
     throw InputError(options.run_dir +
@@ -51,17 +55,23 @@ void render_command(const RenderCommandOptions& options) {
   render_options.height = options.height;
   render_options.plots = options.plots;
   const render::RenderScene scene = render_scene_of(scenario, metrics);
+  if (options.motion.any()) {
+    write_motion_outputs(options.motion, scenario, recording, scene);
+    // A video or a page alone is asked for: the PNG only with -o or --plots.
+    if (options.output.empty() && !options.plots) return;
+  }
   const std::string out =
       options.output.empty() ? (dir / "trajectory.png").string() : options.output;
   render::render_trajectory_png(recording, scene, render_options, out);
-  std::printf("wrote %s\n", out.c_str());
+  if (!options.quiet) std::printf("wrote %s\n", out.c_str());
   if (options.plots) {
     const std::string folder = fs::path(out).parent_path().empty()
                                    ? std::string(".")
                                    : fs::path(out).parent_path().string();
     const render::TimeSeriesFiles files =
         render::render_time_series_pngs(recording, scene, render_options, folder);
-    for (const std::string& path : files.written) std::printf("wrote %s\n", path.c_str());
+    if (!options.quiet)
+      for (const std::string& path : files.written) std::printf("wrote %s\n", path.c_str());
     for (const std::string& why : files.skipped) std::fprintf(stderr, "note: %s\n", why.c_str());
   }
 }
@@ -87,7 +97,15 @@ void setup_render(CLI::App& app) {
       ->capture_default_str();
   render->add_flag("--plots", options->plots,
                    "Also write formation_error.png and headings.png next to the output");
-  render->callback([options] { render_command(*options); });
+  render->add_flag("-q,--quiet", options->quiet, "No progress bar and no \"wrote\" lines");
+  add_motion_options(*render, options->motion);
+  render->callback([options, render] {
+    // The video's own default size unless --width/--height are given.
+    options->motion.width = render->get_option("--width")->count() > 0 ? options->width : 0;
+    options->motion.height = render->get_option("--height")->count() > 0 ? options->height : 0;
+    options->motion.quiet = options->quiet;
+    render_command(*options);
+  });
 }
 
 }  // namespace swarmbox::app

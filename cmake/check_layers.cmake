@@ -12,6 +12,11 @@ set(third_party
   "yaml-cpp/=sim/scenario/"
   "GL/=render/"
   "stb_=render/"
+  "libavcodec/=render/"
+  "libavformat/=render/"
+  "libswscale/=render/"
+  "libavutil/=render/"
+  "gif_lib=render/"
   "CLI/=app/"
   "hdf5=sim/recording/"
   "H5Cpp=sim/recording/")
