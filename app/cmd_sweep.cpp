@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -19,7 +18,9 @@
 #include "app/commands.hpp"
 #include "app/scenario_lookup.hpp"
 #include "app/sweep_figures.hpp"
+#include "sim/base/atomic_file.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/shell_quote.hpp"
 #include "sim/sweep/sweep.hpp"
 #include "sim/sweep/sweep_runner.hpp"
 #include "sim/sweep/sweep_summary.hpp"
@@ -74,21 +75,13 @@ void check_options(const SweepOptions& options) {
   if (!problems.empty()) throw InputError(problems);
 }
 
-std::string quote_argument(const std::string& word) {
-  if (!word.empty() && word.find_first_of(" \t\n'\"\\$`*?;&|<>()[]{}!#~") == std::string::npos)
-    return word;
-  std::string quoted = "'";
-  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
 std::string resume_command(const SweepOptions& options, const std::string& dir) {
-  std::string command = "swarmbox sweep " + quote_argument(options.scenario);
-  for (const auto& param : options.params) command += " --param " + quote_argument(param);
-  for (const auto& set : options.sets) command += " --set " + quote_argument(set);
+  std::string command = "swarmbox sweep " + shell_quote(options.scenario);
+  for (const auto& param : options.params) command += " --param " + shell_quote(param);
+  for (const auto& set : options.sets) command += " --set " + shell_quote(set);
   command += " --seeds " + std::to_string(options.seeds);
   if (!options.shard.empty()) command += " --shard " + options.shard;
-  return command + " -o " + quote_argument(dir) + " --resume";
+  return command + " -o " + shell_quote(dir) + " --resume";
 }
 
 // SIGINT / SIGTERM: stop dispatching, cancel the running runs, keep the finished rows. A second
@@ -239,10 +232,8 @@ int run_sweep_command(const SweepOptions& options) {
 
   const auto rows = read_sweep_rows(settings.dir, plan);
   const SweepSummary summary = summarize_sweep(plan, rows);
-  {
-    std::ofstream summary_file(fs::path(settings.dir) / "sweep_summary.csv", std::ios::trunc);
-    summary_file << sweep_summary_csv(summary);
-  }
+  write_file_atomically((fs::path(settings.dir) / "sweep_summary.csv").string(),
+                        sweep_summary_csv(summary));
   // Sweep plots (DIR/plot_<metric>.png) of a whole, finished plan: a shard's plots would miss
   // the other shards' cells (--merge draws them), an interrupted sweep's its unfinished ones.
   std::vector<std::string> plot_files;

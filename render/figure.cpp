@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
+
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox::render {
 
@@ -73,10 +74,8 @@ AxisTicks make_ticks(TickFormat format, double lo, double hi, double units_per_p
           for (double m : {1.0, 2.0, 5.0}) {
             const double v = std::log10(m) + k;
             if (v < lo - 1e-9 || v > hi + 1e-9) continue;
-            char buffer[32];
-            std::snprintf(buffer, sizeof buffer, "%g", m * std::pow(10.0, k));
             ticks.values.push_back(v);
-            ticks.texts.push_back({buffer, ""});
+            ticks.texts.push_back({significant_number(m * std::pow(10.0, k), 6), ""});
           }
       }
       break;
@@ -174,10 +173,8 @@ AxisTicks value_bar_ticks(const ValueScale& scale, double bar_h, double ui) {
   if (ticks.values.size() < 2) {  // a narrow log range: name both ends
     ticks = {};
     for (double v : {axis.lo, axis.hi}) {
-      char buffer[32];
-      std::snprintf(buffer, sizeof buffer, "%.3g", scale.log10 ? std::pow(10.0, v) : v);
       ticks.values.push_back(v);
-      ticks.texts.push_back({buffer, ""});
+      ticks.texts.push_back({significant_number(scale.log10 ? std::pow(10.0, v) : v, 3), ""});
     }
   }
   return ticks;

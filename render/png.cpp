@@ -3,41 +3,27 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include <cstring>
-#include <filesystem>
-#include <system_error>
-
-#include <unistd.h>
+#include <string>
 
 #include "render/render_error.hpp"
+#include "sim/base/atomic_file.hpp"
 
 namespace swarmbox::render {
 
 void write_png(const Image& image, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if (!fs::is_directory(folder))
-    throw RenderError("render: cannot write " + path + ": folder " + folder.string() +
-                      " does not exist");
-  // A hidden name next to the target (same file system, so the rename is atomic).
-  std::string temporary_name = ".";
-  temporary_name.append(target.filename().string()).append(".tmp");
-  temporary_name.append(std::to_string(::getpid()));
-  const fs::path temporary = folder / temporary_name;
-  if (!stbi_write_png(temporary.c_str(), image.width, image.height, 3, image.rgb.data(),
-                      image.width * 3)) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw RenderError("render: cannot write " + path + " (is " + folder.string() +
-                      " writable, is the disk full?)");
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw RenderError("render: cannot write " + path + ": " + error.message());
+  std::string bytes;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(),
+                              image.width * 3))
+    throw RenderError("render: cannot encode " + path + " as PNG (" + std::to_string(image.width) +
+                      " x " + std::to_string(image.height) + " px)");
+  try {
+    write_file_atomically(path, bytes);
+  } catch (const RuntimeFailure& failure) {
+    throw RenderError(failure.what());  // the same message; a renderer's failure to the caller
   }
 }
 

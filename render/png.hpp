@@ -7,8 +7,8 @@
 
 namespace swarmbox::render {
 
-/// Writes `path` through a temporary file in the same folder and a rename, so a failure never
-/// leaves a half-written PNG behind. Throws RenderError naming the file.
+/// Encodes the PNG in memory and writes `path` atomically (write_file_atomically), so a failure
+/// never leaves a half-written PNG behind; throws RenderError naming the file and the reason.
 void write_png(const Image& image, const std::string& path);
 
 /// Reads a PNG (or any format stb_image knows) as RGB. Throws RenderError naming the file.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numeric>
 
@@ -11,6 +10,7 @@
 #include "render/png.hpp"
 #include "render/raster.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox::render {
 
@@ -20,15 +20,6 @@ constexpr Colour kMeanColour{0, 114, 178};  // Okabe–Ito blue
 
 bool present(const std::optional<double>& value) {
   return value && std::isfinite(*value);
-}
-
-/// "%g" with a real minus sign: swept values and cell annotations.
-std::string number_text(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-  std::string text = buffer;
-  if (!text.empty() && text.front() == '-') text = "\xE2\x88\x92" + text.substr(1);
-  return text;
 }
 
 /// Indices of `values` in ascending order; throws InputError for non-finite or repeated values.
@@ -42,7 +33,7 @@ std::vector<std::size_t> checked_order(const std::vector<double>& values, const 
             [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
   for (std::size_t k = 1; k < order.size(); ++k)
     if (values[order[k]] == values[order[k - 1]])
-      throw InputError("render: " + what + " holds " + number_text(values[order[k]], 6) +
+      throw InputError("render: " + what + " holds " + plot_label(values[order[k]], 6) +
                        " twice; each swept value must appear once");
   return order;
 }
@@ -146,7 +137,7 @@ FixedTicks rank_ticks(const std::vector<double>& sorted) {
   FixedTicks ticks;
   for (std::size_t k = 0; k < sorted.size(); ++k) {
     ticks.values.push_back(static_cast<double>(k));
-    ticks.labels.push_back(number_text(sorted[k], 6));
+    ticks.labels.push_back(plot_label(sorted[k], 6));
   }
   return ticks;
 }
@@ -251,12 +242,12 @@ DrawList build_heatmap(const HeatmapData& data, const RenderOptions& options,
     for (const Cell& cell : filled)
       fits =
           fits &&
-          text.width_px(number_text(cell.value, 3), size_px) + 10.0 * style.ui <= cell.px.width() &&
+          text.width_px(plot_label(cell.value, 3), size_px) + 10.0 * style.ui <= cell.px.width() &&
           1.8 * size_px <= cell.px.height();
     if (fits)
       for (const Cell& cell : filled)
         list.labels.push_back(
-            {number_text(cell.value, 3),
+            {plot_label(cell.value, 3),
              {0.5 * (cell.px.left + cell.px.right), 0.5 * (cell.px.top + cell.px.bottom)},
              size_px,
              scale.fraction(cell.value) < 0.6 ? palette::kBackground : palette::kText,

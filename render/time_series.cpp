@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -11,6 +10,7 @@
 #include "render/robot_series.hpp"
 #include "render/simplify.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox::render {
 
@@ -18,10 +18,8 @@ namespace {
 
 constexpr double kSimplifyPx = 0.25;  ///< output px, see simplify.hpp
 
-std::string format_number(double value, const char* unit) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.3g %s", value, unit);
-  return buffer;
+std::string with_unit(double value, const char* unit) {
+  return significant_number(value, 3) + " " + unit;
 }
 
 Stroke convergence_stroke(double ui) {
@@ -39,7 +37,7 @@ void add_time_marker(DrawList& list, double t, const Stroke& stroke) {
 }
 
 LegendItem convergence_legend(double t) {
-  return {"converged at t = " + format_number(t, "s"),
+  return {"converged at t = " + with_unit(t, "s"),
           [](DrawList& l, const PixelRect& b, const FigureStyle& st) {
             const double x = 0.5 * (b.left + b.right);
             l.overlay.push_back(
@@ -123,7 +121,7 @@ DrawList build_formation_error_plot(const Recording& recording, const RenderScen
          swatch::line(l, b, Stroke{series_colour, line_px, std::nullopt});
        }});
   if (scene.tolerance && *scene.tolerance > 0)
-    frame.legend.push_back({"within tolerance (" + format_number(*scene.tolerance, "m") + ")",
+    frame.legend.push_back({"within tolerance (" + with_unit(*scene.tolerance, "m") + ")",
                             [](DrawList& l, const PixelRect& b, const FigureStyle& st) {
                               swatch::patch(l, b, palette::kToleranceBand,
                                             Stroke{band_edge(), st.grid_width_px, std::nullopt});
@@ -184,7 +182,7 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
                                 Dash{2.5 * style.ui, 3.0 * style.ui}};
   if (scene.heading_reference)
     frame.legend.push_back(
-        {"reference heading (" + format_number(wrap_angle(*scene.heading_reference), "rad") + ")",
+        {"reference heading (" + with_unit(wrap_angle(*scene.heading_reference), "rad") + ")",
          [reference_stroke](DrawList& l, const PixelRect& b, const FigureStyle&) {
            swatch::line(l, b, reference_stroke);
          }});

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdio>
+
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox::render {
 
@@ -90,12 +91,7 @@ std::vector<double> ticks_in(double lo, double hi, double step) {
 std::string tick_label(double value, double step) {
   const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
   if (std::abs(value) < 0.5 * step * 1e-6) value = 0.0;
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, std::abs(value));
-  std::string text = buffer;
-  if (value < 0 && text.find_first_not_of("0.") != std::string::npos)
-    text = "\xE2\x88\x92" + text;  // U+2212 MINUS SIGN
-  return text;
+  return with_minus_sign(fixed_number(value, decimals));  // U+2212 MINUS SIGN, never "-0"
 }
 
 }  // namespace swarmbox::render

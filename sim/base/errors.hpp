@@ -23,7 +23,8 @@ class InputError : public std::runtime_error {
   std::vector<std::string> messages_;
 };
 
-/// A run that could not finish (exit code 1): e.g. the closed loop became too stiff to integrate.
+/// A run that could not finish (exit code 1): e.g. the closed loop became too stiff to integrate,
+/// or a file could not be written ("cannot write <file>: <reason>").
 class RuntimeFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -1,8 +1,9 @@
 #include "sim/base/json.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
+
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox::json {
 
@@ -41,9 +42,7 @@ std::string quote(std::string_view text) {
 std::string number(double value) {
   if (!std::isfinite(value)) return "null";
   if (value == 0.0) return "0";  // no "-0"
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  return shortest_number(value);
 }
 
 std::string number(std::optional<double> value) {

@@ -1,5 +1,6 @@
 // Just enough JSON writing for summary.json and sweep.json: escaped strings and numbers printed
-// in shortest round-trip form (non-finite numbers become null, never NaN).
+// in shortest round-trip form (non-finite numbers become null, never NaN). Reading JSON is
+// nlohmann-json's job.
 #pragma once
 
 #include <optional>

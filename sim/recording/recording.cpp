@@ -6,7 +6,9 @@
 #include <ostream>
 #include <sstream>
 
+#include "sim/base/csv.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox {
 
@@ -19,18 +21,10 @@ const char* to_string(Mode mode) {
 namespace {
 
 // Fixed precision: 1 us in time, 1 um in position, 1 urad in angle; enough for any plot or metric
-// and the same bytes for the same doubles. -0 is printed as 0 so that sign noise never shows.
-void append_fixed(std::string& line, double value, int decimals) {
-  char buffer[64];
+// and the same bytes for the same doubles (never "-0.000000", so that sign noise never shows).
+void append_value(std::string& line, double value) {
   if (!std::isfinite(value)) value = 0.0;  // unreachable: the run guards against non-finite state
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-  std::string_view text(buffer, static_cast<std::size_t>(result.ptr - buffer));
-  bool all_zero = true;
-  for (char ch : text)
-    if (ch != '-' && ch != '0' && ch != '.') all_zero = false;
-  if (all_zero && !text.empty() && text.front() == '-') text.remove_prefix(1);
-  line.append(text);
+  append_fixed(line, value, 6);
 }
 
 }  // namespace
@@ -42,18 +36,18 @@ void write_trajectory_csv(const Recording& recording, std::ostream& out) {
     for (int i = 0; i < recording.robot_count; ++i) {
       const RobotSample& s = recording.at(k, i);
       line.clear();
-      append_fixed(line, recording.time[k], 6);
+      append_value(line, recording.time[k]);
       line += ',';
       line += std::to_string(i);
       for (double value : {s.x, s.y, s.theta, s.u, s.omega}) {
         line += ',';
-        append_fixed(line, value, 6);
+        append_value(line, value);
       }
       line += ',';
       line += to_string(s.mode);
       for (double value : {s.u_cmd, s.omega_cmd, s.slip}) {
         line += ',';
-        append_fixed(line, value, 6);
+        append_value(line, value);
       }
       line += '\n';
       out << line;
@@ -63,16 +57,11 @@ void write_trajectory_csv(const Recording& recording, std::ostream& out) {
 
 namespace {
 
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string_view::npos ? comma : comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
+/// A field as shown in a one-line message: up to its first line end, if it has one.
+std::string shown(std::string_view field) {
+  const std::size_t cut = field.find_first_of("\r\n");
+  return cut == std::string_view::npos ? std::string(field)
+                                       : std::string(field.substr(0, cut)) + "...";
 }
 
 double parse_number(std::string_view field, const std::string& where) {
@@ -80,37 +69,41 @@ double parse_number(std::string_view field, const std::string& where) {
   const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
   if (result.ec != std::errc() || result.ptr != field.data() + field.size() ||
       !std::isfinite(value))
-    throw InputError(where + ": expected a number, got \"" + std::string(field) + "\"");
+    throw InputError(where + ": expected a number, got \"" + shown(field) + "\"");
   return value;
 }
 
 }  // namespace
 
 Recording read_trajectory_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the trajectory file");
-  std::string line;
-  if (!std::getline(in, line)) throw InputError(path + ":1: empty file, expected a CSV header");
-  const std::vector<std::string_view> header = split_commas(line);
-  const std::vector<std::string_view> expected = split_commas(kTrajectoryCsvHeader);
+  CsvReader csv(in);
+  if (csv.next() == CsvReader::Status::end)
+    throw InputError(path + ":1: empty file, expected a CSV header");
+  const std::vector<std::string> header(csv.fields().begin(), csv.fields().end());
+  std::istringstream header_text(std::string(kTrajectoryCsvHeader) + "\n");
+  const std::vector<std::string> expected = *read_csv_record(header_text);
   if (header.size() < 8)
-    throw InputError(path + ":1: not a swarmbox trajectory.csv (header \"" + line + "\")");
+    throw InputError(path + ":1: not a swarmbox trajectory.csv (header \"" + csv_record(header) +
+                     "\")");
   for (std::size_t c = 0; c < 8; ++c)
     if (header[c] != expected[c])
       throw InputError(path + ":1: column " + std::to_string(c + 1) + " should be \"" +
-                       std::string(expected[c]) + "\", got \"" + std::string(header[c]) + "\"");
+                       expected[c] + "\", got \"" + shown(header[c]) + "\"");
   const bool has_extras = header.size() >= expected.size();
 
   Recording recording;
-  int line_number = 1;
+  std::size_t line_number = 1;
   double current_time = -1.0;
   int robot_count = -1;
   int robots_in_sample = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line.empty()) continue;
+  // A torn last line is read like any other: it is either whole but for its line end, or wrong.
+  while (csv.next() != CsvReader::Status::end) {
+    line_number = csv.line();
+    const std::vector<std::string_view>& fields = csv.fields();
+    if (fields.size() == 1 && fields[0].empty()) continue;  // a blank line
     const std::string where = path + ":" + std::to_string(line_number);
-    const std::vector<std::string_view> fields = split_commas(line);
     if (fields.size() < 8)
       throw InputError(where + ": expected at least 8 fields, got " +
                        std::to_string(fields.size()));
@@ -141,8 +134,8 @@ Recording read_trajectory_csv(const std::string& path) {
     else if (fields[7] == "formation")
       s.mode = Mode::formation;
     else
-      throw InputError(where + ": mode must be formation or avoid, got \"" +
-                       std::string(fields[7]) + "\"");
+      throw InputError(where + ": mode must be formation or avoid, got \"" + shown(fields[7]) +
+                       "\"");
     if (has_extras && fields.size() >= expected.size()) {
       s.u_cmd = parse_number(fields[8], where);
       s.omega_cmd = parse_number(fields[9], where);

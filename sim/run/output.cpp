@@ -1,11 +1,10 @@
-// Outputs of `swarmbox run`: trajectory.csv, summary.json, scenario.yaml. Each file is written
-// under a temporary name and renamed into place, so an interrupted or failed write never leaves
-// a half-written file that looks finished.
+// Outputs of `swarmbox run`: trajectory.csv, summary.json, scenario.yaml, each written atomically
+// (atomic_file.hpp), so an interrupted or failed write never leaves a half-written file that
+// looks finished.
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
-#include "sim/base/errors.hpp"
+#include "sim/base/atomic_file.hpp"
 #include "sim/base/json.hpp"
 #include "sim/run/output.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
@@ -42,34 +41,13 @@ std::string summary_json(const Scenario& scenario, const RunResult& result) {
   return out.str();
 }
 
-namespace {
-
-template <class Write>
-void write_atomically(const std::filesystem::path& path, Write&& write) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw RuntimeFailure("cannot write " + temporary.string());
-    write(out);
-    out.flush();
-    if (!out) throw RuntimeFailure("writing " + temporary.string() + " failed (disk full?)");
-  }
-  std::filesystem::rename(temporary, path);
-}
-
-}  // namespace
-
 void write_run_outputs(const std::string& dir, const Scenario& scenario, const RunResult& result) {
   const std::filesystem::path folder(dir);
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error) throw RuntimeFailure("cannot create output folder " + dir + ": " + error.message());
-  write_atomically(folder / "trajectory.csv",
-                   [&](std::ostream& out) { write_trajectory_csv(result.recording, out); });
-  write_atomically(folder / "summary.json",
-                   [&](std::ostream& out) { out << summary_json(scenario, result); });
-  write_atomically(folder / "scenario.yaml",
-                   [&](std::ostream& out) { out << write_scenario_yaml(scenario); });
+  create_output_folder(dir);
+  write_file_atomically((folder / "trajectory.csv").string(),
+                        [&](std::ostream& out) { write_trajectory_csv(result.recording, out); });
+  write_file_atomically((folder / "summary.json").string(), summary_json(scenario, result));
+  write_file_atomically((folder / "scenario.yaml").string(), write_scenario_yaml(scenario));
 }
 
 }  // namespace swarmbox

@@ -12,8 +12,9 @@ namespace swarmbox {
 /// real_time_factor and the metrics; deterministic apart from wall_seconds / real_time_factor.
 std::string summary_json(const Scenario& scenario, const RunResult& result);
 
-/// Writes trajectory.csv, summary.json and scenario.yaml into `dir` (created if missing). Files
-/// are written under temporary names and renamed, so a failure leaves no half-written output.
+/// Writes trajectory.csv, summary.json and scenario.yaml into `dir` (created if missing), each
+/// atomically (write_file_atomically): a failure throws RuntimeFailure naming the file and leaves
+/// no half-written output.
 void write_run_outputs(const std::string& dir, const Scenario& scenario, const RunResult& result);
 
 }  // namespace swarmbox

@@ -4,12 +4,12 @@
 #include <chrono>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <set>
 #include <thread>
 
+#include "sim/base/atomic_file.hpp"
 #include "sim/base/errors.hpp"
 #include "sim/sweep/sweep_summary.hpp"
 
@@ -30,17 +30,6 @@ std::string manifest_path(const std::string& dir) {
 
 std::string shard_text(const std::optional<Shard>& shard) {
   return shard ? std::to_string(shard->index) + "/" + std::to_string(shard->count) : "none";
-}
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw InputError(temporary + ": cannot write");
-  }
-  fs::rename(temporary, path);
 }
 
 std::string joined_messages(const InputError& error) {
@@ -82,7 +71,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, const SweepSettings& settings,
   if (settings.resume && fs::exists(results)) kept = read_results(results, plan);
 
   // 2. Write the plan, and results.csv with the kept rows only (drops a torn last line).
-  fs::create_directories(settings.dir);
+  create_output_folder(settings.dir);
   write_file_atomically(manifest, sweep_json(plan, settings.shard));
   write_results(results, plan, kept);
 
@@ -104,8 +93,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, const SweepSettings& settings,
     if (!row.ok) ++progress.failed;
 
   // 3. Run the pending runs on the workers; one mutex guards the file and the counters.
-  std::ofstream out(results, std::ios::binary | std::ios::app);
-  if (!out) throw InputError(results + ": cannot append");
+  AppendFile out(results);
   const std::atomic<bool> never{false};
   const std::atomic<bool>& stop = settings.stop ? *settings.stop : never;
   std::mutex mutex;
@@ -144,9 +132,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, const SweepSettings& settings,
       if (!row) continue;
       std::lock_guard lock(mutex);
       try {
-        out << result_record(*row) << '\n';
-        out.flush();
-        if (!out) throw InputError(results + ": write failed (disk full?)");
+        out.append(result_record(*row) + '\n');
       } catch (...) {
         if (!fatal) fatal = std::current_exception();
         fatal_stop = true;
@@ -220,7 +206,7 @@ MergeOutcome merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   if (!problems.empty()) throw InputError(problems);
   sort_by_plan_order(rows, *plan);
 
-  fs::create_directories(out);
+  create_output_folder(out);
   write_file_atomically(manifest_path(out), sweep_json(*plan, std::nullopt));
   write_results(results_path(out), *plan, rows);
   write_file_atomically((fs::path(out) / "sweep_summary.csv").string(),

@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/base/errors.hpp"
-#include "sim/sweep/sweep_text.hpp"
+#include "sim/base/json.hpp"
+#include "sim/base/number_text.hpp"
+#include "sim/base/shell_quote.hpp"
 
 namespace swarmbox {
 
@@ -44,12 +46,10 @@ std::optional<double> parse_number(std::string text) {
 std::string shortest_decimal_near(double value, double tolerance) {
   if (std::abs(value) <= tolerance) return "0";
   for (int precision = 1; precision <= 17; ++precision) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    const double candidate = std::strtod(buffer, nullptr);
-    if (std::abs(candidate - value) <= tolerance) return format_number(candidate);
+    const double candidate = std::strtod(significant_number(value, precision).c_str(), nullptr);
+    if (std::abs(candidate - value) <= tolerance) return shortest_number(candidate);
   }
-  return format_number(value);
+  return shortest_number(value);
 }
 
 std::vector<std::string> expand_range(const std::string& spec, const std::string& where) {
@@ -76,8 +76,8 @@ std::vector<std::string> expand_range(const std::string& spec, const std::string
   // Robust to floating point, but a range that does not land on hi is a typo worth reporting.
   if (std::abs(steps - n) > 1e-6)
     throw InputError(where + ": range \"" + spec + "\": hi - lo is not a whole number of steps (" +
-                     format_number(steps) + "); the values would stop at " +
-                     format_number(lo + std::floor(steps) * step));
+                     shortest_number(steps) + "); the values would stop at " +
+                     shortest_number(lo + std::floor(steps) * step));
   const double tolerance = std::abs(step) * 1e-9;
   std::vector<std::string> values;
   for (std::int64_t k = 0; k <= static_cast<std::int64_t>(n); ++k)
@@ -98,16 +98,6 @@ std::string hex16(std::uint64_t value) {
   char buffer[17];
   std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
   return buffer;
-}
-
-std::string shell_quote(const std::string& word) {
-  const bool plain = !word.empty() && word.find_first_not_of(
-                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                          "0123456789_-+=./:,@%") == std::string::npos;
-  if (plain) return word;
-  std::string quoted = "'";
-  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 /// "k=v" -> {k, v}; sweep.json only holds overrides that were already parsed once.
@@ -199,7 +189,7 @@ SweepPlan make_sweep_plan(const SweepRequest& request) {
   double total = request.seeds;
   for (const auto& param : request.params) total *= static_cast<double>(param.values.size());
   if (total > static_cast<double>(kMaxRuns))
-    problems.push_back("the plan has " + format_number(total) + " runs, more than 10 million");
+    problems.push_back("the plan has " + shortest_number(total) + " runs, more than 10 million");
   if (!problems.empty()) throw InputError(problems);
 
   SweepPlan plan;
@@ -260,22 +250,22 @@ std::string overrides_hash(const std::vector<Override>& overrides) {
 std::string sweep_json(const SweepPlan& plan, const std::optional<Shard>& shard) {
   const auto& request = plan.request;
   std::ostringstream out;
-  out << "{\n  \"format\": 1,\n  \"scenario\": " << json_string(request.scenario) << ",\n";
+  out << "{\n  \"format\": 1,\n  \"scenario\": " << json::quote(request.scenario) << ",\n";
   out << "  \"sets\": [";
   for (std::size_t i = 0; i < request.sets.size(); ++i)
-    out << (i ? ", " : "") << json_string(override_text(request.sets[i]));
+    out << (i ? ", " : "") << json::quote(override_text(request.sets[i]));
   out << "],\n  \"params\": [";
   for (std::size_t i = 0; i < request.params.size(); ++i) {
-    out << (i ? ",\n    " : "\n    ") << "{\"path\": " << json_string(request.params[i].path)
+    out << (i ? ",\n    " : "\n    ") << "{\"path\": " << json::quote(request.params[i].path)
         << ", \"values\": [";
     for (std::size_t v = 0; v < request.params[i].values.size(); ++v)
-      out << (v ? ", " : "") << json_string(request.params[i].values[v]);
+      out << (v ? ", " : "") << json::quote(request.params[i].values[v]);
     out << "]}";
   }
   out << (request.params.empty() ? "" : "\n  ") << "],\n";
   out << "  \"seeds\": " << request.seeds << ",\n  \"base_seed\": " << request.base_seed << ",\n";
   out << "  \"seed_rule\": \"seed = base_seed + seed index (0..seeds-1)\",\n";
-  out << "  \"plan_hash\": " << json_string(plan.hash) << ",\n";
+  out << "  \"plan_hash\": " << json::quote(plan.hash) << ",\n";
   if (shard)
     out << "  \"shard\": {\"index\": " << shard->index << ", \"count\": " << shard->count << "},\n";
   else
@@ -283,12 +273,12 @@ std::string sweep_json(const SweepPlan& plan, const std::optional<Shard>& shard)
   out << "  \"runs\": [";
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const auto& run = plan.runs[i];
-    out << (i ? ",\n    " : "\n    ") << "{\"id\": " << json_string(run.id)
+    out << (i ? ",\n    " : "\n    ") << "{\"id\": " << json::quote(run.id)
         << ", \"seed\": " << run.seed << ", \"overrides\": [";
     for (std::size_t k = 0; k < run.overrides.size(); ++k)
-      out << (k ? ", " : "") << json_string(override_text(run.overrides[k]));
-    out << "], \"overrides_hash\": " << json_string(overrides_hash(run.overrides))
-        << ", \"replay\": " << json_string(replay_command(plan, run)) << "}";
+      out << (k ? ", " : "") << json::quote(override_text(run.overrides[k]));
+    out << "], \"overrides_hash\": " << json::quote(overrides_hash(run.overrides))
+        << ", \"replay\": " << json::quote(replay_command(plan, run)) << "}";
   }
   out << (plan.runs.empty() ? "" : "\n  ") << "]\n}\n";
   return out.str();

@@ -1,19 +1,21 @@
 #include "sim/sweep/sweep_results.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <map>
 
+#include "sim/base/atomic_file.hpp"
+#include "sim/base/csv.hpp"
 #include "sim/base/errors.hpp"
-#include "sim/sweep/sweep_text.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox {
 
 namespace {
 
 std::string format_wall(double seconds) {
-  return format_number(std::round(seconds * 1e6) / 1e6);
+  return shortest_number(std::round(seconds * 1e6) / 1e6);
 }
 
 }  // namespace
@@ -37,7 +39,7 @@ ResultRow ok_row(const PlannedRun& run, const Metrics& metrics, double wall_seco
   ResultRow row{run.id, run.values, std::to_string(run.seed), {}, format_wall(wall_seconds),
                 true,   {}};
   for (const auto& field : metric_fields(metrics))
-    row.metrics.push_back(field.value ? format_number(*field.value) : std::string());
+    row.metrics.push_back(field.value ? shortest_number(*field.value) : std::string());
   return row;
 }
 
@@ -72,9 +74,9 @@ std::vector<ResultRow> read_results(const std::string& path, const SweepPlan& pl
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open");
   const auto header = results_header(plan);
-  const auto first = read_csv_record(in);
-  if (!first) return {};  // empty, or the header itself was torn
-  if (*first != header)
+  CsvReader csv(in);
+  if (csv.next() != CsvReader::Status::record) return {};  // empty, or the header itself torn
+  if (!std::equal(csv.fields().begin(), csv.fields().end(), header.begin(), header.end()))
     throw InputError(path + ":1: the header does not match this sweep's plan (expected " +
                      csv_record(header) + ")");
   std::map<std::string, const PlannedRun*> by_id;
@@ -84,15 +86,17 @@ std::vector<ResultRow> read_results(const std::string& path, const SweepPlan& pl
   std::map<std::string, std::size_t> seen;
   std::vector<ResultRow> rows;
   std::size_t record_number = 1;
-  while (auto fields = read_csv_record(in)) {
+  // A torn last record is a run cut off while its row was being written: not a row.
+  while (csv.next() == CsvReader::Status::record) {
     ++record_number;
     const std::string where = path + ": record " + std::to_string(record_number);
-    if (fields->size() == 1 && fields->front().empty()) continue;  // blank line
-    if (fields->size() != header.size())
+    const std::vector<std::string> fields(csv.fields().begin(), csv.fields().end());
+    if (fields.size() == 1 && fields.front().empty()) continue;  // blank line
+    if (fields.size() != header.size())
       throw InputError(where + ": expected " + std::to_string(header.size()) + " fields, got " +
-                       std::to_string(fields->size()));
+                       std::to_string(fields.size()));
     ResultRow row;
-    auto field = fields->begin();
+    auto field = fields.begin();
     row.run_id = *field++;
     row.values.assign(field, field + static_cast<std::ptrdiff_t>(key_count));
     field += static_cast<std::ptrdiff_t>(key_count);
@@ -121,16 +125,10 @@ std::vector<ResultRow> read_results(const std::string& path, const SweepPlan& pl
 
 void write_results(const std::string& path, const SweepPlan& plan,
                    const std::vector<ResultRow>& rows) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(temporary + ": cannot write");
+  write_file_atomically(path, [&](std::ostream& out) {
     out << csv_record(results_header(plan)) << '\n';
     for (const auto& row : rows) out << result_record(row) << '\n';
-    out.flush();
-    if (!out) throw InputError(temporary + ": write failed");
-  }
-  std::filesystem::rename(temporary, path);
+  });
 }
 
 }  // namespace swarmbox

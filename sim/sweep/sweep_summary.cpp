@@ -6,7 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "sim/sweep/sweep_text.hpp"
+#include "sim/base/csv.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox {
 
@@ -84,7 +85,7 @@ std::string sweep_summary_csv(const SweepSummary& summary) {
     for (const auto& spread : point.metrics) {
       fields.push_back(std::to_string(spread.count));
       for (double value : {spread.mean, spread.min, spread.max})
-        fields.push_back(spread.count ? format_number(value) : std::string());
+        fields.push_back(spread.count ? shortest_number(value) : std::string());
     }
     out << csv_record(fields) << '\n';
   }

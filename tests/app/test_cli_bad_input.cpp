@@ -2,12 +2,14 @@
 // stderr naming the file (and for file errors the line), and writes nothing to the output folder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <regex>
 #include <string>
 #include <vector>
 
 #include "tests/app/cli_harness.hpp"
+#include "tests/file_size_limit.hpp"
 
 namespace swarmbox::test {
 namespace {
@@ -303,6 +305,44 @@ TEST(CliBadInput, ARunThatBlowsUpIsARuntimeFailureAndWritesNothing) {
   EXPECT_FALSE(fs::exists(folder.path() / "out"));
 }
 
+/// Everything in `dir`, by name.
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(CliBadInput, AFullDiskIsARuntimeFailureNamingTheFileAndLeavesNoTemporaryFile) {
+  TempFolder folder("disk_full");
+  write_text(folder.path() / "s.yaml", kValid);
+  CliResult result;
+  {
+    const FileSizeLimit limit(4096);  // trajectory.csv of kValid is larger
+    result = run_cli({"run", "s.yaml", "-o", "out", "--no-png"}, folder.path());
+  }
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
+  EXPECT_EQ(result.err_lines()[0],
+            "swarmbox: run failed: cannot write out/trajectory.csv: File too large");
+  EXPECT_EQ(names_in(folder.path() / "out"), std::vector<std::string>{});
+}
+
+TEST(CliBadInput, AnOutputFileThatCannotBeReplacedIsARuntimeFailure) {
+  TempFolder folder("output_is_folder");
+  write_text(folder.path() / "s.yaml", kValid);
+  fs::create_directories(folder.path() / "out" / "summary.json");
+  const CliResult result = run_cli({"run", "s.yaml", "-o", "out", "--no-png"}, folder.path());
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
+  EXPECT_EQ(result.err_lines()[0],
+            "swarmbox: run failed: cannot write out/summary.json: Is a directory");
+  // trajectory.csv was written before; summary.json's temporary file is gone.
+  EXPECT_EQ(names_in(folder.path() / "out"),
+            (std::vector<std::string>{"summary.json", "trajectory.csv"}));
+}
+
 TEST(CliBadInput, AnOutputPathThroughAFileIsBadInputFoundBeforeTheRun) {
   TempFolder folder("out_is_file");
   write_text(folder.path() / "s.yaml", kValid);
@@ -368,6 +408,21 @@ TEST(CliBadInput, RenderFailureIsReportedAsARenderFailure) {
   ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
   EXPECT_EQ(result.err.rfind("swarmbox: render failed: ", 0), 0u) << result.err;
   EXPECT_NE(result.err.find("nodir"), std::string::npos) << result.err;
+}
+
+TEST(CliBadInput, APngThatCannotBeWrittenNamesTheFileAndLeavesNoTemporaryFile) {
+  TempFolder folder("png_fail");
+  write_text(folder.path() / "s.yaml", kValid);
+  ASSERT_EQ(run_cli({"run", "s.yaml", "-o", "o", "--no-png", "-q"}, folder.path()).exit_code, 0);
+  fs::create_directories(folder.path() / "o" / "taken.png");
+  const CliResult result = run_cli({"render", "o", "-o", "o/taken.png"}, folder.path());
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
+  EXPECT_EQ(result.err_lines()[0],
+            "swarmbox: render failed: cannot write o/taken.png: Is a directory");
+  EXPECT_EQ(
+      names_in(folder.path() / "o"),
+      (std::vector<std::string>{"scenario.yaml", "summary.json", "taken.png", "trajectory.csv"}));
 }
 
 TEST(CliBadInput, CheckOfSeveralFilesSaysWhichFileABadSetWasRejectedFor) {

@@ -1,4 +1,5 @@
 // `swarmbox sweep` end to end: the real binary on paper/fig3 with the kinematic backend.
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/sweep/sweep_text.hpp"
+#include "sim/base/csv.hpp"
 
 namespace fs = std::filesystem;
 using Strings = std::vector<std::string>;
@@ -230,27 +231,33 @@ TEST_F(SweepCli, InvalidValueGivesErrorRowsWhileTheOthersSucceed) {
   }
 }
 
-TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
-  // Enough runs on one worker that the sweep is still going when the signal arrives.
-  constexpr std::size_t runs = 20 * 20;  // u_d values x seeds
-  const Strings long_sweep{"sweep",
-                           "paper/fig3",
-                           "--set",
-                           "physics=kinematic",
-                           "--param",
-                           "controller.u_d=0.1:2:0.1",
-                           "--seeds",
-                           "20",
-                           "-j",
-                           "1",
-                           "-q",
-                           "-o",
-                           dir("sigint").string()};
-  const fs::path err = dir("sigint_stderr");
-  const pid_t pid = spawn(long_sweep, err);
+/// Enough runs on one worker that the sweep is still going when a test acts on it.
+constexpr std::size_t kLongRuns = 20 * 20;  // u_d values x seeds
+
+Strings long_sweep(const fs::path& out) {
+  return {"sweep",     "paper/fig3",
+          "--set",     "physics=kinematic",
+          "--param",   "controller.u_d=0.1:2:0.1",
+          "--seeds",   "20",
+          "-j",        "1",
+          "-q",        "-o",
+          out.string()};
+}
+
+/// Starts `args` and returns its pid once OUT/results.csv holds two rows (or after 120 s).
+pid_t start_and_wait_for_rows(const Strings& args, const fs::path& out, const fs::path& err) {
+  const pid_t pid = spawn(args, err);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (read_results(dir("sigint")).rows.size() < 2 && std::chrono::steady_clock::now() < deadline)
+  while (read_results(out).rows.size() < 2 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return pid;
+}
+
+TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
+  constexpr std::size_t runs = kLongRuns;
+  const Strings sweep = long_sweep(dir("sigint"));
+  const fs::path err = dir("sigint_stderr");
+  const pid_t pid = start_and_wait_for_rows(sweep, dir("sigint"), err);
   ::kill(pid, SIGINT);
   const int code = wait_for(pid, std::chrono::seconds(120));
   const auto table = read_results(dir("sigint"));
@@ -264,9 +271,38 @@ TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
   const auto text = read_file(dir("sigint") / "results.csv");
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
-  const auto resumed = run_swarmbox(with(long_sweep, {"--resume"}));
+  const auto resumed = run_swarmbox(with(sweep, {"--resume"}));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(by_run(read_results(dir("sigint"))).size(), runs);
+}
+
+TEST_F(SweepCli, AFullDiskIsARuntimeFailureNamingResultsCsv) {
+  // A disk-write failure is exit code 1, as in `run` (sweeps said 2, "bad input", before).
+  const Strings sweep = long_sweep(dir("full"));
+  const fs::path err = dir("full_stderr");
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);  // the child keeps ignoring it
+  const pid_t pid = start_and_wait_for_rows(sweep, dir("full"), err);
+  std::signal(SIGXFSZ, previous);
+  // From now on the disk is full for the sweep: results.csv cannot grow (EFBIG).
+  rlimit full{static_cast<rlim_t>(fs::file_size(dir("full") / "results.csv")), RLIM_INFINITY};
+  ASSERT_EQ(::prlimit(pid, RLIMIT_FSIZE, &full, nullptr), 0);
+  const int code = wait_for(pid, std::chrono::seconds(120));
+  if (code == 0) GTEST_SKIP() << "the sweep finished before the disk filled (a faster machine)";
+  EXPECT_EQ(code, 1) << read_file(err);
+  EXPECT_EQ(read_file(err), "swarmbox: sweep failed: cannot write " +
+                                (dir("full") / "results.csv").string() + ": File too large\n");
+  Strings names;
+  for (const auto& entry : fs::directory_iterator(dir("full")))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (Strings{"results.csv", "sweep.json"}));  // no temporary file
+  const auto table = read_results(dir("full"));
+  EXPECT_GE(table.rows.size(), 2u);
+  EXPECT_LT(table.rows.size(), kLongRuns);
+  // What was written is whole rows (a torn one is dropped): --resume finishes the sweep.
+  const auto resumed = run_swarmbox(with(sweep, {"--resume"}));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(by_run(read_results(dir("full"))).size(), kLongRuns);
 }
 
 TEST_F(SweepCli, SaveRunsKeepsEachRunsOutputsUnderItsId) {

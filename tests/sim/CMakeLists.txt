@@ -1,5 +1,6 @@
 # tests of sim/, one folder per layer. paper_scenarios.hpp builds the paper's initial conditions
 # in code for the law and backend tests.
+add_subdirectory(base)
 add_subdirectory(geometry)
 add_subdirectory(scenario)
 add_subdirectory(recording)

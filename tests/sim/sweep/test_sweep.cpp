@@ -15,10 +15,10 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/base/csv.hpp"
 #include "sim/base/errors.hpp"
 #include "sim/sweep/sweep.hpp"
 #include "sim/sweep/sweep_summary.hpp"
-#include "sim/sweep/sweep_text.hpp"
 
 namespace fs = std::filesystem;
 using namespace swarmbox;

@@ -1,0 +1,250 @@
+// The plumbing of sim/base: the atomic file writer, CSV, number printing and shell quoting.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "sim/base/atomic_file.hpp"
+#include "sim/base/csv.hpp"
+#include "sim/base/errors.hpp"
+#include "sim/base/json.hpp"
+#include "sim/base/number_text.hpp"
+#include "sim/base/shell_quote.hpp"
+#include "tests/file_size_limit.hpp"
+
+namespace swarmbox {
+namespace {
+
+namespace fs = std::filesystem;
+using test::FileSizeLimit;
+using Strings = std::vector<std::string>;
+
+class Folder {
+ public:
+  Folder() : path_(fs::temp_directory_path() / ("swarmbox_base_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~Folder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+  /// Everything in the folder, by name.
+  Strings names() const {
+    Strings names;
+    for (const auto& entry : fs::directory_iterator(path_))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// The message of the RuntimeFailure that `action` throws ("" if it throws none).
+template <class Action>
+std::string failure_of(Action&& action) {
+  try {
+    action();
+  } catch (const RuntimeFailure& failure) {
+    return failure.what();
+  }
+  return "";
+}
+
+// ---------------------------------------------------------------- atomic files
+
+TEST(AtomicFile, WritesAndReplacesWholeFiles) {
+  const Folder folder;
+  write_file_atomically(folder / "a.txt", "first\n");
+  EXPECT_EQ(read(folder / "a.txt"), "first\n");
+  write_file_atomically(folder / "a.txt", [](std::ostream& out) {
+    for (int i = 0; i < 100000; ++i) out << i << '\n';  // larger than the write buffer
+  });
+  std::ostringstream expected;
+  for (int i = 0; i < 100000; ++i) expected << i << '\n';
+  EXPECT_EQ(read(folder / "a.txt"), expected.str());
+  EXPECT_EQ(folder.names(), Strings{"a.txt"});  // no temporary file left
+}
+
+TEST(AtomicFile, PathsThatCannotBeWrittenNameTheFileAndTheReason) {
+  const Folder folder;
+  write_file_atomically(folder / "plain", "x");
+  fs::create_directories(folder / "taken");
+  for (const auto& [path, reason] :
+       {std::pair{folder / "plain/a.txt", "Not a directory"},
+        std::pair{folder / "missing/a.txt", "No such file or directory"},
+        std::pair{folder / "taken", "Is a directory"}})  // fails at the rename
+    EXPECT_EQ(failure_of([&] { write_file_atomically(path, "y"); }),
+              "cannot write " + path + ": " + reason);
+  EXPECT_EQ(folder.names(), (Strings{"plain", "taken"}));  // no temporary file left
+}
+
+TEST(AtomicFile, AFullDiskKeepsTheOldFileAndLeavesNoTemporaryFile) {
+  const Folder folder;
+  write_file_atomically(folder / "a.txt", "old");
+  std::string message;
+  {
+    const FileSizeLimit limit(4096);
+    message =
+        failure_of([&] { write_file_atomically(folder / "a.txt", std::string(100000, 'x')); });
+  }
+  EXPECT_EQ(message, "cannot write " + (folder / "a.txt") + ": File too large");
+  EXPECT_EQ(read(folder / "a.txt"), "old");
+  EXPECT_EQ(folder.names(), Strings{"a.txt"});
+}
+
+TEST(AtomicFile, AnExceptionWhileWritingRemovesTheTemporaryFile) {
+  const Folder folder;
+  write_file_atomically(folder / "a.txt", "old");
+  EXPECT_THROW(write_file_atomically(folder / "a.txt",
+                                     [](std::ostream& out) {
+                                       out << "half";
+                                       throw std::logic_error("stop");
+                                     }),
+               std::logic_error);
+  EXPECT_EQ(read(folder / "a.txt"), "old");
+  EXPECT_EQ(folder.names(), Strings{"a.txt"});
+}
+
+TEST(AppendFile, AppendsAndReportsAFullDisk) {
+  const Folder folder;
+  {
+    AppendFile file(folder / "log.csv");
+    file.append("a\n");
+    file.append("b\n");
+  }
+  AppendFile file(folder / "log.csv");
+  file.append("c\n");
+  EXPECT_EQ(read(folder / "log.csv"), "a\nb\nc\n");
+  const FileSizeLimit limit(16);
+  EXPECT_EQ(failure_of([&] { file.append(std::string(100, 'x')); }),
+            "cannot write " + (folder / "log.csv") + ": File too large");
+  EXPECT_EQ(failure_of([&] { AppendFile bad(folder / "log.csv/x"); }),
+            "cannot write " + (folder / "log.csv/x") + ": Not a directory");
+}
+
+// ---------------------------------------------------------------- CSV
+
+TEST(Csv, QuotesOnlyFieldsThatNeedIt) {
+  EXPECT_EQ(csv_field("plain"), "plain");
+  EXPECT_EQ(csv_field(""), "");
+  EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
+  EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
+  EXPECT_EQ(csv_field("cr\r"), "\"cr\r\"");
+  EXPECT_EQ(csv_record({"a", "b,c", ""}), "a,\"b,c\",");
+}
+
+TEST(Csv, ReaderHandlesQuotesLineEndsCrlfAndTornRecords) {
+  const Strings awkward{"", "a,b", "say \"hi\"", "two\nlines", "end"};
+  std::istringstream in("x,y\r\n" + csv_record(awkward) + "\n\nlast,\"open");
+  CsvReader reader(in);
+  auto fields = [&] { return Strings(reader.fields().begin(), reader.fields().end()); };
+  ASSERT_EQ(reader.next(), CsvReader::Status::record);
+  EXPECT_EQ(fields(), (Strings{"x", "y"}));  // CRLF
+  EXPECT_EQ(reader.line(), 1u);
+  ASSERT_EQ(reader.next(), CsvReader::Status::record);
+  EXPECT_EQ(fields(), awkward);
+  EXPECT_EQ(reader.line(), 2u);
+  ASSERT_EQ(reader.next(), CsvReader::Status::record);  // a blank line: one empty field
+  EXPECT_EQ(fields(), Strings{""});
+  EXPECT_EQ(reader.line(), 4u);                       // the quoted line end counted
+  EXPECT_EQ(reader.next(), CsvReader::Status::torn);  // the quote is never closed
+  EXPECT_EQ(reader.line(), 5u);
+  EXPECT_EQ(reader.next(), CsvReader::Status::end);
+
+  std::istringstream no_line_end("a,b\nc,d");
+  CsvReader second(no_line_end);
+  EXPECT_EQ(second.next(), CsvReader::Status::record);
+  EXPECT_EQ(second.next(), CsvReader::Status::torn);
+  EXPECT_EQ((Strings(second.fields().begin(), second.fields().end())), (Strings{"c", "d"}));
+  EXPECT_EQ(second.next(), CsvReader::Status::end);
+
+  std::istringstream strings("p,q\nr");
+  EXPECT_EQ(read_csv_record(strings), (Strings{"p", "q"}));
+  EXPECT_EQ(read_csv_record(strings), std::nullopt);  // torn
+  EXPECT_EQ(read_csv_record(strings), std::nullopt);  // end
+}
+
+// ---------------------------------------------------------------- numbers
+
+TEST(NumberText, ShortestPlainFixedAndJson) {
+  EXPECT_EQ(shortest_number(0.25), "0.25");
+  EXPECT_EQ(shortest_number(1e-7), "1e-07");
+  EXPECT_EQ(shortest_number(3.0), "3");
+  EXPECT_EQ(shortest_number(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(number_text(1e6), "1000000");
+  EXPECT_EQ(number_text(0.001), "0.001");
+  EXPECT_EQ(number_text(1e-9), "1e-09");
+  EXPECT_EQ(number_text(5e-324), "5e-324");
+  EXPECT_EQ(number_text(1e300), "1e+300");
+  EXPECT_EQ(fixed_number(1.5, 3), "1.500");
+  EXPECT_EQ(fixed_number(-1e-9, 6), "0.000000");  // no "-0.000000"
+  EXPECT_EQ(fixed_number(-0.0, 2), "0.00");
+  EXPECT_EQ(fixed_number(-2.25, 1), "-2.2");  // round half to even, as printf
+  EXPECT_EQ(fixed_number(1e300, 0).size(), 301u);
+  EXPECT_EQ(json::number(0.5), "0.5");
+  EXPECT_EQ(json::number(-0.0), "0");
+  EXPECT_EQ(json::number(std::nan("")), "null");
+  EXPECT_EQ(json::number(-1.0 / 0.0), "null");
+  EXPECT_EQ(json::number(std::optional<double>{}), "null");
+  EXPECT_EQ(significant_number(1234567.0, 6), "1.23457e+06");
+  EXPECT_EQ(significant_number(0.5, 3), "0.5");
+  EXPECT_EQ(with_minus_sign(significant_number(-0.25, 3)),
+            "\xE2\x88\x92"
+            "0.25");
+  EXPECT_EQ(with_minus_sign("4"), "4");
+}
+
+TEST(NumberText, FixedAndSignificantMatchPrintf) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> exponent(-12.0, 12.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double value = (k % 2 ? -1.0 : 1.0) * std::pow(10.0, exponent(random));
+    char buffer[512];
+    for (int digits : {1, 3, 6, 17}) {
+      std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+      ASSERT_EQ(significant_number(value, digits), buffer) << value;
+    }
+    for (int decimals : {0, 2, 6}) {
+      std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+      std::string expected = buffer;
+      if (expected.find_first_not_of("-0.") == std::string::npos && expected[0] == '-')
+        expected.erase(0, 1);
+      ASSERT_EQ(fixed_number(value, decimals), expected) << value;
+    }
+  }
+}
+
+// ---------------------------------------------------------------- shell words
+
+TEST(ShellQuote, QuotesWordsTheShellWouldSplitOrExpand) {
+  EXPECT_EQ(shell_quote("controller.c=4"), "controller.c=4");
+  EXPECT_EQ(shell_quote("paper/fig3"), "paper/fig3");
+  EXPECT_EQ(shell_quote(""), "''");
+  EXPECT_EQ(shell_quote("two words"), "'two words'");
+  EXPECT_EQ(shell_quote("name=it's"), "'name=it'\\''s'");
+  EXPECT_EQ(shell_quote("$HOME"), "'$HOME'");
+  EXPECT_EQ(shell_quote("obstacles=[]"), "'obstacles=[]'");
+}
+
+}  // namespace
+}  // namespace swarmbox
