@@ -26,9 +26,7 @@ const char* yes_no(bool value) {
 }
 
 void check_command(const CheckCommandOptions& options) {
-  std::vector<Override> overrides;
-  for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
-  if (!options.physics.empty()) overrides.push_back({"physics", options.physics});
+  const std::vector<Override> overrides = scenario_overrides(options.sets, options.physics);
   std::vector<std::string> problems;
   for (const std::string& name : options.scenarios) {
     std::string path = name;

@@ -58,9 +58,7 @@ void require_creatable_folder(const std::string& dir) {
 }
 
 void run_command(const RunCommandOptions& options) {
-  std::vector<Override> overrides;
-  for (const std::string& text : options.sets) overrides.push_back(parse_override(text));
-  if (!options.physics.empty()) overrides.push_back({"physics", options.physics});
+  const std::vector<Override> overrides = scenario_overrides(options.sets, options.physics);
   const std::string path = resolve_scenario(options.scenario);
   const Scenario scenario = load_scenario_file(path, overrides);
   const std::string dir =

@@ -1,21 +1,17 @@
 // swarmbox sweep: a grid of `--param` values x seeds on -j workers into DIR/results.csv, and
 // `swarmbox sweep --merge DIR... -o OUT` to join shard folders. See docs/sweeps.md.
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <chrono>
+#include <cmath>
 #include <csignal>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/progress.hpp"
 #include "app/scenario_lookup.hpp"
 #include "app/sweep_figures.hpp"
 #include "sim/base/atomic_file.hpp"
@@ -95,49 +91,25 @@ extern "C" void on_stop_signal(int signal_number) {
   std::signal(signal_number, SIG_DFL);
 }
 
-/// One redrawn line on stderr: runs done / total, failures, ETA.
-class ProgressBar {
+/// SIGINT and SIGTERM stop the sweep while it lives; the previous handlers come back after.
+class StopSignals {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-  void update(const SweepProgress& progress) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (progress.done < progress.total && now - last_draw_ < std::chrono::milliseconds(100)) return;
-    last_draw_ = now;
-    const std::size_t ran = progress.done - progress.resumed;
-    const std::size_t left = progress.total - progress.done;
-    std::string eta = "--";
-    if (ran > 0)
-      eta =
-          duration(progress.elapsed_seconds / static_cast<double>(ran) * static_cast<double>(left));
-    constexpr int width = 30;
-    const int filled =
-        progress.total ? static_cast<int>(width * progress.done / progress.total) : width;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu runs, %zu failed, ETA %s   ",
-                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-                 progress.done, progress.total, progress.failed, eta.c_str());
-    std::fflush(stderr);
-    drawn_ = true;
+  StopSignals() {
+    stop_requested = false;
+    stop_signal = 0;
+    previous_int_ = std::signal(SIGINT, on_stop_signal);
+    previous_term_ = std::signal(SIGTERM, on_stop_signal);
   }
-  void finish() {
-    if (drawn_) std::fputc('\n', stderr);
+  ~StopSignals() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
   }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
 
  private:
-  static std::string duration(double seconds) {
-    const long total = std::lround(seconds);
-    char buffer[32];
-    if (total >= 3600)
-      std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", total / 3600, total / 60 % 60);
-    else if (total >= 60)
-      std::snprintf(buffer, sizeof buffer, "%ldm%02lds", total / 60, total % 60);
-    else
-      std::snprintf(buffer, sizeof buffer, "%lds", total);
-    return buffer;
-  }
-  bool enabled_;
-  bool drawn_ = false;
-  std::chrono::steady_clock::time_point last_draw_{};
+  void (*previous_int_)(int) = nullptr;
+  void (*previous_term_)(int) = nullptr;
 };
 
 /// ", plot_formation_error.png, plot_convergence_time.png" for the summary line.
@@ -147,7 +119,7 @@ std::string plot_list(const std::vector<std::string>& paths) {
   return list;
 }
 
-int run_merge(const SweepOptions& options) {
+void run_merge(const SweepOptions& options) {
   const auto outcome = merge_sweeps(options.merge, options.output);
   std::vector<std::string> plot_files;
   {
@@ -168,10 +140,9 @@ int run_merge(const SweepOptions& options) {
               << " runs have no row yet (first: " << outcome.missing.front()
               << "); resume their shards, then merge again\n";
   }
-  return 0;
 }
 
-int run_sweep_command(const SweepOptions& options) {
+void run_sweep_command(const SweepOptions& options) {
   check_options(options);
   if (!options.merge.empty()) return run_merge(options);
 
@@ -179,7 +150,7 @@ int run_sweep_command(const SweepOptions& options) {
   const std::string scenario_file = resolve_scenario(options.scenario);
   SweepRequest request;
   request.scenario = options.scenario;
-  request.sets = parse_sets(options.sets);
+  request.sets = scenario_overrides(options.sets);
   std::vector<std::string> problems;
   for (const auto& param : options.params) {
     try {
@@ -189,7 +160,7 @@ int run_sweep_command(const SweepOptions& options) {
     }
   }
   if (!problems.empty()) throw InputError(problems);
-  const Scenario base = load_base_scenario(scenario_file, request.sets);
+  const Scenario base = load_scenario_file(scenario_file, request.sets);  // the plan's base seed
   request.seeds = options.seeds;
   request.base_seed = base.seed;
   const SweepPlan plan = make_sweep_plan(request);
@@ -207,27 +178,23 @@ int run_sweep_command(const SweepOptions& options) {
   settings.resume = options.resume;
   settings.shard = shard;
   settings.stop = &stop_requested;
-  ProgressBar bar(!options.quiet && ::isatty(STDERR_FILENO));
-  settings.progress = [&bar](const SweepProgress& progress) { bar.update(progress); };
   std::optional<std::string> save_runs;
   if (options.save_runs) save_runs = (fs::path(settings.dir) / "runs").string();
 
   const SweepRunner runner = scenario_runner(scenario_file, save_runs);  // warms Box2D up here
-  stop_requested = false;
-  stop_signal = 0;
-  auto previous_int = std::signal(SIGINT, on_stop_signal);
-  auto previous_term = std::signal(SIGTERM, on_stop_signal);
+  ProgressBar bar("sweep", options.quiet);
+  settings.progress = [&bar](const SweepProgress& progress) {
+    const double total = static_cast<double>(std::max<std::size_t>(progress.total, 1));
+    bar.count_from(static_cast<double>(progress.resumed) / total);  // earlier runs set no pace
+    bar.update(progress.total ? static_cast<double>(progress.done) / total : 1.0,
+               std::to_string(progress.done) + "/" + std::to_string(progress.total) + " runs, " +
+                   std::to_string(progress.failed) + " failed");
+  };
   SweepOutcome outcome;
-  try {
+  {
+    const StopSignals signals;
     outcome = run_sweep(plan, settings, runner);
-  } catch (...) {
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
-    bar.finish();
-    throw;
   }
-  std::signal(SIGINT, previous_int);
-  std::signal(SIGTERM, previous_term);
   bar.finish();
 
   const auto rows = read_sweep_rows(settings.dir, plan);
@@ -247,18 +214,16 @@ int run_sweep_command(const SweepOptions& options) {
 
   const auto& progress = outcome.progress;
   const std::string results = (fs::path(settings.dir) / "results.csv").string();
-  if (outcome.interrupted) {
-    std::cerr << "sweep: interrupted after " << progress.done << " of " << progress.total
-              << " runs; finished rows are in " << results << ". Resume with:\n  "
-              << resume_command(options, settings.dir) << '\n';
-    return stop_signal == SIGTERM ? 143 : 130;
-  }
+  if (outcome.interrupted)
+    throw Interrupted(stop_signal == SIGTERM ? SIGTERM : SIGINT,
+                      "sweep: interrupted after " + std::to_string(progress.done) + " of " +
+                          std::to_string(progress.total) + " runs; finished rows are in " +
+                          results + ". Resume with:\n  " + resume_command(options, settings.dir));
   if (!options.quiet)
     std::cerr << "sweep: " << progress.total << " runs (" << progress.failed << " failed, "
               << progress.resumed << " resumed) in "
               << std::lround(progress.elapsed_seconds * 10) / 10.0 << " s -> " << results
               << plot_list(plot_files) << '\n';
-  return 0;
 }
 
 }  // namespace
@@ -299,13 +264,7 @@ void setup_sweep(CLI::App& app) {
       ->take_all();
   command->add_option("--merge", options->merge, "Join these shard folders into -o OUT")
       ->take_all();
-  command->callback([options] {
-    const int code = run_sweep_command(*options);
-    if (code != 0) {
-      std::cout.flush();
-      std::exit(code);
-    }
-  });
+  command->callback([options] { run_sweep_command(*options); });
 }
 
 }  // namespace swarmbox::app

@@ -1,4 +1,5 @@
-// swarmbox: command-line entry point. Exit codes: 0 success, 1 runtime failure, 2 bad input.
+// swarmbox: command-line entry point, and the only place that turns how a command ended into an
+// exit code: 0 success, 1 runtime failure, 2 bad input, 128 + N stopped by signal N.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -66,6 +67,9 @@ int main(int argc, char** argv) {
     std::cerr << "swarmbox: " << (parsed.empty() ? "run" : parsed.front()->get_name())
               << " failed: " << e.what() << '\n';
     return 1;
+  } catch (const swarmbox::Interrupted& e) {
+    std::cerr << e.what() << '\n';
+    return e.exit_code();
   } catch (const std::exception& e) {
     std::cerr << "swarmbox: internal error: " << e.what() << '\n';
     return 1;

@@ -7,6 +7,23 @@
 
 namespace swarmbox::app {
 
+namespace {
+
+/// "42s", "3m07s", "2h05m".
+std::string duration_text(double seconds) {
+  const long total = std::lround(seconds);
+  char buffer[32];
+  if (total >= 3600)
+    std::snprintf(buffer, sizeof buffer, "%ldh%02ldm", total / 3600, total / 60 % 60);
+  else if (total >= 60)
+    std::snprintf(buffer, sizeof buffer, "%ldm%02lds", total / 60, total % 60);
+  else
+    std::snprintf(buffer, sizeof buffer, "%lds", total);
+  return buffer;
+}
+
+}  // namespace
+
 ProgressBar::ProgressBar(std::string label, bool quiet)
     : label_(std::move(label)),
       enabled_(!quiet && isatty(STDERR_FILENO) != 0),
@@ -27,11 +44,12 @@ void ProgressBar::update(double fraction, const std::string& detail) {
   const int filled = static_cast<int>(std::lround(fraction * width));
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(width, '.');
-  char eta[32] = "--";
-  if (fraction > 0.0 && fraction < 1.0)
-    std::snprintf(eta, sizeof eta, "%.0fs", elapsed * (1.0 - fraction) / fraction);
+  const double done_here = fraction - counted_from_;
+  const std::string eta = done_here > 0.0 && fraction < 1.0
+                              ? duration_text(elapsed * (1.0 - fraction) / done_here)
+                              : std::string("--");
   std::fprintf(stderr, "\r%s [%s] %5.1f%%  ETA %s%s%s\033[K", label_.c_str(), bar.c_str(),
-               100.0 * fraction, eta, detail.empty() ? "" : "  ", detail.c_str());
+               100.0 * fraction, eta.c_str(), detail.empty() ? "" : "  ", detail.c_str());
   std::fflush(stderr);
   drawn_ = true;
 }

@@ -1,4 +1,5 @@
-// A one-line progress bar on stderr, drawn only when stderr is a terminal and not under -q.
+// The one progress bar of the CLI (run: simulated time; sweep: runs done): a line on stderr,
+// drawn only when stderr is a terminal and not under -q.
 #pragma once
 
 #include <chrono>
@@ -10,8 +11,15 @@ class ProgressBar {
  public:
   ProgressBar(std::string label, bool quiet);
   ~ProgressBar();
-  /// fraction in [0, 1]; `detail` is appended (e.g. "3 failed"). Redraws at most 10 times/s.
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+
+  /// fraction in [0, 1]; `detail` is appended (e.g. "3/12 runs, 1 failed"). Redraws at most 10
+  /// times a second, and always at 1.
   void update(double fraction, const std::string& detail = "");
+  /// The work up to `fraction` was done before this bar started (a resumed sweep's runs): the ETA
+  /// counts only the pace of what is done from here on.
+  void count_from(double fraction) { counted_from_ = fraction; }
   /// Clears the line.
   void finish();
   bool enabled() const { return enabled_; }
@@ -20,6 +28,7 @@ class ProgressBar {
   std::string label_;
   bool enabled_;
   bool drawn_ = false;
+  double counted_from_ = 0.0;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

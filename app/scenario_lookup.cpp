@@ -69,4 +69,12 @@ std::string resolve_scenario(const std::string& name_or_path) {
       (names.empty() ? std::string() : " (shipped: " + names + "; see `swarmbox list`)"));
 }
 
+std::vector<Override> scenario_overrides(const std::vector<std::string>& sets,
+                                         const std::string& physics) {
+  std::vector<Override> overrides;
+  for (const std::string& text : sets) overrides.push_back(parse_override(text));
+  if (!physics.empty()) overrides.push_back({"physics", physics});
+  return overrides;
+}
+
 }  // namespace swarmbox::app

@@ -1,8 +1,11 @@
-// Shipped scenarios: `swarmbox run paper/fig3` finds scenarios/paper/fig3_formation_travel.yaml.
+// Which scenario a command means and how its command line changes it: `swarmbox run paper/fig3`
+// finds scenarios/paper/fig3_formation_travel.yaml; `--set` and `--physics` become overrides.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "sim/scenario/scenario_yaml.hpp"
 
 namespace swarmbox::app {
 
@@ -21,6 +24,12 @@ std::vector<ShippedScenario> shipped_scenarios();
 /// A path to an existing file is returned as is; otherwise the name of a shipped scenario
 /// ("paper/fig3" or "paper/fig3_formation_travel"). Throws InputError naming the choices.
 std::string resolve_scenario(const std::string& name_or_path);
+
+/// The overrides of a command line, for every command that takes them: each `--set
+/// key.path=value` in order, then `--physics NAME` (empty = none) as physics=NAME, so --physics
+/// wins over a --set physics=... . Throws InputError for a malformed --set.
+std::vector<Override> scenario_overrides(const std::vector<std::string>& sets,
+                                         const std::string& physics = "");
 
 /// The scenario `swarmbox run` runs when none is named: the paper's obstacle avoidance.
 inline constexpr const char* kDefaultScenario = "paper/fig7";

@@ -2,22 +2,11 @@
 
 #include <filesystem>
 
-#include "sim/base/errors.hpp"
 #include "sim/run/output.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
 
 namespace swarmbox {
-
-std::vector<Override> parse_sets(const std::vector<std::string>& texts) {
-  std::vector<Override> overrides;
-  for (const auto& text : texts) overrides.push_back(parse_override(text));
-  return overrides;
-}
-
-Scenario load_base_scenario(const std::string& scenario_file, const std::vector<Override>& sets) {
-  return load_scenario_file(scenario_file, sets);
-}
 
 SweepRunner scenario_runner(const std::string& scenario_file,
                             const std::optional<std::string>& save_runs_dir) {

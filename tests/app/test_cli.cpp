@@ -172,6 +172,18 @@ TEST(CliRun, ShowsAProgressBarOnATerminalExceptUnderQuiet) {
   EXPECT_EQ(quiet, "");
 }
 
+TEST(CliSweep, ShowsTheSameProgressBarAsRun) {
+  TempFolder folder("sweep_progress");
+  const std::string bar =
+      stderr_on_a_terminal({"sweep", "paper/fig3", "--set", "physics=kinematic", "--set",
+                            "duration=2", "--param", "controller.c=4,8", "-j", "1", "-o", "s"},
+                           folder.path());
+  EXPECT_NE(bar.find("sweep ["), std::string::npos) << bar;
+  EXPECT_NE(bar.find("100.0%"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("2/2 runs, 0 failed"), std::string::npos) << bar;
+  EXPECT_NE(bar.find("sweep: 2 runs (0 failed, 0 resumed)"), std::string::npos) << bar;
+}
+
 TEST(CliRun, DefaultOutputFolderIsOutSlashScenarioNameInTheWorkingFolder) {
   TempFolder folder("default_out");
   run_ok(folder.path(), {"paper/fig3", "--no-png", "-q"});
