@@ -1,5 +1,6 @@
 # tests of app/: end-to-end tests that run the real swarmbox binary (SWARMBOX_EXE).
-swarmbox_add_test(test_cli SOURCES test_cli.cpp test_cli_bad_input.cpp LIBS util)
+swarmbox_add_test(test_cli SOURCES test_cli.cpp test_cli_bad_input.cpp
+  LIBS util nlohmann_json::nlohmann_json)
 add_dependencies(test_cli swarmbox)
 
 # Spawns the real binary, so it must exist before the test runs.

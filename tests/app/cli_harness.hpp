@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace swarmbox::test {
 
 namespace fs = std::filesystem;
@@ -92,28 +94,28 @@ inline CliResult run_cli(const std::vector<std::string>& args, const fs::path& c
   return result;
 }
 
-/// The number after `"key":` in a JSON text, if the key is there with a number.
-inline std::optional<double> json_number(const std::string& json, const std::string& key) {
-  const std::string needle = "\"" + key + "\":";
-  const std::size_t at = json.find(needle);
-  if (at == std::string::npos) return std::nullopt;
-  const char* start = json.c_str() + at + needle.size();
-  char* end = nullptr;
-  const double value = std::strtod(start, &end);
-  if (end == start) return std::nullopt;
-  return value;
+/// The value of `key` in summary.json (at the top level or among its "metrics"); the text must
+/// be valid JSON, else nlohmann-json throws and the test fails.
+inline std::optional<nlohmann::json> json_value(const std::string& json, const std::string& key) {
+  const nlohmann::json root = nlohmann::json::parse(json);
+  if (root.contains(key)) return root.at(key);
+  if (root.contains("metrics") && root.at("metrics").contains(key))
+    return root.at("metrics").at(key);
+  return std::nullopt;
 }
 
-/// The raw token after `"key":` (a number, true/false/null, or a quoted string), trimmed.
+/// The number `key` holds, if the key is there with a number.
+inline std::optional<double> json_number(const std::string& json, const std::string& key) {
+  const auto value = json_value(json, key);
+  if (!value || !value->is_number()) return std::nullopt;
+  return value->get<double>();
+}
+
+/// The value of `key` as JSON text (a number, true/false/null, or a quoted string).
 inline std::optional<std::string> json_token(const std::string& json, const std::string& key) {
-  const std::string needle = "\"" + key + "\":";
-  const std::size_t at = json.find(needle);
-  if (at == std::string::npos) return std::nullopt;
-  std::size_t begin = json.find_first_not_of(" \t", at + needle.size());
-  std::size_t end = json.find_first_of(",\n}", begin);
-  std::string token = json.substr(begin, end - begin);
-  while (!token.empty() && (token.back() == ' ' || token.back() == '\r')) token.pop_back();
-  return token;
+  const auto value = json_value(json, key);
+  if (!value) return std::nullopt;
+  return value->dump();
 }
 
 /// summary.json without the two keys that measure the machine, not the simulation.
