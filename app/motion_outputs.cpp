@@ -10,6 +10,7 @@
 #include "render/replay_html.hpp"
 #include "render/video.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
 #include "sim/sensing/graph.hpp"
 
 namespace swarmbox::app {
@@ -19,21 +20,13 @@ namespace {
 std::string graph_name(const GraphSpec& graph) {
   std::string name = to_string(graph.kind);
   if (graph.kind == GraphKind::k_nearest) name += ", k = " + std::to_string(graph.k);
-  if (graph.kind == GraphKind::disk) {
-    char radius[32];
-    std::snprintf(radius, sizeof radius, ", r = %g m", graph.radius);
-    name += radius;
-  }
+  if (graph.kind == GraphKind::disk) name += ", r = " + number_text(graph.radius) + " m";
   return name;
 }
 
 std::string size_text(std::uintmax_t bytes) {
-  char text[32];
-  if (bytes >= 1'000'000)
-    std::snprintf(text, sizeof text, "%.1f MB", static_cast<double>(bytes) / 1e6);
-  else
-    std::snprintf(text, sizeof text, "%.0f kB", static_cast<double>(bytes) / 1e3);
-  return text;
+  if (bytes >= 1'000'000) return fixed_number(static_cast<double>(bytes) / 1e6, 1) + " MB";
+  return fixed_number(static_cast<double>(bytes) / 1e3, 0) + " kB";
 }
 
 }  // namespace

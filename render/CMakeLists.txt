@@ -6,7 +6,7 @@
 swarmbox_layer(render FOLDER render
   SOURCES colour.cpp viewport.cpp figure.cpp phase_plot.cpp time_series.cpp simplify.cpp
           tessellate.cpp font.cpp gl_context.cpp raster.cpp png.cpp sweep_plot.cpp render.cpp
-          motion.cpp video_frame.cpp palette.cpp output_file.cpp video.cpp mp4_writer.cpp
+          motion.cpp video_frame.cpp palette.cpp video.cpp mp4_writer.cpp
           gif_writer.cpp replay_html.cpp
   LAYERS recording base PRIVATE PkgConfig::OSMESA PkgConfig::STB)
 

@@ -7,9 +7,7 @@
 #include "render/video_encoder.hpp"
 
 #if SWARMBOX_HAVE_GIFLIB
-#include <fcntl.h>
 #include <gif_lib.h>
-#include <unistd.h>
 #endif
 
 namespace swarmbox::render {
@@ -22,17 +20,11 @@ constexpr int kTransparent = 255;  // the index that leaves the previous frame's
 
 class GifWriter final : public FrameSink {
  public:
-  GifWriter(const std::string& path, int width, int height, double fps, Palette palette)
-      : path_(path), width_(width), height_(height), fps_(fps), palette_(std::move(palette)) {
-    // Opened here rather than by EGifOpenFileName, which would make the file private (0600).
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd < 0) fail(E_GIF_ERR_OPEN_FAILED);
+  GifWriter(int width, int height, double fps, Palette palette)
+      : width_(width), height_(height), fps_(fps), palette_(std::move(palette)) {
     int error = 0;
-    gif_ = EGifOpenFileHandle(fd, &error);
-    if (gif_ == nullptr) {
-      ::close(fd);
-      fail(error);
-    }
+    gif_ = EGifOpen(&bytes_, append, &error);
+    if (gif_ == nullptr) fail(error);
     EGifSetGifVersion(gif_, true);
     ColorMapObject* map = GifMakeMapObject(256, nullptr);
     if (map == nullptr) fail(E_GIF_ERR_NOT_ENOUGH_MEM);
@@ -76,17 +68,24 @@ class GifWriter final : public FrameSink {
     pending_delay_ = delay;
   }
 
-  void finish() override {
+  std::string finish() override {
     flush_pending();
     int error = 0;
     const int closed = EGifCloseFile(gif_, &error);
     gif_ = nullptr;
     if (closed == GIF_ERROR) fail(error);
+    return std::move(bytes_);
   }
 
  private:
-  [[noreturn]] void fail(int error) const {
-    throw RenderError("render: cannot write " + path_ + ": " + GifErrorString(error));
+  static int append(GifFileType* gif, const GifByteType* data, int length) {
+    static_cast<std::string*>(gif->UserData)
+        ->append(reinterpret_cast<const char*>(data), static_cast<std::size_t>(length));
+    return length;
+  }
+
+  [[noreturn]] static void fail(int error) {
+    throw RenderError(std::string("render: GIF encoder: ") + GifErrorString(error));
   }
 
   /// Writes the pending frame: the rectangle where it differs from what is on screen.
@@ -131,7 +130,7 @@ class GifWriter final : public FrameSink {
     pending_.clear();
   }
 
-  std::string path_;
+  std::string bytes_;
   int width_, height_;
   double fps_;
   Palette palette_;
@@ -149,9 +148,8 @@ std::string gif_unavailable() {
   return "";
 }
 
-std::unique_ptr<FrameSink> open_gif(const std::string& path, int width, int height, double fps,
-                                    Palette palette) {
-  return std::make_unique<GifWriter>(path, width, height, fps, std::move(palette));
+std::unique_ptr<FrameSink> open_gif(int width, int height, double fps, Palette palette) {
+  return std::make_unique<GifWriter>(width, height, fps, std::move(palette));
 }
 
 #else  // built without giflib
@@ -161,7 +159,7 @@ std::string gif_unavailable() {
          "libgif-dev (Debian) and rebuild, or write an MP4 instead: --video FILE.mp4";
 }
 
-std::unique_ptr<FrameSink> open_gif(const std::string&, int, int, double, Palette) {
+std::unique_ptr<FrameSink> open_gif(int, int, double, Palette) {
   throw RenderError(gif_unavailable());
 }
 

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 #include "render/render_error.hpp"
@@ -35,19 +37,93 @@ const AVCodec* find_h264_encoder() {
   return avcodec_find_encoder(AV_CODEC_ID_H264);
 }
 
+/// The MP4 in memory: a seekable file for libavformat's writer (the index is written last) and
+/// for the reader of its faststart pass (which moves the index to the front).
+struct MemoryFile {
+  std::string bytes;
+};
+
+struct MemoryCursor {
+  MemoryFile* file;
+  std::int64_t at = 0;
+};
+
+int memory_read(void* opaque, std::uint8_t* buffer, int size) {
+  auto* cursor = static_cast<MemoryCursor*>(opaque);
+  const auto total = static_cast<std::int64_t>(cursor->file->bytes.size());
+  const int n = static_cast<int>(std::clamp<std::int64_t>(total - cursor->at, 0, size));
+  if (n == 0) return AVERROR_EOF;
+  std::memcpy(buffer, cursor->file->bytes.data() + cursor->at, static_cast<std::size_t>(n));
+  cursor->at += n;
+  return n;
+}
+
+int memory_write(void* opaque, std::uint8_t* buffer, int size) {
+  auto* cursor = static_cast<MemoryCursor*>(opaque);
+  std::string& bytes = cursor->file->bytes;
+  const auto end = static_cast<std::size_t>(cursor->at) + static_cast<std::size_t>(size);
+  if (bytes.size() < end) bytes.resize(end);
+  std::memcpy(bytes.data() + cursor->at, buffer, static_cast<std::size_t>(size));
+  cursor->at += size;
+  return size;
+}
+
+std::int64_t memory_seek(void* opaque, std::int64_t offset, int whence) {
+  auto* cursor = static_cast<MemoryCursor*>(opaque);
+  const auto total = static_cast<std::int64_t>(cursor->file->bytes.size());
+  switch (whence & ~AVSEEK_FORCE) {
+    case AVSEEK_SIZE:
+      return total;
+    case SEEK_SET:
+      cursor->at = offset;
+      break;
+    case SEEK_CUR:
+      cursor->at += offset;
+      break;
+    case SEEK_END:
+      cursor->at = total + offset;
+      break;
+    default:
+      return AVERROR(EINVAL);
+  }
+  return cursor->at;
+}
+
+/// An AVIOContext over `file` with its own cursor; freed by close_memory_io.
+AVIOContext* open_memory_io(MemoryFile* file, bool write) {
+  constexpr int kBuffer = 1 << 16;
+  auto* buffer = static_cast<unsigned char*>(av_malloc(kBuffer));
+  auto* cursor = new MemoryCursor{file};
+  AVIOContext* io = avio_alloc_context(buffer, kBuffer, write ? 1 : 0, cursor, memory_read,
+                                       write ? memory_write : nullptr, memory_seek);
+  if (io == nullptr) {
+    av_free(buffer);
+    delete cursor;
+  }
+  return io;
+}
+
+void close_memory_io(AVIOContext*& io) {
+  if (io == nullptr) return;
+  avio_flush(io);
+  delete static_cast<MemoryCursor*>(io->opaque);
+  av_freep(&io->buffer);
+  avio_context_free(&io);
+}
+
 class Mp4Writer final : public FrameSink {
  public:
-  Mp4Writer(const std::string& path, int width, int height, double fps) : path_(path) {
+  Mp4Writer(int width, int height, double fps) {
     av_log_set_level(AV_LOG_ERROR);  // no encoder chatter on the terminal
     const AVCodec* codec = find_h264_encoder();
     if (codec == nullptr) throw RenderError(mp4_unavailable());
-    check(avformat_alloc_output_context2(&format_, nullptr, "mp4", path.c_str()), "no MP4 muxer");
+    check(avformat_alloc_output_context2(&format_, nullptr, "mp4", nullptr), "no MP4 muxer");
     stream_ = avformat_new_stream(format_, nullptr);
     codec_ = avcodec_alloc_context3(codec);
     frame_ = av_frame_alloc();
     packet_ = av_packet_alloc();
     if (stream_ == nullptr || codec_ == nullptr || frame_ == nullptr || packet_ == nullptr)
-      throw RenderError("render: cannot write " + path_ + ": out of memory");
+      throw RenderError("render: MP4 encoder: out of memory");
     const AVRational rate = av_d2q(fps, 100000);
     codec_->width = width;
     codec_->height = height;
@@ -74,7 +150,20 @@ class Mp4Writer final : public FrameSink {
     check(avcodec_parameters_from_context(stream_->codecpar, codec_), "codec parameters");
     stream_->time_base = codec_->time_base;
     stream_->avg_frame_rate = rate;
-    check(avio_open(&format_->pb, path.c_str(), AVIO_FLAG_WRITE), "cannot open the file");
+    // Into memory; the faststart pass re-opens "the file" for reading through io_open.
+    format_->pb = open_memory_io(&file_, true);
+    if (format_->pb == nullptr) throw RenderError("render: MP4 encoder: out of memory");
+    format_->flags |= AVFMT_FLAG_CUSTOM_IO;
+    format_->opaque = &file_;
+    format_->io_open = [](AVFormatContext* s, AVIOContext** pb, const char*, int flags,
+                          AVDictionary**) {
+      *pb = open_memory_io(static_cast<MemoryFile*>(s->opaque), (flags & AVIO_FLAG_WRITE) != 0);
+      return *pb != nullptr ? 0 : AVERROR(ENOMEM);
+    };
+    format_->io_close2 = [](AVFormatContext*, AVIOContext* pb) {
+      close_memory_io(pb);
+      return 0;
+    };
     AVDictionary* muxer = nullptr;
     av_dict_set(&muxer, "movflags", "+faststart", 0);
     const int header = avformat_write_header(format_, &muxer);
@@ -86,7 +175,7 @@ class Mp4Writer final : public FrameSink {
     check(av_frame_get_buffer(frame_, 0), "frame buffer");
     scaler_ = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
                              SWS_BICUBIC | SWS_ACCURATE_RND, nullptr, nullptr, nullptr);
-    if (scaler_ == nullptr) throw RenderError("render: cannot write " + path_ + ": swscale");
+    if (scaler_ == nullptr) throw RenderError("render: MP4 encoder: swscale");
   }
 
   ~Mp4Writer() override {
@@ -95,7 +184,7 @@ class Mp4Writer final : public FrameSink {
     av_frame_free(&frame_);
     avcodec_free_context(&codec_);
     if (format_ != nullptr) {
-      if (format_->pb != nullptr) avio_closep(&format_->pb);
+      close_memory_io(format_->pb);
       avformat_free_context(format_);
     }
   }
@@ -109,17 +198,16 @@ class Mp4Writer final : public FrameSink {
     encode(frame_);
   }
 
-  void finish() override {
+  std::string finish() override {
     encode(nullptr);
     check(av_write_trailer(format_), "cannot finish the MP4");
-    check(avio_closep(&format_->pb), "cannot close the file");
+    close_memory_io(format_->pb);
+    return std::move(file_.bytes);
   }
 
  private:
-  void check(int code, const std::string& what) const {
-    if (code < 0)
-      throw RenderError("render: cannot write " + path_ + ": " + what + " (" + av_error(code) +
-                        ")");
+  static void check(int code, const std::string& what) {
+    if (code < 0) throw RenderError("render: MP4 encoder: " + what + " (" + av_error(code) + ")");
   }
 
   void encode(AVFrame* frame) {
@@ -130,11 +218,11 @@ class Mp4Writer final : public FrameSink {
       check(got, "H.264 encoder");
       av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
       packet_->stream_index = stream_->index;
-      check(av_interleaved_write_frame(format_, packet_), "cannot write a frame (disk full?)");
+      check(av_interleaved_write_frame(format_, packet_), "cannot write a frame");
     }
   }
 
-  std::string path_;
+  MemoryFile file_;
   AVFormatContext* format_ = nullptr;
   AVStream* stream_ = nullptr;
   AVCodecContext* codec_ = nullptr;
@@ -153,8 +241,8 @@ std::string mp4_unavailable() {
          "instead: --video FILE.gif";
 }
 
-std::unique_ptr<FrameSink> open_mp4(const std::string& path, int width, int height, double fps) {
-  return std::make_unique<Mp4Writer>(path, width, height, fps);
+std::unique_ptr<FrameSink> open_mp4(int width, int height, double fps) {
+  return std::make_unique<Mp4Writer>(width, height, fps);
 }
 
 #else  // built without libavcodec
@@ -165,7 +253,7 @@ std::string mp4_unavailable() {
          "write a GIF instead: --video FILE.gif";
 }
 
-std::unique_ptr<FrameSink> open_mp4(const std::string&, int, int, double) {
+std::unique_ptr<FrameSink> open_mp4(int, int, double) {
   throw RenderError(mp4_unavailable());
 }
 

@@ -8,9 +8,10 @@
 #include <vector>
 
 #include "render/colour.hpp"
-#include "render/output_file.hpp"
 #include "render/phase_plot.hpp"
+#include "render/render_error.hpp"
 #include "render/video_frame.hpp"
+#include "sim/base/atomic_file.hpp"
 #include "sim/base/errors.hpp"
 #include "sim/base/json.hpp"
 
@@ -29,8 +30,12 @@ std::string base64_of(const std::vector<T>& values) {
 }
 
 std::string hex(Colour c) {
-  char text[8];
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", c.r, c.g, c.b);
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string text = "#";
+  for (std::uint8_t v : {c.r, c.g, c.b}) {
+    text += kDigits[v >> 4];
+    text += kDigits[v & 15];
+  }
   return text;
 }
 
@@ -273,7 +278,11 @@ ReplayReport write_replay_html(const Recording& recording, const MotionScene& mo
                                const ReplayOptions& options, const std::string& path) {
   ReplayReport report;
   const std::string html = replay_html(recording, motion, options, &report);
-  write_file_atomically(path, html);
+  try {
+    write_file_atomically(path, html);
+  } catch (const RuntimeFailure& failure) {
+    throw RenderError(failure.what());
+  }
   return report;
 }
 

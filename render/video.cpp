@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "render/font.hpp"
-#include "render/output_file.hpp"
 #include "render/raster.hpp"
 #include "render/render_error.hpp"
 #include "render/video_encoder.hpp"
 #include "render/video_frame.hpp"
+#include "sim/base/atomic_file.hpp"
 #include "sim/base/errors.hpp"
 
 namespace swarmbox::render {
@@ -77,17 +77,21 @@ VideoReport write_video(const Recording& recording, const MotionScene& motion,
   const auto draw = [&](int sample) {
     return rasterize(frames.frame(sample), font, options.supersample);
   };
-  OutputFile file(path);
+  // Fail before drawing hundreds of frames, not after.
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder))
+    throw RenderError("render: cannot write " + path + ": folder " + folder.string() +
+                      " does not exist");
   std::unique_ptr<FrameSink> sink;
   if (format == VideoFormat::mp4) {
-    sink = open_mp4(file.temporary(), report.width, report.height, plan.fps);
+    sink = open_mp4(report.width, report.height, plan.fps);
   } else {
     // One palette for the whole GIF, from five frames spread over the run.
     std::vector<Image> samples;
     for (double f : {0.0, 0.25, 0.5, 0.75, 1.0})
       samples.push_back(draw(plan.samples[static_cast<std::size_t>(
           std::lround(f * static_cast<double>(plan.samples.size() - 1)))]));
-    sink = open_gif(file.temporary(), report.width, report.height, plan.fps,
+    sink = open_gif(report.width, report.height, plan.fps,
                     Palette::for_images(samples, Palette::kMaxColours));
   }
   for (std::size_t k = 0; k < plan.samples.size(); ++k) {
@@ -95,10 +99,14 @@ VideoReport write_video(const Recording& recording, const MotionScene& motion,
     if (options.progress)
       options.progress(static_cast<double>(k + 1) / static_cast<double>(plan.samples.size()));
   }
-  sink->finish();
+  const std::string bytes = sink->finish();
   sink.reset();
-  file.commit();
-  report.bytes = std::filesystem::file_size(path);
+  try {
+    write_file_atomically(path, bytes);
+  } catch (const RuntimeFailure& failure) {
+    throw RenderError(failure.what());  // as write_png: a renderer's failure to the caller
+  }
+  report.bytes = bytes.size();
   return report;
 }
 

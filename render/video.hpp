@@ -43,7 +43,7 @@ struct VideoReport {
   std::uintmax_t bytes = 0;
 };
 
-/// Writes the video to `path` atomically (a hidden temporary next to it, renamed at the end).
+/// Encodes the video in memory and writes it to `path` with write_file_atomically.
 /// Bad options throw InputError before anything is drawn; a missing encoder, font or GL context,
 /// or an unwritable file throw RenderError.
 VideoReport write_video(const Recording& recording, const MotionScene& motion,

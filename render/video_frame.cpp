@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "render/phase_plot.hpp"
 #include "render/simplify.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox::render {
 
@@ -95,13 +95,6 @@ std::vector<LegendItem> motion_legend(const Recording& recording, const MotionSc
                             Stroke{palette::kObstacleEdge, st.grid_width_px, std::nullopt});
                       }});
   return legend;
-}
-
-/// "12.3" with as many decimals as the frame step needs (at most 2).
-std::string format_time(double t, int decimals) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, t);
-  return buffer;
 }
 
 }  // namespace
@@ -267,13 +260,16 @@ void MotionFrames::add_time_stamp(DrawList& list, int sample) const {
   const double t = recording_.time[static_cast<std::size_t>(sample)];
   const double end = recording_.time.back();
   const int decimals = end - recording_.time.front() >= 100.0 ? 0 : 1;
-  std::string text =
-      "t = " + format_time(t, decimals + (options_.speed > 0 && options_.speed < 2 ? 1 : 0)) +
-      " s / " + format_time(end, decimals) + " s";
+  // Slow playback shows one more decimal, so the stamp visibly runs.
+  std::string text = "t = ";
+  append_fixed(text, t, decimals + (options_.speed > 0 && options_.speed < 2 ? 1 : 0));
+  text += " s / ";
+  append_fixed(text, end, decimals);
+  text += " s";
   if (options_.speed > 0.0) {
-    char speed[32];
-    std::snprintf(speed, sizeof speed, "   %g\xC3\x97", std::round(options_.speed * 100) / 100);
-    text += speed;
+    text += "   ";
+    text += significant_number(options_.speed, 3);
+    text += "\xC3\x97";  // multiplication sign
   }
   const PixelRect& plot = list.viewport.pixels();
   const double size = style_.legend_px;

@@ -88,6 +88,7 @@ def main():
         options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
         driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
         driver.set_page_load_timeout(60)
+        driver.set_script_timeout(30)
         driver.get("file://" + page)
         deadline = time.time() + 30
         while time.time() < deadline:
@@ -103,6 +104,10 @@ def main():
               "the page loaded nothing from anywhere")
 
         def pixels():
+            # After two animation frames every redraw asked for has been drawn.
+            driver.execute_async_script(
+                "const done = arguments[0];"
+                "requestAnimationFrame(() => requestAnimationFrame(() => done()));")
             return driver.execute_script("return document.getElementById('canvas').toDataURL()")
 
         def frame():
@@ -151,7 +156,7 @@ def main():
         ActionChains(driver).move_to_element_with_offset(
             canvas, int(round(at["x"] - (rect["left"] + rect["width"] / 2))),
             int(round(at["y"] - (rect["top"] + rect["height"] / 2)))).perform()
-        time.sleep(0.3)
+        pixels()  # waits for the redraw that fills the readout
         readout = driver.find_element(By.ID, "readout").text
         print("readout:\n" + readout)
         with open(os.path.join(run_dir, "trajectory.csv"), newline="") as f:
@@ -176,18 +181,18 @@ def main():
               "the readout's speeds are the recorded ones")
         check("command" in readout, "the readout shows the commanded speeds")
 
-        # Zoom (wheel) and pan (drag) change the view.
-        ActionChains(driver).move_by_offset(0, 0).perform()
+        # Zoom (wheel) and pan (drag) change the view; Fit restores it. The pointer leaves the
+        # canvas first, so no robot is highlighted in `before`.
+        ActionChains(driver).move_to_element(driver.find_element(By.ID, "play")).perform()
+        check(driver.find_element(By.ID, "readout").text == "", "leaving the canvas hides the readout")
         before = pixels()
         ActionChains(driver).scroll_from_origin(ScrollOrigin.from_element(canvas), 0, -300).perform()
-        time.sleep(0.2)
         zoomed = pixels()
         check(zoomed != before, "the wheel zooms")
         ActionChains(driver).drag_and_drop_by_offset(canvas, 120, 40).perform()
-        time.sleep(0.2)
         check(pixels() != zoomed, "dragging pans")
         driver.find_element(By.ID, "fit").click()
-        time.sleep(0.2)
+        check(pixels() == before, "Fit returns to the whole run")
 
         errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
         check(not errors, "no script errors: " + repr(errors))

@@ -1,5 +1,5 @@
 // The moving views' pure parts: frame planning, graph edges, one video frame's draw list, the
-// GIF palette, base64 and the replay page's embedded data, and the atomic output file.
+// GIF palette, base64 and the replay page's embedded data.
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
@@ -13,7 +13,6 @@
 
 #include "render/font.hpp"
 #include "render/motion.hpp"
-#include "render/output_file.hpp"
 #include "render/palette.hpp"
 #include "render/raster.hpp"
 #include "render/replay_html.hpp"
@@ -349,27 +348,6 @@ TEST(ReplayHtml, TimeVaryingEdgesArePerFrame) {
   std::uint32_t total = 0;
   std::memcpy(&total, offsets.data() + offsets.size() - 4, 4);
   EXPECT_EQ(total, 100u * 1u + 101u * 2u);
-}
-
-TEST(OutputFile, OnlyACommittedFileAppears) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("swarmbox-output-file-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "out.bin").string();
-  {
-    OutputFile file(path);
-    std::ofstream(file.temporary()) << "half";
-    EXPECT_TRUE(std::filesystem::exists(file.temporary()));
-  }  // dropped without commit()
-  EXPECT_FALSE(std::filesystem::exists(path));
-  EXPECT_TRUE(std::filesystem::is_empty(dir));
-  write_file_atomically(path, "whole");
-  std::ifstream in(path);
-  std::string text;
-  in >> text;
-  EXPECT_EQ(text, "whole");
-  EXPECT_THROW(OutputFile((dir / "missing" / "x").string()), RuntimeFailure);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(VideoFormat, FromTheExtension) {

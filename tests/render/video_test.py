@@ -112,6 +112,10 @@ def main():
         check(result.stdout.startswith("wrote " + mp4 + " (41 frames"), "it says what it wrote")
         check(not os.path.exists(os.path.join(run_dir, "trajectory.png")),
               "--video alone writes no PNG")
+        with open(mp4, "rb") as f:
+            head = f.read()
+        check(0 <= head.find(b"moov") < head.find(b"mdat"),
+              "the MP4's index comes first (plays while it downloads)")
         stream, duration = ffprobe(mp4)
         check(stream["codec_name"] == "h264" and stream["pix_fmt"] == "yuv420p",
               f"ffprobe: H.264 yuv420p ({stream['codec_name']} {stream['pix_fmt']})")
