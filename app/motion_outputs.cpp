@@ -52,6 +52,8 @@ void add_motion_options(CLI::App& render, MotionOutputOptions& options) {
       .add_option("--trail", options.trail,
                   "Trail length in the video, run seconds (default: a fifth of the run)")
       ->type_name("SECONDS");
+  render.add_flag("--follow", options.follow,
+                  "The video's view follows the group instead of showing the whole run");
 }
 
 void check_motion_options(const MotionOutputOptions& options) {
@@ -111,6 +113,7 @@ void write_motion_outputs(const MotionOutputOptions& options, const Scenario& sc
     video.fps = options.fps;
     video.speed = options.speed;
     video.trail_seconds = options.trail;
+    video.follow = options.follow;
     ProgressBar bar("video", options.quiet);
     video.progress = [&bar](double fraction) { bar.update(fraction); };
     const render::VideoReport report = render::write_video(recording, motion, video, options.video);
@@ -128,7 +131,7 @@ void write_motion_outputs(const MotionOutputOptions& options, const Scenario& sc
         render::write_replay_html(recording, motion, replay, options.html);
     if (!options.quiet) {
       std::printf("wrote %s (%d frames", options.html.c_str(), report.frames);
-      if (report.stride > 1) std::printf(", every %dth recorded sample", report.stride);
+      if (report.stride > 1) std::printf(", 1 in %d recorded samples (decimated)", report.stride);
       std::printf(", %s)\n", size_text(report.bytes).c_str());
     }
   }

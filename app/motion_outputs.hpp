@@ -18,16 +18,17 @@ struct MotionOutputOptions {
   std::string video;  ///< .mp4 or .gif; empty = none
   std::string html;   ///< the replay page; empty = none
   double fps = 25.0;
-  double speed = 0.0;  ///< 0 = the whole run in <= 20 s
-  double trail = 0.0;  ///< s; 0 = a fifth of the run
-  int width = 0;       ///< px; 0 = the video format's default
+  double speed = 0.0;   ///< 0 = the whole run in <= 20 s
+  double trail = 0.0;   ///< s; 0 = a fifth of the run
+  bool follow = false;  ///< the video's view follows the group
+  int width = 0;        ///< px; 0 = the video format's default
   int height = 0;
   bool quiet = false;
 
   bool any() const { return !video.empty() || !html.empty(); }
 };
 
-/// Adds --video, --html, --fps, --speed and --trail to `render`.
+/// Adds --video, --html, --fps, --speed, --trail and --follow to `render`.
 void add_motion_options(CLI::App& render, MotionOutputOptions& options);
 
 /// The scene plus the graph: static graphs (complete, ring, edges) as one edge list, k_nearest

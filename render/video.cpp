@@ -66,6 +66,7 @@ VideoReport write_video(const Recording& recording, const MotionScene& motion,
   frame_options.height = report.height;
   frame_options.trail_seconds = options.trail_seconds;
   frame_options.speed = plan.speed;
+  frame_options.follow = options.follow;
   const Font font(find_font(options.font_path));
   MotionFrames frames(recording, motion, frame_options, font);  // checks the size and recording
 

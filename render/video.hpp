@@ -27,6 +27,7 @@ struct VideoOptions {
   double fps = 25.0;           ///< frames per second of video (GIF: at most 50)
   double speed = 0.0;          ///< run seconds per video second; <= 0 = default_speed()
   double trail_seconds = 0.0;  ///< <= 0 = default_trail_seconds()
+  bool follow = false;         ///< the view follows the group (MotionFrameOptions::follow)
   int supersample = 2;         ///< anti-aliasing, as RenderOptions::supersample
   std::string font_path;       ///< as RenderOptions::font_path
   /// Called after each frame with the fraction done (0..1]; may be empty.

@@ -32,6 +32,44 @@ Box motion_bounds(const Recording& recording, const RenderScene& scene) {
   return box;
 }
 
+/// For each sample, the box a following camera shows: every robot's position over the samples
+/// within half a trail before and after (so the view glides instead of jumping), widened to
+/// half its size again (at least 2 footprints) so the trail and the nearby obstacles show.
+std::vector<Box> follow_boxes(const Recording& recording, const RenderScene& scene,
+                              double trail_seconds) {
+  const int samples = recording.sample_count();
+  std::vector<Box> at(static_cast<std::size_t>(samples));
+  for (int k = 0; k < samples; ++k)
+    for (int i = 0; i < recording.robot_count; ++i) {
+      const RobotSample& s = recording.at(k, i);
+      if (finite(s)) at[static_cast<std::size_t>(k)].include({s.x, s.y});
+    }
+  const double half_window = 0.5 * trail_seconds;
+  const double margin_min = 2.0 * footprint_extent(scene);
+  std::vector<Box> boxes(static_cast<std::size_t>(samples));
+  int lo = 0, hi = 0;
+  for (int k = 0; k < samples; ++k) {
+    const double t = recording.time[static_cast<std::size_t>(k)];
+    while (recording.time[static_cast<std::size_t>(lo)] < t - half_window) ++lo;
+    while (hi + 1 < samples && recording.time[static_cast<std::size_t>(hi + 1)] <= t + half_window)
+      ++hi;
+    Box box;
+    for (int j = lo; j <= hi; ++j) {
+      const Box& b = at[static_cast<std::size_t>(j)];
+      if (b.empty()) continue;
+      box.include({b.x_min, b.y_min});
+      box.include({b.x_max, b.y_max});
+    }
+    if (!box.empty()) {
+      const double margin = std::max(margin_min, 0.25 * std::max(box.width(), box.height()));
+      box.include({box.x_min, box.y_min}, margin);
+      box.include({box.x_max, box.y_max}, margin);
+    }
+    boxes[static_cast<std::size_t>(k)] = box;
+  }
+  return boxes;
+}
+
 Colour edge_colour() {
   return mix(palette::kNeutral, palette::kBackground, 0.55);
 }
@@ -118,30 +156,41 @@ MotionFrames::MotionFrames(const Recording& recording, const MotionScene& motion
   style_ = FigureStyle::for_size(options.width, options.height);
   line_px_ = path_width_px(n) * style_.ui;
 
-  base_.width = options.width;
-  base_.height = options.height;
-  FrameSpec frame;
-  frame.title = motion.scene.title;
-  frame.x_label = "x [m]";
-  frame.y_label = "y [m]";
-  frame.data = motion_bounds(recording, motion.scene);
-  frame.equal_aspect = true;
-  frame.padding_px = std::max(18.0 * style_.ui, kMinBodyPx * 2.0 * style_.ui);
-  frame.min_extent = std::max(1.0, 8 * footprint_extent(motion.scene));
-  frame.legend = motion_legend(recording, motion, line_px_);
-  if (n > kMaxDiscreteRobotColours) frame.colour_bar = ColourBar{n, "robot id"};
-  add_frame(base_, frame, style_, text);
-  for (const RenderObstacle& o : motion.scene.obstacles) {
-    if (o.kind == RenderObstacle::Kind::circle)
-      base_.data.push_back(Circle{o.center, o.radius, false, palette::kObstacleFill, std::nullopt});
-    else if (o.vertices.size() >= 3)
-      base_.data.push_back(Polygon{o.vertices, palette::kObstacleFill, std::nullopt});
+  spec_.title = motion.scene.title;
+  spec_.x_label = "x [m]";
+  spec_.y_label = "y [m]";
+  spec_.equal_aspect = true;
+  spec_.padding_px = std::max(18.0 * style_.ui, kMinBodyPx * 2.0 * style_.ui);
+  spec_.min_extent = std::max(1.0, 8 * footprint_extent(motion.scene));
+  spec_.legend = motion_legend(recording, motion, line_px_);
+  if (n > kMaxDiscreteRobotColours) spec_.colour_bar = ColourBar{n, "robot id"};
+  if (options.follow) {
+    follow_ = follow_boxes(recording, motion.scene, trail_seconds_);
+  } else {
+    spec_.data = motion_bounds(recording, motion.scene);
+    base_ = make_base(spec_.data);
   }
+}
+
+DrawList MotionFrames::make_base(const Box& data) const {
+  DrawList base;
+  base.width = options_.width;
+  base.height = options_.height;
+  FrameSpec spec = spec_;
+  spec.data = data;
+  add_frame(base, spec, style_, text_);
+  for (const RenderObstacle& o : motion_.scene.obstacles) {
+    if (o.kind == RenderObstacle::Kind::circle)
+      base.data.push_back(Circle{o.center, o.radius, false, palette::kObstacleFill, std::nullopt});
+    else if (o.vertices.size() >= 3)
+      base.data.push_back(Polygon{o.vertices, palette::kObstacleFill, std::nullopt});
+  }
+  return base;
 }
 
 DrawList MotionFrames::frame(int sample) {
   sample = std::clamp(sample, 0, recording_.sample_count() - 1);
-  DrawList list = base_;
+  DrawList list = options_.follow ? make_base(follow_[static_cast<std::size_t>(sample)]) : base_;
   add_edges(list, sample);
   add_trails(list, sample);
   const Stroke obstacle_edge{palette::kObstacleEdge, 1.2 * style_.grid_width_px, std::nullopt};

@@ -23,9 +23,13 @@ struct MotionFrameOptions {
   double speed = 0.0;
   /// Robot ids are written next to the robots up to this many robots.
   int max_id_labels = 20;
+  /// The view follows the group (the robots' box over half a trail around each frame) instead of
+  /// showing the whole run in one fixed frame.
+  bool follow = false;
 };
 
-/// Builds the frames of one run; the fixed part (axes, legend, obstacle fills) is laid out once.
+/// Builds the frames of one run; the fixed part (axes, legend, obstacle fills) is laid out once,
+/// or for every frame when the view follows the group.
 /// Throws InputError for an empty or inconsistent recording or an unusable size.
 class MotionFrames {
  public:
@@ -36,9 +40,9 @@ class MotionFrames {
   DrawList frame(int sample);
 
   double trail_seconds() const { return trail_seconds_; }
-  const Viewport& viewport() const { return base_.viewport; }
 
  private:
+  DrawList make_base(const Box& data) const;
   void add_edges(DrawList& list, int sample);
   void add_trails(DrawList& list, int sample) const;
   void add_robots(DrawList& list, int sample) const;
@@ -49,7 +53,9 @@ class MotionFrames {
   MotionFrameOptions options_;
   const TextMeasure& text_;
   FigureStyle style_;
-  DrawList base_;
+  FrameSpec spec_;
+  DrawList base_;            ///< the fixed view's frame (unused when following)
+  std::vector<Box> follow_;  ///< the following view's data box per sample
   double trail_seconds_ = 0.0;
   double line_px_ = 1.0;
   std::vector<GraphEdge> edges_;

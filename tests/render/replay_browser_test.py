@@ -5,8 +5,8 @@ Runs paper/fig7, writes its replay page, opens it in Debian's chromium through c
 (python3-selenium) and checks: the page loads without a script error and without any network
 request; moving the time slider (a real click and real keys) changes the frame and the canvas;
 the toggles change the canvas and turning one back restores it exactly; play advances time;
-zoom and pan change the canvas; hovering robot 2 while it avoids the circle shows its pose, mode
-and speeds, matching trajectory.csv.
+zoom and pan change the canvas and Fit restores it; hovering robot 2 while it avoids the circle
+shows its pose, mode and speeds, matching trajectory.csv; #t=..&robot=..&view=.. opens there.
 
 usage: replay_browser_test.py SWARMBOX_EXE. Exit 77 (skipped) when chromium, chromedriver or
 selenium is missing, except under CI=true, where that is a failure.
@@ -193,6 +193,16 @@ def main():
         check(pixels() != zoomed, "dragging pans")
         driver.find_element(By.ID, "fit").click()
         check(pixels() == before, "Fit returns to the whole run")
+
+        # A link to a moment: #t=40.1&robot=2 opens at that frame with robot 2's readout.
+        driver.get("about:blank")  # a new load, not a change of the hash only
+        driver.get("file://" + page + "#t=40.1&robot=2&view=5,10,20,25")
+        driver.execute_async_script(
+            "const done = arguments[0];"
+            "requestAnimationFrame(() => requestAnimationFrame(() => done()));")
+        check(frame() == hover_frame, f"#t=40.1 opens at frame {hover_frame} ({frame()})")
+        check(driver.find_element(By.ID, "readout").text == readout,
+              "#robot=2 shows the same readout as hovering it")
 
         errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
         check(not errors, "no script errors: " + repr(errors))

@@ -191,6 +191,25 @@ TEST(MotionFrames, TheFrameStaysFixedAndTimeVaryingEdgesAreAskedEachFrame) {
   EXPECT_EQ(asked, 1);  // a static graph is asked once
 }
 
+TEST(MotionFrames, AFollowingViewMovesWithTheGroupAndKeepsItInView) {
+  const Recording rec = testing::three_robots_past_an_obstacle();
+  const MotionScene motion = motion_of(testing::scene_with_obstacles(), {});
+  FixedWidthText text;
+  MotionFrameOptions options;
+  options.follow = true;
+  options.trail_seconds = 2.0;
+  MotionFrames frames(rec, motion, options, text);
+  const DrawList early = frames.frame(10), late = frames.frame(190);
+  EXPECT_LT(early.viewport.world().x_max, late.viewport.world().x_min + 8.0);
+  EXPECT_GT(late.viewport.world().x_min, early.viewport.world().x_min + 10.0);
+  for (int sample : {10, 100, 190}) {
+    const Box world = frames.frame(sample).viewport.world();
+    for (int i = 0; i < rec.robot_count; ++i)
+      EXPECT_TRUE(world.contains({rec.at(sample, i).x, rec.at(sample, i).y}))
+          << "robot " << i << " at sample " << sample;
+  }
+}
+
 TEST(MotionFrames, DefaultTrailIsAFifthOfTheRun) {
   EXPECT_DOUBLE_EQ(default_trail_seconds(160.0), 32.0);
   EXPECT_DOUBLE_EQ(default_trail_seconds(5.0), 2.0);
