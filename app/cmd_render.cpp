@@ -83,16 +83,16 @@ void setup_render(CLI::App& app) {
   CLI::App* render = app.add_subcommand(
       "render",
       "Redraw a finished run's trajectory.png (and with --plots the time series) from "
-      "its folder, e.g. after changing the image size.");
+      "its folder, e.g. after changing the image size; --video and --html show it in motion.");
   render->add_option("RUN_DIR", options->run_dir, "Output folder of `swarmbox run`")->required();
   render
       ->add_option("-o,--output", options->output,
                    "PNG file to write (default: RUN_DIR/trajectory.png)")
       ->type_name("FILE");
-  render->add_option("--width", options->width, "Image width, px")
+  render->add_option("--width", options->width, "Image width, px (video: MP4 1280, GIF 800)")
       ->check(CLI::Range(64, 16384))
       ->capture_default_str();
-  render->add_option("--height", options->height, "Image height, px")
+  render->add_option("--height", options->height, "Image height, px (video: MP4 720, GIF 450)")
       ->check(CLI::Range(64, 16384))
       ->capture_default_str();
   render->add_flag("--plots", options->plots,

@@ -34,12 +34,13 @@ std::string size_text(std::uintmax_t bytes) {
 void add_motion_options(CLI::App& render, MotionOutputOptions& options) {
   render
       .add_option("--video", options.video,
-                  "Also write the run as a video: FILE.mp4 (H.264) or FILE.gif; robots, trails, "
-                  "avoidance mode, graph edges and a time stamp")
+                  "Write the run as a video: FILE.mp4 (H.264) or FILE.gif; robots, trails, "
+                  "avoidance mode, graph edges and a time stamp. With --video/--html alone no "
+                  "PNG is written (add -o or --plots for one)")
       ->type_name("FILE");
   render
       .add_option("--html", options.html,
-                  "Also write a self-contained replay page (open it in any browser, offline)")
+                  "Write a self-contained replay page (open it in any browser, offline)")
       ->type_name("FILE");
   render.add_option("--fps", options.fps, "Video frames per second (GIF: at most 50)")
       ->capture_default_str();

@@ -17,8 +17,9 @@ struct ReplayOptions {
   std::size_t max_robot_samples = 600'000;
   /// Keep at most this many recorded samples whatever the robot count.
   int max_frames = 4000;
-  /// Graph edges of a time-varying graph: at most this many (pairs, over all frames); beyond it
-  /// only every k-th frame carries its edges and the frames between show the last ones.
+  /// Graph edges of a time-varying graph: about this many (pairs over all frames, estimated from
+  /// the first frame); beyond it only every k-th frame carries its edges and the frames between
+  /// show the last ones.
   std::size_t max_edges = 2'000'000;
   double trail_seconds = 0.0;  ///< the page's initial trail; <= 0 = default_trail_seconds()
   double speed = 0.0;          ///< the page's initial speed; <= 0 = default_speed()

@@ -5,14 +5,15 @@ Runs paper/fig7 (160 s) and renders it at 40x speed and 10 fps: 41 frames, 4.1 s
 read back by ffprobe and ffmpeg (ffmpeg package): H.264, the size asked for, 41 frames, 4.1 s,
 first and last frames different. The GIF is read by ffprobe and by the small GIF block reader
 below (independent of giflib and ffmpeg): GIF89a, the size, 41 frames, delays adding up to
-4.1 s, looping, first and last frames different. Bad names are input errors (exit 2), and -q
-prints nothing.
+4.1 s, looping, first and last frames different. Bad names are input errors (exit 2); on a
+terminal a progress bar is drawn, and -q prints nothing.
 
 usage: video_test.py SWARMBOX_EXE. Exit 77 (skipped) without ffprobe, except under CI=true.
 """
 import hashlib
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -146,6 +147,16 @@ def main():
         check(oct(os.stat(gif).st_mode & 0o777) == oct(0o666 & ~current_umask()),
               "the GIF has the usual permissions")
 
+        # On a terminal (script(1) gives the command one) a progress bar is drawn, not under -q.
+        if shutil.which("script"):
+            for quiet in (False, True):
+                command = [swarmbox, "render", run_dir, "--video", os.path.join(work, "tty.gif")]
+                command += common + (["-q"] if quiet else [])
+                result = subprocess.run(["script", "-qec", shlex.join(command), "/dev/null"],
+                                        capture_output=True)
+                bar = b"video [" in result.stdout and b"100.0%" in result.stdout
+                check(result.returncode == 0 and bar != quiet,
+                      "a progress bar on a terminal" + (", none under -q" if quiet else ""))
         for bad, why in (("fig7.avi", ".avi"), ("fig7", "no extension")):
             result = subprocess.run([swarmbox, "render", run_dir, "--video", os.path.join(work, bad)],
                                     capture_output=True, text=True)
