@@ -1,12 +1,34 @@
 #include "sim/geometry/spatial_grid.hpp"
 
-#include <cmath>
+#include <cassert>
 #include <limits>
 
 namespace swarmbox {
 
+void SpatialGrid::lay_cells(const Eigen::Vector2d& lo, const Eigen::Vector2d& extent, double cell) {
+  cell_ = cell;
+  origin_ = lo;
+  columns_ = static_cast<int>(extent.x() / cell_) + 1;
+  rows_ = static_cast<int>(extent.y() / cell_) + 1;
+  const std::size_t cells = static_cast<std::size_t>(columns_) * rows_;
+  head_.assign(cells, -1);
+  tail_.assign(cells, -1);
+  points_.clear();
+  next_.clear();
+}
+
+void SpatialGrid::link(int index) {
+  const Eigen::Vector2d& p = points_[static_cast<std::size_t>(index)];
+  const std::size_t cell = static_cast<std::size_t>(row_of(p.y())) * columns_ + column_of(p.x());
+  next_.push_back(-1);
+  if (tail_[cell] < 0)
+    head_[cell] = index;
+  else
+    next_[static_cast<std::size_t>(tail_[cell])] = index;
+  tail_[cell] = index;
+}
+
 void SpatialGrid::build(std::span<const Eigen::Vector2d> points, double target_per_cell) {
-  points_ = points;
   const int n = static_cast<int>(points.size());
   Eigen::Vector2d lo(std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity());
@@ -20,48 +42,47 @@ void SpatialGrid::build(std::span<const Eigen::Vector2d> points, double target_p
   // Cell size from density, then capped so the grid never holds more than ~4n + 16 cells
   // (one far outlier must not make a huge grid).
   const double area = extent.x() * extent.y();
-  cell_ = std::sqrt(area * target_per_cell / std::max(1, n));
+  double cell = std::sqrt(area * target_per_cell / std::max(1, n));
   const double max_cells = 4.0 * n + 16.0;
-  cell_ = std::max({cell_, 1e-6, extent.x() / max_cells, extent.y() / max_cells});
-  while ((std::floor(extent.x() / cell_) + 1) * (std::floor(extent.y() / cell_) + 1) > max_cells)
-    cell_ *= 1.5;
-  origin_ = lo;
-  columns_ = static_cast<int>(extent.x() / cell_) + 1;
-  rows_ = static_cast<int>(extent.y() / cell_) + 1;
-  const std::size_t cells = static_cast<std::size_t>(columns_) * rows_;
-
-  cell_start_.assign(cells + 1, 0);
-  point_cell_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    int cx = 0, cy = 0;
-    point_cell_[i] = static_cast<int>(cell_of(points[i], cx, cy));
-    ++cell_start_[point_cell_[i] + 1];
-  }
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  sorted_.resize(n);
-  for (int i = 0; i < n; ++i) sorted_[fill_[point_cell_[i]]++] = i;  // index order within a cell
+  cell = std::max({cell, 1e-6, extent.x() / max_cells, extent.y() / max_cells});
+  while ((std::floor(extent.x() / cell) + 1) * (std::floor(extent.y() / cell) + 1) > max_cells)
+    cell *= 1.5;
+  lay_cells(lo, extent, cell);
+  points_.assign(points.begin(), points.end());
+  next_.reserve(points_.size());
+  for (int i = 0; i < n; ++i) link(i);
 }
 
-std::int64_t SpatialGrid::cell_of(const Eigen::Vector2d& p, int& cx, int& cy) const {
-  cx = std::clamp(static_cast<int>((p.x() - origin_.x()) / cell_), 0, columns_ - 1);
-  cy = std::clamp(static_cast<int>((p.y() - origin_.y()) / cell_), 0, rows_ - 1);
-  return static_cast<std::int64_t>(cy) * columns_ + cx;
+void SpatialGrid::start(const Eigen::Vector2d& min, const Eigen::Vector2d& max, double cell,
+                        std::size_t max_cells) {
+  assert(cell > 0.0 && max_cells > 0);
+  const Eigen::Vector2d extent = (max - min).cwiseMax(1e-9);
+  const double most = static_cast<double>(max_cells);
+  cell = std::max({cell, extent.x() / most, extent.y() / most});
+  while ((std::floor(extent.x() / cell) + 1) * (std::floor(extent.y() / cell) + 1) > most)
+    cell *= 1.5;
+  lay_cells(min, extent, cell);
+}
+
+int SpatialGrid::insert(const Eigen::Vector2d& point) {
+  points_.push_back(point);
+  const int index = static_cast<int>(points_.size()) - 1;
+  link(index);
+  return index;
 }
 
 int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
   const int n = static_cast<int>(points_.size());
   k = std::min(k, n - 1);
   if (k <= 0) return 0;
-  const Eigen::Vector2d& p = points_[index];
-  int cx = 0, cy = 0;
-  cell_of(p, cx, cy);
+  const Eigen::Vector2d& p = points_[static_cast<std::size_t>(index)];
+  const int cx = column_of(p.x()), cy = row_of(p.y());
   // Best-k list sorted by (distance^2, index), kept by insertion.
   constexpr int kMaxK = 64;
   double best_d2[kMaxK];
   int found = 0;
   auto consider = [&](int j) {
-    const double d2 = (points_[j] - p).squaredNorm();
+    const double d2 = (points_[static_cast<std::size_t>(j)] - p).squaredNorm();
     if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1]))) return;
     int slot = found < k ? found++ : k - 1;
     while (slot > 0 && (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
@@ -79,9 +100,9 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
       const bool edge_row = (y == cy - ring || y == cy + ring);
       for (int x = cx - ring; x <= cx + ring; x += (edge_row || ring == 0) ? 1 : 2 * ring) {
         if (x < 0 || x >= columns_) continue;
-        const int cell = y * columns_ + x;
-        for (int s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s)
-          if (sorted_[s] != index) consider(sorted_[s]);
+        for (int j = head_[static_cast<std::size_t>(y) * columns_ + x]; j >= 0;
+             j = next_[static_cast<std::size_t>(j)])
+          if (j != index) consider(j);
       }
     }
     // Every point outside rings 0..ring is at least ring * cell away from p.

@@ -1,9 +1,17 @@
-// SpatialGrid: a uniform bucket grid over robot positions, rebuilt every step in O(n) (counting
-// sort). It answers k-nearest and radius queries in O(1) expected per robot, which keeps the
-// time-varying graphs (k_nearest, disk) and the separation metrics linear in the robot count.
+// SpatialGrid: the one uniform bucket grid over points. It is filled in one of two ways:
+// - build(points): all at once, O(n), the cell size following the point density; the robots'
+//   positions every step (k_nearest and disk graphs, separation metrics, the ray sensor's
+//   robots) and the start poses (start-overlap check). No allocation once capacity is warm.
+// - start(min, max, cell) then insert(p) one point at a time: robots.generate's rejection
+//   sampling asks whether a candidate is clear of the robots placed so far.
+// Points are kept in insertion order (index i = the i-th point); within a cell they are visited
+// in index order and cells row by row, so every query visits its points in a fixed order.
+// Queries are O(1) expected per point for radii of about the cell size.
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -14,9 +22,21 @@ namespace swarmbox {
 
 class SpatialGrid {
  public:
-  /// Rebuilds the grid over `points`. `target_per_cell` sets the cell size from the point
-  /// density (about that many points per cell on average). No allocation once capacity is warm.
+  /// Rebuilds the grid over `points` (copied). `target_per_cell` sets the cell size from the
+  /// point density (about that many points per cell on average).
   void build(std::span<const Eigen::Vector2d> points, double target_per_cell = 2.0);
+
+  /// Empties the grid and lays cells over [min, max] for insert(): square cells of `cell` m, or
+  /// larger when that would make more than about `max_cells` of them. Points outside [min, max]
+  /// may be inserted and queried (they live in the border cells), but cost more to find.
+  void start(const Eigen::Vector2d& min, const Eigen::Vector2d& max, double cell,
+             std::size_t max_cells);
+  /// Adds a point; returns its index.
+  int insert(const Eigen::Vector2d& point);
+
+  int size() const { return static_cast<int>(points_.size()); }
+  const Eigen::Vector2d& point(int index) const { return points_[static_cast<std::size_t>(index)]; }
+  double cell_size() const { return cell_; }
 
   /// The k nearest other points of point `index`, nearest first; ties broken by lower index.
   /// Writes min(k, n - 1) indices into `out` (which must hold k) and returns how many.
@@ -25,44 +45,48 @@ class SpatialGrid {
   /// out[i] = the nearest other point of every point i (ties: lower index), -1 with one point.
   void nearest_of_each(std::span<int> out) const;
 
-  /// Calls visit(j) for every other point j with ||p_j - p_index|| <= radius, in index order
-  /// within a cell (deterministic).
+  /// Calls visit(j) for every other point j with ||p_j - p_index|| <= radius (in the fixed
+  /// order above).
   template <class Visit>
-  void for_each_within(int index, double radius, Visit&& visit) const;
+  void for_each_within(int index, double radius, Visit&& visit) const {
+    const Eigen::Vector2d& p = points_[static_cast<std::size_t>(index)];
+    for_each_near(p, radius, [&](int j) {
+      if (j != index) visit(j);
+    });
+  }
 
-  double cell_size() const { return cell_; }
+  /// Calls visit(j) for every point j with ||p_j - p|| <= radius, `p` anywhere.
+  template <class Visit>
+  void for_each_near(const Eigen::Vector2d& p, double radius, Visit&& visit) const {
+    if (points_.empty()) return;
+    const double radius2 = radius * radius;
+    const int x0 = column_of(p.x() - radius), x1 = column_of(p.x() + radius);
+    const int y0 = row_of(p.y() - radius), y1 = row_of(p.y() + radius);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+        for (int j = head_[static_cast<std::size_t>(cy) * columns_ + cx]; j >= 0;
+             j = next_[static_cast<std::size_t>(j)])
+          if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= radius2) visit(j);
+  }
 
  private:
-  std::int64_t cell_of(const Eigen::Vector2d& p, int& cx, int& cy) const;
+  /// The column / row holding coordinate v, clamped to the grid (NaN goes to 0).
+  int column_of(double v) const { return clamped((v - origin_.x()) / cell_, columns_); }
+  int row_of(double v) const { return clamped((v - origin_.y()) / cell_, rows_); }
+  static int clamped(double index, int count) {
+    return index >= 1.0 ? static_cast<int>(std::min(index, static_cast<double>(count - 1))) : 0;
+  }
+  void lay_cells(const Eigen::Vector2d& lo, const Eigen::Vector2d& extent, double cell);
+  void link(int index);
 
-  std::span<const Eigen::Vector2d> points_;
+  std::vector<Eigen::Vector2d> points_;
   Eigen::Vector2d origin_{0.0, 0.0};
   double cell_ = 1.0;
   int columns_ = 1;
   int rows_ = 1;
-  std::vector<int> cell_start_;  // size columns*rows + 1
-  std::vector<int> sorted_;      // point indices sorted by cell
-  std::vector<int> point_cell_;  // cell index of each point
-  std::vector<int> fill_;        // scratch for the counting sort
+  std::vector<int> head_;  // per cell: its first point, -1 when empty
+  std::vector<int> tail_;  // per cell: its last point
+  std::vector<int> next_;  // per point: the next point of its cell, -1 after the last
 };
-
-template <class Visit>
-void SpatialGrid::for_each_within(int index, double radius, Visit&& visit) const {
-  const Eigen::Vector2d& p = points_[index];
-  const double radius2 = radius * radius;
-  const int x0 = std::max(0, static_cast<int>((p.x() - radius - origin_.x()) / cell_));
-  const int x1 = std::min(columns_ - 1, static_cast<int>((p.x() + radius - origin_.x()) / cell_));
-  const int y0 = std::max(0, static_cast<int>((p.y() - radius - origin_.y()) / cell_));
-  const int y1 = std::min(rows_ - 1, static_cast<int>((p.y() + radius - origin_.y()) / cell_));
-  for (int cy = y0; cy <= y1; ++cy) {
-    for (int cx = x0; cx <= x1; ++cx) {
-      const int cell = cy * columns_ + cx;
-      for (int s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
-        const int j = sorted_[s];
-        if (j != index && (points_[j] - p).squaredNorm() <= radius2) visit(j);
-      }
-    }
-  }
-}
 
 }  // namespace swarmbox

@@ -6,11 +6,11 @@
 #include <numbers>
 #include <optional>
 #include <string>
-#include <unordered_map>
 
 #include "sim/base/errors.hpp"
 #include "sim/base/number_text.hpp"
 #include "sim/base/random.hpp"
+#include "sim/geometry/spatial_grid.hpp"
 #include "sim/scenario/obstacle_geometry.hpp"
 
 namespace swarmbox {
@@ -45,42 +45,33 @@ class FreeSpace {
   double robot_radius_;
 };
 
-/// Uniform hash grid with cell = spacing: a neighbour closer than `spacing` is in one of the 9
-/// cells around a point.
+/// The robots placed so far, in a SpatialGrid over the disk with cells of about `spacing`: is a
+/// candidate at least `spacing` from every one of them?
 class SpacingGrid {
  public:
-  explicit SpacingGrid(double spacing) : spacing_(spacing) {}
+  SpacingGrid(const GenerateSpec& spec, double spacing) : spacing_(spacing) {
+    if (spacing_ <= 0.0) return;
+    const Eigen::Vector2d half(spec.radius, spec.radius);
+    grid_.start(spec.center - half, spec.center + half, spacing_,
+                4 * static_cast<std::size_t>(spec.count) + 16);
+  }
 
   bool clear(const Eigen::Vector2d& p) const {
     if (spacing_ <= 0.0) return true;
-    const auto [cx, cy] = cell(p);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto found = cells_.find(key(cx + dx, cy + dy));
-        if (found == cells_.end()) continue;
-        for (const Eigen::Vector2d& other : found->second)
-          if ((other - p).squaredNorm() < spacing_ * spacing_) return false;
-      }
-    return true;
+    bool clear = true;
+    grid_.for_each_near(p, spacing_, [&](int j) {
+      if ((grid_.point(j) - p).squaredNorm() < spacing_ * spacing_) clear = false;
+    });
+    return clear;
   }
 
   void add(const Eigen::Vector2d& p) {
-    if (spacing_ <= 0.0) return;
-    const auto [cx, cy] = cell(p);
-    cells_[key(cx, cy)].push_back(p);
+    if (spacing_ > 0.0) grid_.insert(p);
   }
 
  private:
-  std::pair<std::int64_t, std::int64_t> cell(const Eigen::Vector2d& p) const {
-    return {static_cast<std::int64_t>(std::floor(p.x() / spacing_)),
-            static_cast<std::int64_t>(std::floor(p.y() / spacing_))};
-  }
-  static std::uint64_t key(std::int64_t cx, std::int64_t cy) {
-    return mix64(static_cast<std::uint64_t>(cx)) ^ static_cast<std::uint64_t>(cy);
-  }
-
   double spacing_;
-  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> cells_;
+  SpatialGrid grid_;
 };
 
 std::string cannot_place(const GenerateSpec& spec, double spacing, const std::string& region,
@@ -105,7 +96,7 @@ std::vector<Pose> random_disk(const GenerateSpec& spec, double spacing, const Fr
             "count or min_spacing, or use layout: grid"));
   std::vector<Pose> poses;
   poses.reserve(static_cast<std::size_t>(spec.count));
-  SpacingGrid placed(spacing);
+  SpacingGrid placed(spec, spacing);
   for (int robot = 0; robot < spec.count; ++robot) {
     bool done = false;
     for (int attempt = 0; attempt < kLayoutAttemptsPerRobot && !done; ++attempt) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/base/random.hpp"
+#include "sim/geometry/spatial_grid.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
 
 namespace swarmbox {
@@ -49,23 +50,14 @@ struct RaySensor::Impl {
   double beam_spacing = 1.0;         ///< angle between neighbouring beams, rad
   int threads = 2;
 
-  // Robots as sensed shapes (detect_robots): rebuilt every scan, sorted by grid cell.
-  double robot_cell = 1.0;
-  std::vector<std::pair<std::uint64_t, int>> robot_cells;
-
-  static std::uint64_t cell_key(std::int64_t cx, std::int64_t cy) {
-    return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffu);
-  }
-  std::int64_t cell_of(double v) const {
-    return static_cast<std::int64_t>(std::floor(v / robot_cell));
-  }
+  // Robots as sensed shapes (detect_robots): their centres, indexed again every scan.
+  std::vector<Vector2d> robot_centres;
+  SpatialGrid robot_grid;
 
   void index_robots(std::span<const RobotState> robots) {
-    robot_cells.clear();
-    for (std::size_t i = 0; i < robots.size(); ++i)
-      robot_cells.push_back(
-          {cell_key(cell_of(robots[i].x), cell_of(robots[i].y)), static_cast<int>(i)});
-    std::sort(robot_cells.begin(), robot_cells.end());
+    robot_centres.resize(robots.size());
+    for (std::size_t i = 0; i < robots.size(); ++i) robot_centres[i] = {robots[i].x, robots[i].y};
+    robot_grid.build(robot_centres);
   }
 
   /// Calls visit(k) for every beam k that could meet a circle of radius `bound` around
@@ -131,20 +123,13 @@ struct RaySensor::Impl {
         shapes.push_back(&piece);
       }
       if (spec.detect_robots) {
-        const double reach = range + robot_radius;
-        const std::int64_t x0 = cell_of(p.x() - reach), x1 = cell_of(p.x() + reach);
-        const std::int64_t y0 = cell_of(p.y() - reach), y1 = cell_of(p.y() + reach);
-        for (std::int64_t cy = y0; cy <= y1; ++cy)
-          for (std::int64_t cx = x0; cx <= x1; ++cx) {
-            const auto key = std::make_pair(cell_key(cx, cy), -1);
-            for (auto it = std::lower_bound(robot_cells.begin(), robot_cells.end(), key);
-                 it != robot_cells.end() && it->first == key.first; ++it) {
-              const std::size_t j = static_cast<std::size_t>(it->second);
-              if (j == i) continue;
-              const Vector2d q(robots[j].x, robots[j].y);
-              if ((q - p).norm() - robot_radius <= range) others.push_back(q);
-            }
-          }
+        // Every robot whose circle comes within range; the grid's radius has a little slack so
+        // that rounding cannot drop one the exact test below keeps.
+        const double reach = (range + robot_radius) * (1.0 + 1e-9);
+        robot_grid.for_each_within(static_cast<int>(i), reach, [&](int j) {
+          const Vector2d& q = robot_centres[static_cast<std::size_t>(j)];
+          if ((q - p).norm() - robot_radius <= range) others.push_back(q);
+        });
       }
       ObstacleReading reading;
       if (!shapes.empty() || !others.empty()) {
@@ -204,7 +189,6 @@ RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
   impl.pieces = scenario_pieces(scenario);
   // Cells two ranges wide: a robot's query box touches at most 2 x 2 cells.
   impl.grid = PieceGrid(impl.pieces, std::max(2.0 * scenario.sensor.range, 0.5));
-  impl.robot_cell = std::max(scenario.sensor.range + scenario.model.radius, 0.1);
   const int rays = std::max(0, scenario.sensor.rays);
   impl.full_circle = scenario.sensor.fov >= 2.0 * std::numbers::pi - 1e-12;
   impl.first_beam = rays > 0 ? ray_angle(scenario.sensor, 0) : 0.0;

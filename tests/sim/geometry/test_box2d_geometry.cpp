@@ -1,11 +1,15 @@
-// sim/geometry: polygon splitting, ray entry, separation and the piece grid (no Box2D needed).
+// sim/geometry: polygon splitting, ray entry, separation, the piece grid and the point grid (no
+// Box2D needed).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "sim/base/errors.hpp"
+#include "sim/geometry/spatial_grid.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
 
 namespace swarmbox {
@@ -167,6 +171,70 @@ TEST(ObstacleIndex, TellsClearPlacementsFromBlockedOnes) {
   EXPECT_FALSE(index.is_clear(make_circle_piece({1.1, 0}, 0.2)));
   EXPECT_FALSE(index.is_clear(make_circle_piece({9.9, 5}, 0.2)));  // in the right wall
   EXPECT_TRUE(index.is_clear(make_circle_piece({5, 5}, 0.2), 1.0));
+}
+
+// ---------------------------------------------------------------------------------------------
+// SpatialGrid: the one point grid (robots every step, start poses, generated placements).
+
+std::vector<Vector2d> random_points(std::mt19937_64& rng, int n, double half) {
+  std::uniform_real_distribution<double> coordinate(-half, half);
+  std::vector<Vector2d> points;
+  for (int i = 0; i < n; ++i) points.emplace_back(coordinate(rng), coordinate(rng));
+  return points;
+}
+
+TEST(SpatialGrid, WithinAndNearMatchBruteForceInIndexOrderPerCell) {
+  std::mt19937_64 rng(5);
+  const auto points = random_points(rng, 500, 20.0);
+  SpatialGrid grid;
+  grid.build(points);
+  ASSERT_EQ(grid.size(), 500);
+  for (const double radius : {0.3, 1.0, 4.0}) {
+    for (int i = 0; i < 500; i += 7) {
+      std::vector<int> found, expected;
+      grid.for_each_within(i, radius, [&](int j) { found.push_back(j); });
+      for (int j = 0; j < 500; ++j)
+        if (j != i && (points[j] - points[i]).squaredNorm() <= radius * radius)
+          expected.push_back(j);
+      std::vector<int> sorted = found;
+      std::sort(sorted.begin(), sorted.end());
+      ASSERT_EQ(sorted, expected) << i;
+    }
+    // Any point, also far outside the points' box.
+    for (const Vector2d& p : random_points(rng, 50, 30.0)) {
+      std::vector<int> found, expected;
+      grid.for_each_near(p, radius, [&](int j) { found.push_back(j); });
+      for (int j = 0; j < 500; ++j)
+        if ((points[j] - p).squaredNorm() <= radius * radius) expected.push_back(j);
+      std::sort(found.begin(), found.end());
+      ASSERT_EQ(found, expected);
+    }
+  }
+}
+
+TEST(SpatialGrid, InsertedPointsAreFoundAsBuiltOnesAre) {
+  std::mt19937_64 rng(9);
+  const auto points = random_points(rng, 400, 10.0);
+  SpatialGrid inserted, built;
+  inserted.start({-5, -5}, {5, 5}, 0.5, 4 * 400 + 16);  // some points lie outside [min, max]
+  for (int i = 0; i < 400; ++i) ASSERT_EQ(inserted.insert(points[i]), i);
+  built.build(points);
+  for (const Vector2d& p : random_points(rng, 100, 12.0)) {
+    std::vector<int> a, b;
+    inserted.for_each_near(p, 0.8, [&](int j) { a.push_back(j); });
+    built.for_each_near(p, 0.8, [&](int j) { b.push_back(j); });
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_EQ(a, b);
+  }
+  // A huge extent with a small cell is capped at about max_cells cells.
+  SpatialGrid sparse;
+  sparse.start({-1e6, -1e6}, {1e6, 1e6}, 1e-3, 100);
+  EXPECT_GE(sparse.cell_size(), 2e6 / 10);
+  sparse.insert({0, 0});
+  int seen = 0;
+  sparse.for_each_near({0.5, 0}, 1.0, [&](int) { ++seen; });
+  EXPECT_EQ(seen, 1);
 }
 
 }  // namespace
