@@ -7,7 +7,6 @@
 #include "app/commands.hpp"
 #include "app/scenario_lookup.hpp"
 #include "sim/base/errors.hpp"
-#include "sim/physics/backend.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
 #include "sim/sensing/graph.hpp"
 
@@ -34,10 +33,8 @@ void check_command(const CheckCommandOptions& options) {
     std::string path = name;
     try {
       path = resolve_scenario(name);
+      // The loader checks everything a run would refuse, the start overlaps of box2d included.
       const Scenario scenario = load_scenario_file(path, overrides);
-      // What `run` rejects only when it builds the world (robots overlapping each other or an
-      // obstacle at the start, an unusable robot model) is bad input for check too.
-      if (scenario.physics == Physics::box2d) make_backend(scenario);
       const GraphReport report = analyse_graph(scenario);
       std::printf("%s: ok: \"%s\", %d robots, law %s, physics %s, %.6g s at dt %.6g s\n",
                   path.c_str(), scenario.name.c_str(), scenario.robot_count(),

@@ -5,25 +5,13 @@
 #include <cstdio>
 #include <limits>
 
-#include "sim/base/errors.hpp"
-
 namespace swarmbox {
 
 namespace {
 
 using Eigen::Vector2d;
 
-double cross(const Vector2d& a, const Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-double signed_area_of(const std::vector<Vector2d>& v) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) twice += cross(v[i], v[(i + 1) % v.size()]);
-  return 0.5 * twice;
-}
-
-/// Turn at vertex b of a -> b -> c, scaled to be comparable across polygon sizes.
+/// Turn at vertex b of a -> b -> c: > 0 left, < 0 right, 0 straight on.
 double turn(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
   return cross(b - a, c - b);
 }
@@ -48,8 +36,17 @@ bool point_in_triangle(const Vector2d& p, const Vector2d& a, const Vector2d& b, 
   return cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0;
 }
 
-/// Ear clipping of a simple counter-clockwise polygon into triangles.
-bool ear_clip(const std::vector<Vector2d>& polygon, std::vector<std::vector<Vector2d>>& out) {
+/// Whether b lies within kFlatRatio * reach of the line through a and c (the collinear rule).
+bool nearly_collinear(const Vector2d& a, const Vector2d& b, const Vector2d& c, double reach) {
+  return std::abs(turn(a, b, c)) <= kFlatRatio * reach * (c - a).norm();
+}
+
+/// Ear clipping of a simple counter-clockwise polygon into triangles. An ear of less than
+/// `min_area`, or whose new edge is shorter than `min_length`, is passed over (Box2D could not
+/// build it); false when no ear is left.
+bool ear_clip(const std::vector<Vector2d>& polygon, double min_area, double min_length,
+              std::vector<std::vector<Vector2d>>& out) {
+  const double min_turn = 2.0 * min_area;  // turn = twice the ear's area
   std::vector<int> ring(polygon.size());
   for (std::size_t i = 0; i < ring.size(); ++i) ring[i] = static_cast<int>(i);
   while (ring.size() > 3) {
@@ -59,7 +56,8 @@ bool ear_clip(const std::vector<Vector2d>& polygon, std::vector<std::vector<Vect
       const Vector2d& a = polygon[ring[(k + n - 1) % n]];
       const Vector2d& b = polygon[ring[k]];
       const Vector2d& c = polygon[ring[(k + 1) % n]];
-      if (turn(a, b, c) <= 0) continue;  // reflex or flat: not an ear
+      if (turn(a, b, c) < min_turn) continue;     // reflex, flat or a sliver: not an ear
+      if ((c - a).norm() < min_length) continue;  // Box2D would weld a and c
       bool empty = true;
       for (int m = 0; m < n && empty; ++m) {
         if (m == k || m == (k + n - 1) % n || m == (k + 1) % n) continue;
@@ -76,26 +74,15 @@ bool ear_clip(const std::vector<Vector2d>& polygon, std::vector<std::vector<Vect
   const Vector2d& a = polygon[ring[0]];
   const Vector2d& b = polygon[ring[1]];
   const Vector2d& c = polygon[ring[2]];
-  if (turn(a, b, c) <= 0) return false;
+  if (turn(a, b, c) < min_turn) return false;
   out.push_back({a, b, c});
   return true;
 }
 
-std::vector<Vector2d> box_corners_of(const Vector2d& center, const Vector2d& size, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  const double hx = 0.5 * size.x(), hy = 0.5 * size.y();
-  std::vector<Vector2d> corners;
-  for (const Vector2d& local :
-       {Vector2d(-hx, -hy), Vector2d(hx, -hy), Vector2d(hx, hy), Vector2d(-hx, hy)})
-    corners.push_back(center +
-                      Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y()));
-  return corners;
-}
-
-double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
-  const Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
+std::string metres_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
 }
 
 /// Signed distance from a point to a convex polygon piece (< 0 inside).
@@ -129,12 +116,51 @@ bool is_finite(const Vector2d& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y());
 }
 
-double polygon_area(const std::vector<Vector2d>& vertices) {
-  return signed_area_of(vertices);
+double min_edge_length(double reach) {
+  return std::max(kMinEdgeLength, kFlatRatio * reach);
+}
+
+double min_piece_area(double size) {
+  return std::max(kMinPieceArea, kFlatRatio * size * size);
+}
+
+double polygon_area(std::span<const Vector2d> vertices) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    twice += cross(vertices[i], vertices[(i + 1) % vertices.size()]);
+  return 0.5 * twice;
+}
+
+bool polygon_contains(std::span<const Vector2d> vertices, const Vector2d& point) {
+  bool inside = false;
+  const std::size_t n = vertices.size();
+  for (std::size_t k = 0, previous = n - 1; k < n; previous = k++) {
+    const Vector2d& a = vertices[k];
+    const Vector2d& b = vertices[previous];
+    if ((a.y() > point.y()) != (b.y() > point.y()) &&
+        point.x() < (b.x() - a.x()) * (point.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+double segment_distance(const Vector2d& point, const Vector2d& a, const Vector2d& b) {
+  const Vector2d ab = b - a;
+  const double length_squared = ab.squaredNorm();
+  const double t =
+      length_squared > 0.0 ? std::clamp((point - a).dot(ab) / length_squared, 0.0, 1.0) : 0.0;
+  return (point - (a + t * ab)).norm();
 }
 
 std::vector<Vector2d> box_corners(const Vector2d& center, const Vector2d& size, double angle) {
-  return box_corners_of(center, size, angle);
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double hx = 0.5 * size.x(), hy = 0.5 * size.y();
+  std::vector<Vector2d> corners;
+  for (const Vector2d& local :
+       {Vector2d(-hx, -hy), Vector2d(hx, -hy), Vector2d(hx, hy), Vector2d(-hx, hy)})
+    corners.push_back(center +
+                      Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y()));
+  return corners;
 }
 
 ConvexPiece make_circle_piece(const Vector2d& center, double radius) {
@@ -167,21 +193,33 @@ ConvexPiece make_polygon_piece(const std::vector<Vector2d>& ccw_vertices) {
   return piece;
 }
 
-PolygonSplit split_polygon(std::vector<Vector2d> v) {
+PolygonSplit split_polygon(std::vector<Vector2d> v, std::string_view what) {
   PolygonSplit split;
+  const std::string a_polygon = "expected a " + std::string(what);
   if (v.size() < 3) {
-    split.error = "a polygon needs at least 3 vertices, got " + std::to_string(v.size());
+    split.error = a_polygon + " with at least 3 vertices, got " + std::to_string(v.size());
     return split;
   }
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!is_finite(v[i])) {
-      split.error = "vertex " + std::to_string(i) + " is not a finite number";
+      split.error =
+          a_polygon + " with finite vertices, got vertex " + std::to_string(i) + " not finite";
       return split;
     }
+  }
+  Vector2d lo = v[0], hi = v[0];
+  for (const Vector2d& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double scale = (hi - lo).norm();
+  const double reach = std::max({scale, lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff()});
+  const double min_length = min_edge_length(reach);
+  const double min_area = min_piece_area(scale);
+  for (std::size_t i = 0; i < v.size(); ++i) {
     const std::size_t next = (i + 1) % v.size();
-    if ((v[next] - v[i]).norm() < kMinEdgeLength) {
-      split.error = "vertices " + std::to_string(i) + " and " + std::to_string(next) +
-                    " are closer than 5 mm (Box2D would weld them)";
+    if ((v[next] - v[i]).norm() < min_length) {
+      split.error = a_polygon + " with no edge shorter than " + metres_text(min_length) +
+                    " m (Box2D welds closer vertices), got vertices " + std::to_string(i) +
+                    " and " + std::to_string(next) + " " + metres_text((v[next] - v[i]).norm()) +
+                    " m apart";
       return split;
     }
   }
@@ -191,17 +229,21 @@ PolygonSplit split_polygon(std::vector<Vector2d> v) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (j == i + 1 || (i == 0 && j == n - 1)) continue;
       if (segments_intersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n])) {
-        split.error = "the polygon is not simple: edges " + std::to_string(i) + " and " +
-                      std::to_string(j) + " cross";
+        split.error = a_polygon +
+                      " whose edges do not cross, got a self-intersecting polygon: edges " +
+                      std::to_string(i) + " and " + std::to_string(j) +
+                      " cross (list the vertices in order around the boundary)";
         return split;
       }
     }
-  const double area = signed_area_of(v);
-  Vector2d lo = v[0], hi = v[0];
-  for (const Vector2d& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double scale = (hi - lo).norm();
-  if (std::abs(area) <= 1e-9 * scale * scale) {
-    split.error = "the polygon has no area (its vertices are collinear)";
+  const double area = polygon_area(v);
+  if (std::abs(area) < min_area) {
+    split.error =
+        a_polygon + " with a non-zero area, got " +
+        (area == 0.0 ? std::string("area 0 (are the vertices collinear?)")
+                     : "only " + metres_text(std::abs(area)) + " m^2 for a polygon " +
+                           metres_text(scale) + " m across (at least " + metres_text(min_area) +
+                           " m^2: Box2D's floats cannot tell thinner from flat)");
     return split;
   }
   if (area < 0) std::reverse(v.begin(), v.end());
@@ -210,32 +252,87 @@ PolygonSplit split_polygon(std::vector<Vector2d> v) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vector2d& a = v[(i + n - 1) % n];
     const Vector2d& c = v[(i + 1) % n];
-    if (std::abs(turn(a, v[i], c)) > 1e-12 * scale * scale) clean.push_back(v[i]);
+    if (!nearly_collinear(a, v[i], c, reach)) clean.push_back(v[i]);
   }
   v = std::move(clean);
+  if (v.size() < 3) {
+    split.error = a_polygon + " with corners Box2D's floats can tell apart, got only " +
+                  std::to_string(v.size()) + " off the lines of their neighbours by more than " +
+                  metres_text(kFlatRatio * reach) + " m (are the vertices nearly collinear?)";
+    return split;
+  }
   bool convex = true;
   for (std::size_t i = 0; i < v.size() && convex; ++i)
     convex = turn(v[(i + v.size() - 1) % v.size()], v[i], v[(i + 1) % v.size()]) > 0;
   if (convex) {
     if (v.size() <= static_cast<std::size_t>(kMaxPieceVertices)) {
       split.pieces.push_back(v);
-      return split;
+    } else {
+      // Fan from vertex 0: each piece is v0 plus up to 7 consecutive vertices.
+      for (std::size_t start = 1; start + 1 < v.size();) {
+        const std::size_t end = std::min(start + kMaxPieceVertices - 2, v.size() - 1);
+        std::vector<Vector2d> piece{v[0]};
+        for (std::size_t k = start; k <= end; ++k) piece.push_back(v[k]);
+        split.pieces.push_back(std::move(piece));
+        start = end;
+      }
     }
-    // Fan from vertex 0: each piece is v0 plus up to 7 consecutive vertices.
-    for (std::size_t start = 1; start + 1 < v.size();) {
-      const std::size_t end = std::min(start + kMaxPieceVertices - 2, v.size() - 1);
-      std::vector<Vector2d> piece{v[0]};
-      for (std::size_t k = start; k <= end; ++k) piece.push_back(v[k]);
-      split.pieces.push_back(std::move(piece));
-      start = end;
-    }
+  } else if (!ear_clip(v, min_area, min_length, split.pieces)) {
+    split.pieces.clear();
+    split.error = a_polygon + " that splits into convex pieces of at least " +
+                  metres_text(min_area) +
+                  " m^2, got one whose every split has a thinner sliver (is a vertex nearly on "
+                  "another edge?)";
     return split;
   }
-  if (!ear_clip(v, split.pieces)) {
-    split.pieces.clear();
-    split.error = "the non-convex polygon could not be decomposed into triangles";
+  for (const auto& piece : split.pieces) {
+    const std::size_t m = piece.size();
+    for (std::size_t k = 0; k < m; ++k)
+      if (nearly_collinear(piece[(k + m - 1) % m], piece[k], piece[(k + 1) % m], reach)) {
+        split.error = a_polygon +
+                      " that splits into convex pieces Box2D's floats can tell from flat, got a "
+                      "corner at [" +
+                      metres_text(piece[k].x()) + ", " + metres_text(piece[k].y()) +
+                      "] nearly on the line of its neighbours";
+        split.pieces.clear();
+        return split;
+      }
+    for (std::size_t a = 0; a < piece.size(); ++a)
+      for (std::size_t b = a + 1; b < piece.size(); ++b)
+        if ((piece[b] - piece[a]).norm() < min_length) {
+          split.error = a_polygon + " whose convex pieces have no two vertices closer than " +
+                        metres_text(min_length) + " m (Box2D welds them), got two " +
+                        metres_text((piece[b] - piece[a]).norm()) + " m apart, at [" +
+                        metres_text(piece[a].x()) + ", " + metres_text(piece[a].y()) +
+                        "] (do two corners nearly meet?)";
+          split.pieces.clear();
+          return split;
+        }
+    const double piece_area = polygon_area(piece);
+    if (piece_area < min_area) {
+      split.error = a_polygon + " that splits into convex pieces of at least " +
+                    metres_text(min_area) + " m^2, got a piece of " + metres_text(piece_area) +
+                    " m^2 (are some vertices nearly collinear?)";
+      split.pieces.clear();
+      return split;
+    }
   }
   return split;
+}
+
+std::string convex_piece_problem(const std::vector<Vector2d>& vertices, std::string_view what) {
+  const PolygonSplit split = split_polygon(vertices, what);
+  if (!split.error.empty()) return split.error;
+  const std::string a_polygon = "expected a convex " + std::string(what);
+  if (vertices.size() > static_cast<std::size_t>(kMaxPieceVertices))
+    return a_polygon + " with at most 8 vertices (Box2D's limit), got " +
+           std::to_string(vertices.size());
+  if (split.pieces.size() != 1) return a_polygon + ", got a concave one";
+  if (split.pieces[0].size() != vertices.size())
+    return a_polygon + " without collinear vertices (Box2D drops them), got " +
+           std::to_string(vertices.size()) + " vertices of which " +
+           std::to_string(split.pieces[0].size()) + " are corners";
+  return {};
 }
 
 std::optional<double> ray_circle_entry(const Vector2d& center, double radius,
@@ -347,18 +444,6 @@ void PieceGrid::query(const Aabb& box, std::vector<int>& out) const {
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
     out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
   }
-}
-
-ObstacleIndex::ObstacleIndex(std::vector<ConvexPiece> pieces, double cell)
-    : pieces_(std::move(pieces)), grid_(pieces_, cell) {}
-
-bool ObstacleIndex::is_clear(const ConvexPiece& footprint, double margin) const {
-  const Eigen::Vector2d pad(margin, margin);
-  std::vector<int> candidates;
-  grid_.query({footprint.bounds.min - pad, footprint.bounds.max + pad}, candidates);
-  for (int p : candidates)
-    if (separation(footprint, pieces_[static_cast<std::size_t>(p)]) < margin) return false;
-  return true;
 }
 
 }  // namespace swarmbox

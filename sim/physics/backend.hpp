@@ -63,8 +63,8 @@ class Backend {
 };
 
 /// The backend the scenario asks for (`physics`): kinematic/kinematic_backend.hpp or
-/// box2d/box2d_backend.hpp. Throws InputError when robots overlap each other or an obstacle at
-/// the start (box2d).
+/// box2d/box2d_backend.hpp. The scenario must be valid (the loader's validate_scenario: e.g. no
+/// robots overlapping at the start for box2d).
 std::unique_ptr<Backend> make_backend(const Scenario& scenario);
 
 }  // namespace swarmbox

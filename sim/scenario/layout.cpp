@@ -11,7 +11,7 @@
 #include "sim/base/number_text.hpp"
 #include "sim/base/random.hpp"
 #include "sim/geometry/spatial_grid.hpp"
-#include "sim/scenario/obstacle_geometry.hpp"
+#include "sim/scenario/scenario_geometry.hpp"
 
 namespace swarmbox {
 

@@ -3,11 +3,14 @@
 // layout.hpp, and write_scenario_yaml is in scenario_yaml_writer.cpp.
 //
 // Loading is four stages: check the bytes are text -> parse YAML -> apply `--set` overrides onto
-// the node tree -> read and validate every section, collecting all problems -> expand
-// robots.generate. The sanity limits below are documented in scenarios/README.md.
+// the node tree -> read and validate every section, collecting all problems -> check what a
+// backend would build (scenario_geometry.hpp's validate_scenario: the robot model, the obstacle
+// pieces, the arena walls; robots.generate expanded; for box2d the start overlaps), each problem
+// at the key it is about. The sanity limits below are documented in scenarios/README.md.
 #include "sim/scenario/scenario_yaml.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -23,7 +26,7 @@
 #include "sim/base/errors.hpp"
 #include "sim/base/number_text.hpp"
 #include "sim/scenario/layout.hpp"
-#include "sim/scenario/obstacle_geometry.hpp"
+#include "sim/scenario/scenario_geometry.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 
 namespace swarmbox {
@@ -50,7 +53,6 @@ constexpr std::size_t kMaxFootprintVertices = 8;  ///< Box2D's b2_maxPolygonVert
 constexpr double kMaxRobotSize = 100.0;           ///< robot radius, wheel base, footprint, m
 constexpr double kMaxSpeed = 1000.0;              ///< m/s
 constexpr std::size_t kMaxFileBytes = 256u * 1024 * 1024;
-constexpr double kMinPolygonArea = 1e-9;  ///< m^2
 
 constexpr Physics kPhysics[] = {Physics::box2d, Physics::kinematic};
 constexpr Law kLaws[] = {Law::rendezvous, Law::formation, Law::formation_travel, Law::invariant};
@@ -115,6 +117,20 @@ std::optional<Field> lookup(const std::optional<Field>& parent, std::string_view
                child.IsNull() || child.Mark().is_null() ? parent->mark : child.Mark()};
 }
 
+/// Item `index` of a sequence, marked as yaml::items marks it.
+std::optional<Field> item_at(const Field& sequence, std::size_t index) {
+  if (!sequence.node.IsSequence() || index >= sequence.node.size()) return std::nullopt;
+  const YAML::Node& list = sequence.node;
+  const YAML::Node item = list[index];
+  return Field{item, sequence.path + "." + std::to_string(index),
+               item.IsNull() || item.Mark().is_null() ? sequence.mark : item.Mark()};
+}
+
+/// The value at a key path ("obstacles.2.polygon"), or, when the file leaves it out, its
+/// nearest ancestor's place with the whole path (a default that is wrong, e.g.
+/// arena.wall_thickness).
+Field field_at(const Field& top, const std::string& path);
+
 /// The scenario name becomes the output folder out/<name>/, so it must be a plain folder name.
 bool is_usable_name(const std::string& name) {
   if (name.empty() || name == "." || name == "..") return false;
@@ -126,9 +142,12 @@ bool is_usable_name(const std::string& name) {
 // ---------------------------------------------------------------------------------------------
 // Sections
 
+/// A list of [x, y] vertices within the sanity limits; whether they make a polygon a backend can
+/// build (simple, not flat, ...) is validate_scenario's question: the split_polygon the world
+/// uses.
 void read_polygon_vertices(Problems& problems, const Field& field,
                            std::vector<Eigen::Vector2d>& out, std::size_t max_vertices,
-                           double max_coordinate, bool require_convex, std::string_view what) {
+                           double max_coordinate, std::string_view what) {
   if (!field.node.IsSequence()) {
     problems.report(field, "expected a list of [x, y] vertices, got " + yaml::describe(field.node));
     return;
@@ -148,22 +167,6 @@ void read_polygon_vertices(Problems& problems, const Field& field,
                                std::to_string(vertices.size()));
     return;
   }
-  if (std::abs(polygon_signed_area(vertices)) < kMinPolygonArea) {
-    problems.report(field, "expected a " + std::string(what) + " with a non-zero area, got area " +
-                               number_text(std::abs(polygon_signed_area(vertices))) +
-                               " (are the vertices collinear?)");
-    return;
-  }
-  if (!polygon_is_simple(vertices)) {
-    problems.report(field, "expected a " + std::string(what) +
-                               " whose edges do not cross, got a self-intersecting polygon "
-                               "(list the vertices in order around the boundary)");
-    return;
-  }
-  if (require_convex && !polygon_is_convex(vertices)) {
-    problems.report(field, "expected a convex " + std::string(what) + ", got a concave one");
-    return;
-  }
   out = std::move(vertices);
 }
 
@@ -180,7 +183,7 @@ void read_model(const MapReader& m, RobotModel& model) {
         footprint->node.IsNull() || (footprint->node.IsSequence() && footprint->node.size() == 0);
     if (!empty)
       read_polygon_vertices(m.problems(), *footprint, model.footprint, kMaxFootprintVertices,
-                            kMaxRobotSize, /*require_convex=*/true, "footprint polygon");
+                            kMaxRobotSize, "footprint polygon");
   }
 }
 
@@ -455,7 +458,7 @@ void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bo
   } else if (const auto polygon = m.get("polygon")) {
     obstacle.shape = ObstacleShape::polygon;
     read_polygon_vertices(problems, *polygon, obstacle.vertices, kMaxPolygonVertices,
-                          kMaxCoordinate, /*require_convex=*/false, "polygon");
+                          kMaxCoordinate, "polygon");
   }
   ok = problems.count() == before;
 }
@@ -596,28 +599,59 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
     problems.report(at, "expected 0 (every control step) or a period >= dt = " + number_text(s.dt) +
                             ", got " + number_text(s.sensor.period));
   }
+  // What a backend would build, once the placement input reads cleanly: validate_scenario's two
+  // halves, shape_problems and start_overlaps, with robots.generate expanded between them.
+  const std::size_t before_checks = problems.count();
   if (placement_ok && s.arena.enabled && !s.generate) {
     const double r = robot_bounding_radius(s.model);
     const auto poses = lookup(top.get("robots"), "poses");
-    const auto pose_items = poses ? yaml::items(*poses) : std::vector<Field>{};
-    for (std::size_t k = 0; k < s.poses.size() && k < pose_items.size(); ++k) {
+    for (std::size_t k = 0; k < s.poses.size(); ++k) {
       const Pose& p = s.poses[k];
       if (p.x - r < s.arena.min.x() || p.x + r > s.arena.max.x() || p.y - r < s.arena.min.y() ||
           p.y + r > s.arena.max.y())
-        problems.report(pose_items[k],
-                        "robot " + std::to_string(k) + " at (" + number_text(p.x) + ", " +
-                            number_text(p.y) + ") does not fit inside the arena " +
-                            vec2_text(s.arena.min) + " to " + vec2_text(s.arena.max));
+        if (const auto item = poses ? item_at(*poses, k) : std::nullopt)
+          problems.report_whole(*item,
+                                "robot " + std::to_string(k) + " at (" + number_text(p.x) + ", " +
+                                    number_text(p.y) + ") does not fit inside the arena " +
+                                    vec2_text(s.arena.min) + " to " + vec2_text(s.arena.max));
     }
   }
-
-  // robots.generate -> poses, once the rest of the placement input is known to be valid.
-  if (placement_ok && s.generate) {
-    try {
-      s.poses = generate_poses(*s.generate, s.model, s.obstacles, s.arena, s.seed);
-    } catch (const InputError& error) {
-      problems.report(lookup(top.get("robots"), "generate").value_or(place_of("robots")),
-                      error.what());
+  // Each problem at the value it is about; `closing` (start_overlaps' "... and N more" at the
+  // list itself) goes after the last one listed.
+  const auto report_problems = [&](const std::vector<ScenarioProblem>& found, bool closing) {
+    std::optional<Field> last;  // emplaced, never assigned (see field_at)
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      const ScenarioProblem& problem = found[k];
+      if (closing && last && k + 1 == found.size()) {
+        if (problems.set_by_override(last->path))
+          problems.report_whole(field_at(top_field, problem.path), problem.what);
+        else
+          problems.report(last->mark, problem.path, problem.what);
+        break;
+      }
+      // A pair of robots is named where one of them came from a --set, if only one did.
+      const bool at_other = !problem.other.empty() && !problems.set_by_override(problem.path) &&
+                            problems.set_by_override(problem.other);
+      last.emplace(field_at(top_field, at_other ? problem.other : problem.path));
+      problems.report_whole(*last, problem.what);
+    }
+  };
+  if (placement_ok) {
+    const std::vector<ScenarioProblem> shapes = shape_problems(s);
+    report_problems(shapes, false);
+    // robots.generate -> poses, among obstacles that can be built.
+    if (shapes.empty() && s.generate) {
+      try {
+        s.poses = generate_poses(*s.generate, s.model, s.obstacles, s.arena, s.seed);
+      } catch (const InputError& error) {
+        problems.report(lookup(top.get("robots"), "generate").value_or(place_of("robots")),
+                        error.what());
+      }
+    }
+    if (problems.count() == before_checks && s.physics == Physics::box2d) {
+      const std::vector<ScenarioProblem> overlaps = start_overlaps(s, scenario_pieces(s));
+      const bool closing = !overlaps.empty() && overlaps.back().what.starts_with("... and ");
+      report_problems(overlaps, closing);
     }
   }
   return s;
@@ -780,6 +814,22 @@ std::optional<std::size_t> parse_index(const std::string& text) {
   return value;
 }
 
+Field field_at(const Field& top, const std::string& path) {
+  // Fields are re-made, never assigned: assigning a YAML::Node would change the tree.
+  std::optional<Field> at(top);
+  for (const std::string& part : split_path(path)) {
+    std::optional<Field> next;
+    if (at->node.IsSequence()) {
+      if (const auto index = parse_index(part)) next = item_at(*at, *index);
+    } else {
+      next = lookup(at, part);
+    }
+    if (!next) break;
+    at.emplace(*next);
+  }
+  return Field{at->node, path, at->mark};
+}
+
 /// Puts the override's value into the tree at its path, creating the maps it needs (a scalar in
 /// the way, such as `graph: ring` under `--set graph.k_nearest=3`, is replaced by a map).
 void apply_override(YAML::Node& root, const Override& override_, Problems& problems) {
@@ -895,6 +945,7 @@ Scenario load(const std::string& text, const std::string& display_name,
   // Stage 4: read, validate and expand robots.generate.
   Scenario scenario = read_scenario(problems, root, default_name);
   problems.throw_if_any();
+  assert(validate_scenario(scenario).empty());  // what the world builders assert
   scenario.source = display_name;
   return scenario;
 }

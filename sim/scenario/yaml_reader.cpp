@@ -86,9 +86,25 @@ int Problems::override_index(const std::string& label) const {
   return static_cast<int>(overrides_.size());  // being applied right now
 }
 
+const Problems::OverrideSource* Problems::override_touching(const std::string& path) const {
+  if (const OverrideSource* source = override_for(path)) return source;
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it)
+    if (path_within(it->path, path)) return &*it;
+  return nullptr;
+}
+
 void Problems::report(const YAML::Mark& mark, const std::string& path, const std::string& what) {
+  add_entry(override_for(path), mark, path, what);
+}
+
+void Problems::report_whole(const Field& where, const std::string& what) {
+  add_entry(override_touching(where.path), where.mark, where.path, what);
+}
+
+void Problems::add_entry(const OverrideSource* source, const YAML::Mark& mark,
+                         const std::string& path, const std::string& what) {
   const std::string key = path.empty() ? std::string() : path + ": ";
-  if (const OverrideSource* source = override_for(path)) {
+  if (source) {
     entries_.push_back(
         {1, override_index(source->label), 0, entries_.size(), source->label + ": " + key + what});
   } else if (mark.is_null()) {

@@ -39,6 +39,12 @@ class Problems {
 
   void report(const Field& where, const std::string& what) { report(where.mark, where.path, what); }
   void report(const YAML::Mark& mark, const std::string& path, const std::string& what);
+  /// Like report, for a problem of the value as a whole (a pose that overlaps another robot):
+  /// when an override set the value or any part of it (`--set robots.poses.3.0=1`), that
+  /// override is named.
+  void report_whole(const Field& where, const std::string& what);
+  /// Whether an override set the value at `path`, or any part of it.
+  bool set_by_override(const std::string& path) const { return override_touching(path); }
   /// A problem of an override itself (e.g. an index past the end of a list).
   void report_override(const std::string& label, const std::string& path, const std::string& what);
   /// A problem of the whole file (no key path), e.g. "expected a map, got a list".
@@ -64,6 +70,10 @@ class Problems {
     std::string text;
   };
   const OverrideSource* override_for(const std::string& path) const;
+  /// override_for, or else the last override of a part of `path`.
+  const OverrideSource* override_touching(const std::string& path) const;
+  void add_entry(const OverrideSource* source, const YAML::Mark& mark, const std::string& path,
+                 const std::string& what);
   /// Position of an override in the command line, so its problems are listed in that order.
   int override_index(const std::string& label) const;
 

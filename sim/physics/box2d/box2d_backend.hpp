@@ -20,7 +20,7 @@ inline constexpr double kMaxPhysicsStep = 0.01;
 
 class Box2dBackend final : public Backend {
  public:
-  /// Throws InputError (see Box2dWorld). Control periods are cut into substeps of at most
+  /// For a valid scenario (see Box2dWorld). Control periods are cut into substeps of at most
   /// max_physics_step seconds.
   explicit Box2dBackend(const Scenario& scenario, double max_physics_step = kMaxPhysicsStep);
 
@@ -45,8 +45,8 @@ class Box2dBackend final : public Backend {
   std::vector<double> last_angle_;  ///< Box2D angle at the last refresh, rad
 };
 
-/// Box2D world: dynamic robot bodies with force-limited wheels among static obstacles.
-/// Throws InputError when robots overlap each other or an obstacle at the start.
+/// Box2D world: dynamic robot bodies with force-limited wheels among static obstacles. The
+/// scenario must be valid (validate_scenario: e.g. no robots overlapping at the start).
 std::unique_ptr<Backend> make_box2d_backend(const Scenario& scenario);
 
 }  // namespace swarmbox

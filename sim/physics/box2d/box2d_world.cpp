@@ -1,11 +1,11 @@
 #include "sim/physics/box2d/box2d_world.hpp"
 
+#include <cassert>
 #include <cmath>
 #include <mutex>
 #include <numbers>
-#include <string>
+#include <span>
 
-#include "sim/base/errors.hpp"
 #include "sim/physics/box2d/box2d_convert.hpp"
 
 namespace swarmbox {
@@ -14,38 +14,6 @@ namespace {
 
 /// Surface friction of every fixture (sliding along a wall or another robot), 1.
 constexpr float kSurfaceFriction = 0.3f;
-
-std::string where(const Scenario& scenario, const std::string& key) {
-  return scenario.source.empty() ? key : scenario.source + ": " + key;
-}
-
-void check_model(const Scenario& scenario) {
-  const RobotModel& m = scenario.model;
-  const std::string key = where(scenario, "robots.model");
-  std::vector<std::string> problems;
-  auto positive = [&](double value, const char* name, const char* unit) {
-    if (!(value > 0.0) || !std::isfinite(value))
-      problems.push_back(key + "." + name + ": must be a finite number > 0 " + unit);
-  };
-  positive(m.radius, "radius", "m");
-  positive(m.wheel_base, "wheel_base", "m");
-  positive(m.mass, "mass", "kg");
-  positive(m.max_wheel_speed, "max_wheel_speed", "m/s");
-  positive(m.max_wheel_force, "max_wheel_force", "N");
-  if (!(m.lateral_friction >= 0.0) || !std::isfinite(m.lateral_friction))
-    problems.push_back(key + ".lateral_friction: must be a finite number >= 0");
-  if (!m.footprint.empty()) {
-    const PolygonSplit split = split_polygon(m.footprint);
-    if (!split.error.empty())
-      problems.push_back(key + ".footprint: " + split.error);
-    else if (split.pieces.size() != 1 || split.pieces[0].size() != m.footprint.size())
-      problems.push_back(key +
-                         ".footprint: must be a convex polygon of 3 to 8 vertices (no collinear "
-                         "vertices), got " +
-                         std::to_string(m.footprint.size()) + " vertices");
-  }
-  if (!problems.empty()) throw InputError(problems);
-}
 
 b2PolygonShape polygon_shape(const ConvexPiece& piece, const b2Vec2& origin) {
   b2Vec2 points[kMaxPieceVertices];
@@ -69,10 +37,11 @@ void ContactCounter::BeginContact(b2Contact* contact) {
 
 Box2dWorld::Box2dWorld(const Scenario& scenario) {
   box2d_warm_up();  // before any world of this process steps, on whichever thread comes first
-  check_model(scenario);
+  // The loader (or check_scenario, for a scenario built in code) has refused everything that
+  // cannot be built or that overlaps at the start; here that is an internal invariant.
+  assert(shape_problems(scenario).empty());
   pieces_ = scenario_pieces(scenario);
-  if (const auto problems = start_overlaps(scenario, pieces_); !problems.empty())
-    throw InputError(problems);
+  assert(start_overlaps(scenario, pieces_).empty());
 
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetContactListener(&contacts_);
@@ -118,12 +87,8 @@ Box2dWorld::Box2dWorld(const Scenario& scenario) {
   if (!model.footprint.empty()) {
     const ConvexPiece local = robot_footprint(model, Pose{});
     footprint = polygon_shape(local, b2Vec2(0.0f, 0.0f));
-    area = 0.0;
-    for (int i = 0; i < local.vertex_count; ++i) {
-      const auto& a = local.vertices[static_cast<std::size_t>(i)];
-      const auto& b = local.vertices[static_cast<std::size_t>((i + 1) % local.vertex_count)];
-      area += 0.5 * (a.x() * b.y() - a.y() * b.x());
-    }
+    area = polygon_area(
+        std::span(local.vertices.data(), static_cast<std::size_t>(local.vertex_count)));
   }
   b2FixtureDef robot_fixture;
   robot_fixture.shape = model.footprint.empty() ? static_cast<const b2Shape*>(&circle)

@@ -32,8 +32,8 @@ class ContactCounter : public b2ContactListener {
 
 class Box2dWorld {
  public:
-  /// Builds the world. Throws InputError for bad obstacles, a bad robot model, or robots that
-  /// overlap each other, an obstacle or a wall at the start (each named).
+  /// Builds the world of a valid scenario: one the loader returned, or one check_scenario
+  /// accepts (a bad model or obstacle, or robots overlapping at the start, are asserted away).
   explicit Box2dWorld(const Scenario& scenario);
   ~Box2dWorld();
   Box2dWorld(const Box2dWorld&) = delete;

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "sim/geometry/geometry.hpp"
 #include "sim/physics/box2d/box2d_convert.hpp"
 
 namespace swarmbox {
@@ -50,10 +51,6 @@ Frame frame_of(const b2Body& body) {
   f.velocity =
       to_eigen(body.GetLinearVelocity()) + f.omega * Eigen::Vector2d(-f.offset.y(), f.offset.x());
   return f;
-}
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// sim/geometry: polygon splitting, ray entry, separation, the piece grid and the point grid (no
-// Box2D needed).
+// sim/geometry: polygon predicates and splitting, ray entry, separation, the piece grid and the
+// point grid; the scenario's pieces and what validates them (no Box2D needed).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -18,22 +18,84 @@ namespace {
 using Eigen::Vector2d;
 
 double area(const std::vector<Vector2d>& v) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Vector2d& a = v[i];
-    const Vector2d& b = v[(i + 1) % v.size()];
-    twice += a.x() * b.y() - a.y() * b.x();
-  }
-  return 0.5 * twice;
+  return polygon_area(v);
 }
 
 bool convex_ccw(const std::vector<Vector2d>& v) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Vector2d e1 = v[(i + 1) % v.size()] - v[i];
     const Vector2d e2 = v[(i + 2) % v.size()] - v[(i + 1) % v.size()];
-    if (e1.x() * e2.y() - e1.y() * e2.x() <= 0) return false;
+    if (cross(e1, e2) <= 0) return false;
   }
   return true;
+}
+
+TEST(PolygonPredicates, AreaContainmentAndSegmentDistance) {
+  const std::vector<Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Vector2d> arrow = {{0, 0}, {4, 0}, {4, 4}, {2, 1}, {0, 4}};
+  EXPECT_DOUBLE_EQ(polygon_area(square), 1.0);
+  EXPECT_DOUBLE_EQ(area({{0, 0}, {0, 1}, {1, 1}, {1, 0}}), -1.0);  // clockwise
+  EXPECT_DOUBLE_EQ(cross({1, 0}, {0, 1}), 1.0);
+  EXPECT_TRUE(polygon_contains(arrow, {1, 1}));
+  EXPECT_FALSE(polygon_contains(arrow, {2, 3}));
+  EXPECT_DOUBLE_EQ(segment_distance({0, 2}, {-1, 0}, {1, 0}), 2.0);
+  EXPECT_DOUBLE_EQ(segment_distance({4, 4}, {-1, 0}, {1, 0}), 5.0);
+  EXPECT_DOUBLE_EQ(segment_distance({3, 4}, {0, 0}, {0, 0}), 5.0);  // a point
+}
+
+// The loader's polygon checks (once in sim/scenario/obstacle_geometry) are split_polygon's.
+TEST(PolygonPredicates, SimpleAndConvexAreWhatSplitPolygonSays) {
+  const std::vector<Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Vector2d> bowtie = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  const std::vector<Vector2d> arrow = {{0, 0}, {4, 0}, {4, 4}, {2, 1}, {0, 4}};
+  const std::vector<Vector2d> repeated = {{0, 0}, {1, 0}, {1, 0}, {0, 1}};
+  const std::vector<Vector2d> pinched = {{0, 0}, {2, 0}, {1, 0}, {1, 1}};  // folds back on itself
+  EXPECT_TRUE(split_polygon(square).error.empty());
+  EXPECT_TRUE(convex_piece_problem(square, "footprint polygon").empty());
+  EXPECT_FALSE(split_polygon(bowtie).error.empty());
+  EXPECT_TRUE(split_polygon(arrow).error.empty());
+  EXPECT_EQ(convex_piece_problem(arrow, "footprint polygon"),
+            "expected a convex footprint polygon, got a concave one");
+  EXPECT_FALSE(split_polygon(repeated).error.empty());
+  EXPECT_FALSE(split_polygon(pinched).error.empty());
+  // Box2D takes a footprint vertex for vertex: a vertex on a straight edge is refused.
+  EXPECT_NE(convex_piece_problem({{0, 0}, {0.5, 0}, {1, 0}, {1, 1}, {0, 1}}, "footprint polygon")
+                .find("without collinear vertices"),
+            std::string::npos);
+  EXPECT_NE(convex_piece_problem(bowtie, "footprint polygon")
+                .find("expected a footprint polygon whose edges do not cross"),
+            std::string::npos);
+}
+
+TEST(PolygonPredicates, FlatnessIsRelativeToThePolygonsSize) {
+  // The same shape at any (large enough) scale is the same verdict: flatness has no unit.
+  for (const double scale : {1e2, 1e3, 1e4}) {
+    SCOPED_TRACE(scale);
+    const std::vector<Vector2d> sliver = {{0, 0}, {scale, 0}, {0.5 * scale, 1e-6 * scale}};
+    const std::vector<Vector2d> thin = {{0, 0}, {scale, 0}, {0.5 * scale, 1e-5 * scale}};
+    EXPECT_NE(split_polygon(sliver).error.find("non-zero area"), std::string::npos);
+    EXPECT_TRUE(split_polygon(thin).error.empty()) << split_polygon(thin).error;
+  }
+  // Each piece as well as the whole: a thin notch cut into a large square.
+  const std::vector<Vector2d> notched = {{0, 0},   {50, 0},    {50.01, 90}, {50.02, 0},
+                                         {100, 0}, {100, 100}, {0, 100}};
+  EXPECT_TRUE(split_polygon(notched).error.empty()) << split_polygon(notched).error;
+}
+
+TEST(PolygonPredicates, BoxTwoDsAbsoluteLimits) {
+  // Vertices Box2D would weld.
+  EXPECT_NE(split_polygon({{0, 0}, {0.004, 0}, {0.002, 0.003}}).error.find("shorter than 0.005 m"),
+            std::string::npos);
+  // A piece Box2D aborts on (b2PolygonShape::Set asserts an area above 1.2e-7 m^2).
+  EXPECT_EQ(split_polygon({{0, 0}, {1, 0}, {0.5, 1e-7}}).error,
+            "expected a polygon with a non-zero area, got only 5e-08 m^2 for a polygon 1 m across "
+            "(at least 1e-06 m^2: Box2D's floats cannot tell thinner from flat)");
+  EXPECT_TRUE(split_polygon({{0, 0}, {1, 0}, {0.5, 1e-5}}).error.empty());
+  // A vertex a hair above another edge: the edges do not touch, but every split has a sliver.
+  EXPECT_NE(split_polygon({{0, 0}, {4, 0}, {4, 4}, {2, 1e-13}, {0, 4}})
+                .error.find("got one whose every split has a thinner sliver"),
+            std::string::npos);
+  EXPECT_TRUE(split_polygon({{0, 0}, {4, 0}, {4, 4}, {2, 0.01}, {0, 4}}).error.empty());
 }
 
 TEST(SplitPolygon, LargeConvexPolygonBecomesAFanOfAtMostEightVertices) {
@@ -73,11 +135,11 @@ TEST(SplitPolygon, NonConvexPolygonIsEarClippedIntoTriangles) {
 }
 
 TEST(SplitPolygon, RejectsSelfIntersectingAndDegeneratePolygons) {
-  EXPECT_NE(split_polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).error.find("not simple"),
+  EXPECT_NE(split_polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}).error.find("self-intersecting"),
             std::string::npos);
-  EXPECT_NE(split_polygon({{0, 0}, {1, 0}, {2, 0}}).error.find("no area"), std::string::npos);
+  EXPECT_NE(split_polygon({{0, 0}, {1, 0}, {2, 0}}).error.find("non-zero area"), std::string::npos);
   EXPECT_NE(split_polygon({{0, 0}, {1, 0}}).error.find("at least 3"), std::string::npos);
-  EXPECT_NE(split_polygon({{0, 0}, {1, 0}, {1, 0.001}, {0, 1}}).error.find("closer than"),
+  EXPECT_NE(split_polygon({{0, 0}, {1, 0}, {1, 0.001}, {0, 1}}).error.find("shorter than 0.005 m"),
             std::string::npos);
 }
 
@@ -152,10 +214,28 @@ TEST(ScenarioPieces, BadArenaIsAnInputError) {
   scenario.arena.enabled = true;
   scenario.arena.min = {1, 1};
   scenario.arena.max = {0, 2};
-  EXPECT_THROW(scenario_pieces(scenario), InputError);
+  EXPECT_THROW(check_scenario(scenario), InputError);
+  const auto problems = arena_problems(scenario.arena);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].path, "arena.max");
+  scenario.arena.max = {2, 2};
+  scenario.arena.wall_thickness = 0.001;
+  try {
+    check_scenario(scenario);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    ASSERT_EQ(error.messages().size(), 1u);
+    EXPECT_EQ(error.messages()[0].rfind("x.yaml: arena.wall_thickness: expected walls at least "
+                                        "0.005 m thick",
+                                        0),
+              0u)
+        << error.messages()[0];
+  }
 }
 
-TEST(ObstacleIndex, TellsClearPlacementsFromBlockedOnes) {
+// What robots.generate and the start-overlap check ask of a placement (ObstacleIndex asked it
+// once): the footprint keeps a margin from every obstacle and wall.
+TEST(ScenarioPieces, TellClearPlacementsFromBlockedOnes) {
   Scenario scenario;
   Obstacle box;
   box.shape = ObstacleShape::box;
@@ -165,12 +245,64 @@ TEST(ObstacleIndex, TellsClearPlacementsFromBlockedOnes) {
   scenario.arena.enabled = true;
   scenario.arena.min = {-10, -10};
   scenario.arena.max = {10, 10};
-  const ObstacleIndex index(scenario_pieces(scenario));
-  EXPECT_TRUE(index.is_clear(make_circle_piece({1.3, 0}, 0.2)));
-  EXPECT_FALSE(index.is_clear(make_circle_piece({1.3, 0}, 0.2), 0.2));
-  EXPECT_FALSE(index.is_clear(make_circle_piece({1.1, 0}, 0.2)));
-  EXPECT_FALSE(index.is_clear(make_circle_piece({9.9, 5}, 0.2)));  // in the right wall
-  EXPECT_TRUE(index.is_clear(make_circle_piece({5, 5}, 0.2), 1.0));
+  scenario.model.radius = 0.2;
+  // robots.generate keeps the centre signed_distance >= radius + margin from each obstacle.
+  const auto clear = [&](const Vector2d& p, double margin) {
+    return signed_distance(box, p) - scenario.model.radius >= margin;
+  };
+  EXPECT_TRUE(clear({1.3, 0}, 0.0));
+  EXPECT_FALSE(clear({1.3, 0}, 0.2));
+  EXPECT_FALSE(clear({1.1, 0}, 0.0));
+  EXPECT_TRUE(clear({5, 5}, 1.0));
+  // The start check finds the same through the pieces, walls included.
+  const auto pieces = scenario_pieces(scenario);
+  scenario.poses = {{1.3, 0, 0}, {0, 1.1, 0}, {9.9, 5, 0}, {5, 5, 0}};
+  const auto problems = start_overlaps(scenario, pieces);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].path, "robots.poses.1");
+  EXPECT_EQ(problems[0].what, "robot 1 overlaps obstacles.0 (box) at the start (0.10 m deep)");
+  EXPECT_EQ(problems[1].path, "robots.poses.2");
+  EXPECT_EQ(problems[1].what, "robot 2 overlaps the arena's right wall at the start (0.10 m deep)");
+}
+
+TEST(ScenarioValidation, CodeBuiltScenariosAreCheckedLikeFiles) {
+  Scenario scenario;
+  scenario.poses = {{0, 0, 0}, {0.1, 0, 0}};
+  scenario.physics = Physics::kinematic;  // kinematic robots may overlap
+  EXPECT_TRUE(validate_scenario(scenario).empty());
+  scenario.physics = Physics::box2d;
+  const auto problems = validate_scenario(scenario);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].path, "robots.poses.0");
+  EXPECT_EQ(problems[0].other, "robots.poses.1");
+  EXPECT_EQ(problems[0].what, "robots 0 and 1 overlap at the start (distance 0.10 m < 0.40 m)");
+  // Shapes come first: a bad obstacle is named whatever the physics, and the overlaps wait.
+  Obstacle bowtie;
+  bowtie.shape = ObstacleShape::polygon;
+  bowtie.vertices = {{5, 5}, {6, 6}, {6, 5}, {5, 6}};
+  scenario.obstacles.push_back(bowtie);
+  scenario.model.footprint = {{0.1, 0}, {0.1, 0.0}, {0, 0.1}};
+  for (const Physics physics : {Physics::kinematic, Physics::box2d}) {
+    scenario.physics = physics;
+    const auto shapes = validate_scenario(scenario);
+    ASSERT_EQ(shapes.size(), 2u);
+    EXPECT_EQ(shapes[0].path, "robots.model.footprint");
+    EXPECT_EQ(shapes[1].path, "obstacles.0.polygon");
+  }
+}
+
+TEST(ScenarioValidation, StartOverlapsStopListingAfterTwenty) {
+  Scenario scenario;
+  for (int i = 0; i < 30; ++i) scenario.poses.push_back({0.3 * i, 0, 0});  // each overlaps the next
+  const auto problems = start_overlaps(scenario, {});
+  ASSERT_EQ(problems.size(), 21u);
+  EXPECT_EQ(problems[19].path, "robots.poses.19");
+  EXPECT_EQ(problems[20].path, "robots.poses");
+  EXPECT_EQ(problems[20].what, "... and 9 more overlaps at the start");
+  // Generated robots have no pose of their own in the file: robots.generate is named.
+  scenario.generate = GenerateSpec{};
+  for (const ScenarioProblem& problem : start_overlaps(scenario, {}))
+    EXPECT_EQ(problem.path, "robots.generate");
 }
 
 // ---------------------------------------------------------------------------------------------

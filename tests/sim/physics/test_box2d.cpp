@@ -1,4 +1,5 @@
-// The box2d backend: DiffDrive wheels on Box2D bodies, contacts, start-overlap errors.
+// The box2d backend: DiffDrive wheels on Box2D bodies, contacts; what a box2d world refuses to
+// build (start overlaps, bad obstacles and footprints), which check_scenario reports.
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -10,6 +11,7 @@
 #include "sim/base/errors.hpp"
 #include "sim/physics/box2d/box2d_backend.hpp"
 #include "sim/physics/box2d/box2d_convert.hpp"
+#include "sim/scenario/scenario_geometry.hpp"
 
 namespace swarmbox {
 namespace {
@@ -218,14 +220,12 @@ TEST(Box2dContacts, AJammedClusterPenetratesAboutTheSlop) {
 
 TEST(Box2dStart, OverlappingRobotsAreNamed) {
   try {
-    Box2dBackend backend(scenario_with({{0, 0, 0}, {5, 5, 0}, {0.3, 0, 0}}));
+    check_scenario(scenario_with({{0, 0, 0}, {5, 5, 0}, {0.3, 0, 0}}));
     FAIL() << "no error";
   } catch (const InputError& error) {
     ASSERT_EQ(error.messages().size(), 1u);
-    EXPECT_NE(error.messages()[0].find("robots 0 and 2 overlap at the start (distance 0.30 m < "
-                                       "0.40 m)"),
-              std::string::npos)
-        << error.messages()[0];
+    EXPECT_EQ(error.messages()[0],
+              "robots.poses.0: robots 0 and 2 overlap at the start (distance 0.30 m < 0.40 m)");
   }
 }
 
@@ -239,13 +239,14 @@ TEST(Box2dStart, RobotInsideAnObstacleOrWallIsNamed) {
   scenario.arena.min = {-10, -10};
   scenario.arena.max = {10, 10};
   try {
-    Box2dBackend backend(scenario);
+    check_scenario(scenario);
     FAIL() << "no error";
   } catch (const InputError& error) {
     ASSERT_EQ(error.messages().size(), 2u);
-    EXPECT_NE(error.messages()[0].find("robot 1 overlaps obstacles[0] (circle)"), std::string::npos)
+    EXPECT_NE(error.messages()[0].find("robots.poses.1: robot 1 overlaps obstacles.0 (circle)"),
+              std::string::npos)
         << error.messages()[0];
-    EXPECT_NE(error.messages()[1].find("robot 2 overlaps the arena's right wall"),
+    EXPECT_NE(error.messages()[1].find("robots.poses.2: robot 2 overlaps the arena's right wall"),
               std::string::npos)
         << error.messages()[1];
   }
@@ -260,7 +261,7 @@ TEST(Box2dStart, TenThousandTouchingRobotsAreFineAndOneIntruderIsFound) {
   scenario.poses.push_back({0.4 * 50 + 0.1, 0.4 * 50, 0.0});
   const auto problems = start_overlaps(scenario, {});
   ASSERT_EQ(problems.size(), 2u);  // it touches two neighbours
-  EXPECT_NE(problems[0].find("and 10000 overlap"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[0].what.find("and 10000 overlap"), std::string::npos) << problems[0].what;
 }
 
 TEST(Box2dStart, BadObstaclesAreNamed) {
@@ -274,14 +275,16 @@ TEST(Box2dStart, BadObstaclesAreNamed) {
   flat.size = {0.0, 1.0};
   scenario.obstacles = {bowtie, flat};
   try {
-    Box2dBackend backend(scenario);
+    check_scenario(scenario);
     FAIL() << "no error";
   } catch (const InputError& error) {
     ASSERT_EQ(error.messages().size(), 2u);
-    EXPECT_NE(error.messages()[0].find("obstacles[0].vertices: the polygon is not simple"),
+    EXPECT_NE(error.messages()[0].find("obstacles.0.polygon: expected a polygon whose edges do not "
+                                       "cross, got a self-intersecting polygon"),
               std::string::npos)
         << error.messages()[0];
-    EXPECT_NE(error.messages()[1].find("obstacles[1]: a box needs"), std::string::npos)
+    EXPECT_NE(error.messages()[1].find("obstacles.1.box.size: expected both sides"),
+              std::string::npos)
         << error.messages()[1];
   }
 }
@@ -310,7 +313,7 @@ TEST(Box2dStart, OverlappingPolygonFootprintsAreNamed) {
   Scenario scenario = scenario_with({{0.0, 0.0, 0.0}, {0.35, 0.0, 0.0}});
   scenario.model.footprint = {{0.2, -0.15}, {0.2, 0.15}, {-0.2, 0.15}, {-0.2, -0.15}};
   try {
-    Box2dBackend backend(scenario);
+    check_scenario(scenario);
     FAIL() << "no error";
   } catch (const InputError& error) {
     ASSERT_EQ(error.messages().size(), 1u);
@@ -320,7 +323,7 @@ TEST(Box2dStart, OverlappingPolygonFootprintsAreNamed) {
         << error.messages()[0];
   }
   scenario.model.footprint = {{0, 0}, {1, 0}, {1, 1}, {0.5, 0.2}, {0, 1}};  // not convex
-  EXPECT_THROW(Box2dBackend{scenario}, InputError);
+  EXPECT_THROW(check_scenario(scenario), InputError);
 }
 
 TEST(Box2dWarmUp, WorldsSteppedOnWorkerThreadsMatchTheMainThread) {

@@ -11,7 +11,7 @@
 
 #include "sim/base/errors.hpp"
 #include "sim/scenario/layout.hpp"
-#include "sim/scenario/obstacle_geometry.hpp"
+#include "sim/scenario/scenario_geometry.hpp"
 
 namespace swarmbox {
 namespace {
@@ -461,7 +461,7 @@ TEST(ScenarioYamlErrors, BadObstacles) {
       "test.yaml:5:12: obstacles: expected a list of obstacles");
   // A concave polygon is fine for an obstacle (the Box2D backend decomposes it) ...
   EXPECT_NO_THROW(load_scenario_text(
-      base + "  - {polygon: [[0, 0], [4, 0], [4, 4], [2, 1], [0, 4]]}\n", "t.yaml"));
+      base + "  - {polygon: [[0, 10], [4, 10], [4, 14], [2, 11], [0, 14]]}\n", "t.yaml"));
   // ... but not for a robot footprint.
   expect_single_error(
       "robots:\n  model: {footprint: [[0, 0], [4, 0], [4, 4], [2, 1], [0, 4]]}\n"
@@ -477,6 +477,139 @@ TEST(ScenarioYamlErrors, BadArena) {
   expect_single_error(
       "robots:\n  poses: [[0, 0, 0], [30, 0, 0]]\narena: {min: [-20, -20], max: [20, 20]}\n",
       "test.yaml:2:22: robots.poses.1: robot 1 at (30, 0) does not fit inside the arena");
+}
+
+// ---------------------------------------------------------------------------------------------
+// What a backend would build is validated at load (validate_scenario), each problem at its key.
+
+/// Eight robots, 3 and 7 0.31 m apart (radius 0.2): pose k is on line 3 + k.
+std::string eight_robots(const std::string& physics, const std::string& pose7 = "[0.31, 5, 0]") {
+  return "physics: " + physics +
+         "\n"
+         "robots:\n"
+         "  poses:\n"
+         "    - [0, 0, 0]\n"
+         "    - [5, 0, 0]\n"
+         "    - [10, 0, 0]\n"
+         "    - [0, 5, 0]\n"
+         "    - [5, 5, 0]\n"
+         "    - [10, 5, 0]\n"
+         "    - [20, 20, 0]\n"
+         "    - " +
+         pose7 + "\n";
+}
+
+TEST(ScenarioYamlValidation, AStartOverlapIsReportedAtThePoseOnBox2d) {
+  expect_single_error(eight_robots("box2d"),
+                      "test.yaml:7:7: robots.poses.3: robots 3 and 7 overlap at the start "
+                      "(distance 0.31 m < 0.40 m)");
+  // Kinematic robots may start overlapping ...
+  EXPECT_NO_THROW(load_scenario_text(eight_robots("kinematic"), "test.yaml"));
+  // ... unless --physics box2d (an override of physics) asks for the box2d world.
+  expect_single_error(eight_robots("kinematic"),
+                      "test.yaml:7:7: robots.poses.3: robots 3 and 7 overlap at the start",
+                      {{"physics", "box2d"}});
+}
+
+TEST(ScenarioYamlValidation, APoseMovedByAnOverrideIsNamedByIt) {
+  const std::string apart = eight_robots("box2d", "[20, 5, 0]");
+  EXPECT_NO_THROW(load_scenario_text(apart, "test.yaml"));
+  // The pair is named at the robot the override moved, whichever of the two it is.
+  expect_single_error(apart,
+                      "--set robots.poses.7.0=0.31: robots.poses.7: robots 3 and 7 overlap at the "
+                      "start (distance 0.31 m < 0.40 m)",
+                      {{"robots.poses.7.0", "0.31"}});
+  expect_single_error(apart,
+                      "--set robots.poses.3.0=19.69: robots.poses.3: robots 3 and 7 overlap at the "
+                      "start (distance 0.31 m < 0.40 m)",
+                      {{"robots.poses.3.0", "19.69"}});
+  expect_single_error(apart,
+                      "--set robots.poses.3=[19.69, 5, 0]: robots.poses.3: robots 3 and 7 overlap",
+                      {{"robots.poses.3", "[19.69, 5, 0]"}});
+}
+
+TEST(ScenarioYamlValidation, ARobotInAnObstacleIsReportedAtThePose) {
+  const std::string text =
+      "robots:\n  poses:\n    - [0, 0, 0]\n    - [3, 0, 0]\n    - [9.8, 0, 0]\n"
+      "obstacles: [{circle: {center: [3.5, 0], radius: 0.5}}]\n"
+      "arena: {min: [-10, -10], max: [10, 10]}\n";
+  expect_single_error(text,
+                      "test.yaml:4:7: robots.poses.1: robot 1 overlaps obstacles.0 (circle) at the "
+                      "start (0.20 m deep)");
+  // A robot that does not fit inside the arena is said so once (not also as a wall overlap).
+  const auto messages = errors_of(text, {{"robots.poses.2.0", "9.9"}});
+  ASSERT_EQ(messages.size(), 1u) << joined(messages);
+  EXPECT_EQ(messages[0].rfind("--set robots.poses.2.0=9.9: robots.poses.2: robot 2 at (9.9, 0) "
+                              "does not fit inside the arena",
+                              0),
+            0u)
+      << messages[0];
+}
+
+TEST(ScenarioYamlValidation, ManyOverlapsEndWithACountAfterTheLastListed) {
+  std::string text = "robots:\n  poses:\n";
+  for (int i = 0; i < 30; ++i) text += "    - [" + std::to_string(0.3 * i) + ", 0, 0]\n";
+  const auto messages = errors_of(text);
+  ASSERT_EQ(messages.size(), 21u) << joined(messages);
+  EXPECT_EQ(messages[0].rfind("test.yaml:3:7: robots.poses.0: robots 0 and 1 overlap", 0), 0u);
+  EXPECT_EQ(messages[19].rfind("test.yaml:22:7: robots.poses.19: robots 19 and 20 overlap", 0), 0u);
+  EXPECT_EQ(messages[20], "test.yaml:22:7: robots.poses: ... and 9 more overlaps at the start");
+}
+
+// Each of these the old loader accepted and only the world refused (or Box2D aborted on), on
+// box2d alone; now the loader refuses them at their key, whatever the physics.
+TEST(ScenarioYamlValidation, ShapesTheWorldCannotBuildAreRefusedAtLoad) {
+  const std::string base = "physics: kinematic\nrobots:\n  poses: [[0, 0, 0]]\n";
+  // An edge Box2D would weld (the world said "vertices 1 and 2 are closer than 5 mm").
+  expect_single_error(
+      base + "obstacles:\n  - {polygon: [[10, 10], [11, 10], [11, 10.003], [10, 11]]}\n",
+      "test.yaml:5:15: obstacles.0.polygon: expected a polygon with no edge "
+      "shorter than 0.005 m (Box2D welds closer vertices), got vertices 1 and 2 "
+      "0.003 m apart");
+  // A sliver of 5e-8 m^2: the world built it and b2PolygonShape::Set aborted the process.
+  expect_single_error(
+      base + "obstacles:\n  - {polygon: [[10, 10], [11, 10], [10.5, 10.0000001]]}\n",
+      "test.yaml:5:15: obstacles.0.polygon: expected a polygon with a non-zero "
+      "area, got only 5e-08 m^2");
+  // A box side Box2D would weld.
+  expect_single_error(base + "obstacles:\n  - {box: {center: [10, 10], size: [1, 0.003]}}\n",
+                      "test.yaml:5:36: obstacles.0.box.size: expected both sides at least 0.005 m");
+  // Walls thinner than Box2D's slop.
+  expect_single_error(
+      base + "arena: {min: [-5, -5], max: [5, 5], wall_thickness: 0.001}\n",
+      "test.yaml:4:53: arena.wall_thickness: expected walls at least 0.005 m thick");
+  // A footprint vertex on a straight edge (Box2D drops it; the world refused it).
+  expect_single_error(
+      "physics: kinematic\nrobots:\n  model: {footprint: [[0.2, -0.1], [0.2, 0], [0.2, 0.1], "
+      "[-0.2, 0.1], [-0.2, -0.1]]}\n  poses: [[0, 0, 0]]\n",
+      "test.yaml:3:22: robots.model.footprint: expected a convex footprint polygon without "
+      "collinear vertices (Box2D drops them), got 5 vertices of which 4 are corners");
+  // Bad shapes are all reported at once, each at its own key.
+  const auto messages = errors_of(base +
+                                  "obstacles:\n  - {polygon: [[0, 0], [4, 2], [4, 0], [0, 3]]}\n"
+                                  "  - {box: {center: [10, 10], size: [1, 0.003]}}\n");
+  ASSERT_EQ(messages.size(), 2u) << joined(messages);
+  EXPECT_EQ(messages[0].rfind("test.yaml:5:15: obstacles.0.polygon: expected a polygon whose edges "
+                              "do not cross",
+                              0),
+            0u);
+  EXPECT_EQ(messages[1].rfind("test.yaml:6:36: obstacles.1.box.size:", 0), 0u) << messages[1];
+}
+
+TEST(ScenarioYamlValidation, AShapeSetByAnOverrideIsNamedByIt) {
+  expect_single_error(
+      "physics: kinematic\nrobots:\n  poses: [[0, 0, 0]]\n"
+      "obstacles:\n  - {polygon: [[10, 10], [11, 10], [10, 11]]}\n",
+      "--set obstacles.0.polygon.1=[10.003, 10]: obstacles.0.polygon: expected a "
+      "polygon with no edge shorter than 0.005 m",
+      {{"obstacles.0.polygon.1", "[10.003, 10]"}});
+}
+
+TEST(ScenarioYamlValidation, EveryLoadedScenarioPassesValidateScenario) {
+  for (const char* physics : {"box2d", "kinematic"}) {
+    const Scenario s = load_scenario_text(kFullFile, "full.yaml", {{"physics", physics}});
+    EXPECT_TRUE(validate_scenario(s).empty());
+  }
 }
 
 TEST(ScenarioYamlErrors, DuplicateKeysAreReported) {
@@ -966,23 +1099,7 @@ TEST(ScenarioYamlRoundTrip, DoublesThatDoNotPrintShort) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Geometry used by validation and layout
-
-TEST(ObstacleGeometry, PolygonChecks) {
-  const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  const std::vector<Eigen::Vector2d> bowtie = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
-  const std::vector<Eigen::Vector2d> arrow = {{0, 0}, {4, 0}, {4, 4}, {2, 1}, {0, 4}};
-  const std::vector<Eigen::Vector2d> repeated = {{0, 0}, {1, 0}, {1, 0}, {0, 1}};
-  EXPECT_DOUBLE_EQ(polygon_signed_area(square), 1.0);
-  EXPECT_TRUE(polygon_is_simple(square));
-  EXPECT_TRUE(polygon_is_convex(square));
-  EXPECT_FALSE(polygon_is_simple(bowtie));
-  EXPECT_TRUE(polygon_is_simple(arrow));
-  EXPECT_FALSE(polygon_is_convex(arrow));
-  EXPECT_FALSE(polygon_is_simple(repeated));
-  EXPECT_TRUE(polygon_contains(arrow, {1, 1}));
-  EXPECT_FALSE(polygon_contains(arrow, {2, 3}));
-}
+// Geometry used by layout (the polygon predicates are tested in tests/sim/geometry)
 
 TEST(ObstacleGeometry, SignedDistances) {
   Obstacle box;
