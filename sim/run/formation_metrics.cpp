@@ -5,13 +5,15 @@
 #include <numbers>
 
 #include "controllers/laws.hpp"
+#include "sim/geometry/geometry.hpp"
 
 namespace swarmbox {
 
 namespace {
 
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+/// Turn of o -> a -> b: > 0 counter-clockwise.
+double turn(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return cross(a - o, b - o);
 }
 
 }  // namespace
@@ -26,11 +28,11 @@ double group_diameter(std::span<const Eigen::Vector2d> points) {
   std::vector<Eigen::Vector2d> hull(2 * sorted.size());
   std::size_t k = 0;
   for (const auto& p : sorted) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
+    while (k >= 2 && turn(hull[k - 2], hull[k - 1], p) <= 0) --k;
     hull[k++] = p;
   }
   for (std::size_t i = sorted.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], sorted[i]) <= 0) --k;
+    while (k >= t && turn(hull[k - 2], hull[k - 1], sorted[i]) <= 0) --k;
     hull[k++] = sorted[i];
   }
   hull.resize(k > 1 ? k - 1 : k);
