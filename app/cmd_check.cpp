@@ -41,7 +41,7 @@ void check_command(const CheckCommandOptions& options) {
       const GraphReport report = analyse_graph(scenario);
       std::printf("%s: ok: \"%s\", %d robots, law %s, physics %s, %.6g s at dt %.6g s\n",
                   path.c_str(), scenario.name.c_str(), scenario.robot_count(),
-                  to_string(scenario.controller.law), to_string(scenario.physics),
+                  scenario.controller.law().name.c_str(), to_string(scenario.physics),
                   scenario.duration, scenario.dt);
       std::printf("  graph %s%s: %zu edges, balanced %s, strongly connected %s\n",
                   to_string(scenario.graph.kind),

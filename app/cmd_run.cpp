@@ -86,7 +86,7 @@ void run_command(const RunCommandOptions& options) {
   if (options.quiet) return;
   const Metrics& m = result.metrics;
   std::printf("%s: %d robots, %s, %s, %.1f s simulated in %.3f s\n", scenario.name.c_str(),
-              scenario.robot_count(), to_string(scenario.controller.law),
+              scenario.robot_count(), scenario.controller.law().name.c_str(),
               to_string(scenario.physics), scenario.duration, result.wall_seconds);
   std::printf("  formation_error %.4g m (tolerance %.3g m), %s", m.formation_error, m.tolerance,
               m.converged ? "converged" : "not converged");

@@ -10,20 +10,6 @@ namespace swarmbox::app {
 
 namespace {
 
-const char* equation_of(Law law) {
-  switch (law) {
-    case Law::rendezvous:
-      return "(6)";
-    case Law::formation:
-      return "(9)";
-    case Law::formation_travel:
-      return "(11)";
-    case Law::invariant:
-      return "(13)";
-  }
-  return "";
-}
-
 render::Point point(const Eigen::Vector2d& p) {
   return {p.x(), p.y()};
 }
@@ -41,8 +27,8 @@ render::RenderObstacle box_polygon(Eigen::Vector2d center, Eigen::Vector2d size,
 
 render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& metrics) {
   render::RenderScene scene;
-  scene.title = scenario.name + " \xe2\x80\x94 " + to_string(scenario.controller.law) + " " +
-                equation_of(scenario.controller.law) + ", " + to_string(scenario.physics) +
+  scene.title = scenario.name + " \xe2\x80\x94 " + law_label(scenario.controller.law()) + ", " +
+                to_string(scenario.physics) +
                 (scenario.avoidance.enabled ? ", avoidance (14)" : "");
   scene.robot_radius = scenario.model.radius;
   for (const Eigen::Vector2d& v : scenario.model.footprint) scene.footprint.push_back(point(v));
@@ -78,10 +64,7 @@ render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& met
   }
   scene.tolerance = metrics.tolerance;
   scene.convergence_time = metrics.convergence_time;
-  if (scenario.controller.law == Law::formation_travel)
-    scene.heading_reference = scenario.controller.theta_d;
-  else if (scenario.controller.law != Law::invariant)
-    scene.heading_reference = 0.0;
+  scene.heading_reference = heading_reference(scenario.controller.parameters);
   return scene;
 }
 

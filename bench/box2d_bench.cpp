@@ -113,7 +113,7 @@ double seconds_per_step(int steps, const std::function<void()>& work,
 
 class NoLoop : public ClosedLoop {
  public:
-  void commands(std::span<const RobotState>, std::span<Command>) const override {}
+  void commands(std::span<const RobotState>, std::span<UnicycleCommand>) const override {}
 };
 NoLoop no_loop;  // the box2d backend never calls the loop: commands are held for the period
 
@@ -122,7 +122,7 @@ void run(int robots, double scale) {
   const int n = scenario.robot_count();
   const int steps = static_cast<int>(scale * std::max(100.0, 2e5 / n));
   // Wandering commands: each robot its own speed and turn rate, so robots meet and collide.
-  std::vector<Command> commands;
+  std::vector<UnicycleCommand> commands;
   for (int i = 0; i < n; ++i)
     commands.push_back({0.3 + 0.4 * random_uniform(1, i, RandomPurpose::layout, 1),
                         random_uniform(1, i, RandomPurpose::layout, 2) - 0.5});
@@ -162,7 +162,7 @@ void run(int robots, double scale) {
   whole.physics = Physics::box2d;
   whole.graph.kind = GraphKind::k_nearest;
   whole.graph.k = 4;
-  whole.controller.law = Law::formation;
+  whole.controller.set_law("formation");
   whole.controller.c = 1.5 * 1.5;
   whole.avoidance.enabled = true;
   whole.avoidance.r_detection = 1.0;

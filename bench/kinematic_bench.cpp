@@ -26,7 +26,7 @@ Scenario swarm(int n, GraphKind graph, double duration) {
   s.record.every = 0.1;
   s.graph.kind = graph;
   s.graph.k = 4;
-  s.controller.law = Law::formation;
+  s.controller.set_law("formation");
   s.controller.c = 4.0;  // 2 m spacing
   // Random disk with about 4 m^2 per robot.
   const double radius = std::sqrt(4.0 * n / std::numbers::pi);
@@ -48,10 +48,10 @@ Scenario fig3() {
   constexpr double pi = std::numbers::pi;
   s.poses = {{-10, 12, pi / 4}, {12, -12, -pi / 2}, {10, 8, 2 * pi / 3}, {-1, -15, pi}};
   s.graph.kind = GraphKind::ring;
-  s.controller.law = Law::formation_travel;
+  s.controller.set_law("formation_travel");
   s.controller.c = 8.0;
-  s.controller.u_d = 0.5;
-  s.controller.theta_d = pi / 4;
+  s.controller.parameters.set("u_d", 0.5);
+  s.controller.parameters.set("theta_d", pi / 4);
   return s;
 }
 

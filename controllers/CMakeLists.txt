@@ -1,3 +1,5 @@
-# The paper's laws and the switching supervisor: Eigen only (no Box2D, no GL, no I/O).
-swarmbox_layer(controllers FOLDER controllers SOURCES laws.cpp supervisor.cpp
+# The law table (controller.hpp, registry.cpp), the paper's laws as its rows (paper_laws.cpp),
+# their equations (laws.cpp) and the switching supervisor: Eigen only (no Box2D, no GL, no I/O).
+swarmbox_layer(controllers FOLDER controllers
+  SOURCES registry.cpp paper_laws.cpp laws.cpp supervisor.cpp
   PUBLIC Eigen3::Eigen)

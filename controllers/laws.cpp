@@ -12,11 +12,11 @@ Eigen::Vector2d heading_vector(double theta) {
   return {std::cos(theta), std::sin(theta)};
 }
 
-/// phi_ij of eq. (4) on the branch the caller holds (see NeighbourObservation::bearing_branch).
-double phi_of(const RobotObservation& robot, const NeighbourObservation& neighbour,
+/// phi_ij of eq. (4) on the branch the caller holds (see NeighbourView::branch).
+double phi_of(const Observation& robot, const NeighbourView& neighbour,
               const LawParameters& params) {
   return bearing_on_branch(bearing_eq4(robot.position, neighbour.position, params.bearing),
-                           neighbour.bearing_branch, params.bearing);
+                           neighbour.branch, params.bearing);
 }
 
 }  // namespace
@@ -34,9 +34,8 @@ double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Beari
 }
 
 double bearing_on_branch(double phi, double branch, Bearing bearing) {
-  if (std::isnan(branch)) return phi;
-  const double period = bearing == Bearing::atan2 ? 2.0 * std::numbers::pi : std::numbers::pi;
-  return phi - period * std::round((phi - branch) / period);
+  if (std::isnan(branch)) return phi;  // first: box2d's laws never hold a branch
+  return angle_on_branch(phi, branch, bearing_period(bearing));
 }
 
 double attractive_potential_eq5(const Eigen::Vector2d& d) {
@@ -53,10 +52,10 @@ double k_d_eq10(double squared_distance, double c, std::optional<double> gain_li
   return std::clamp(k_d, -*gain_limit, *gain_limit);
 }
 
-UnicycleCommand rendezvous_eq6(const RobotObservation& robot, const LawParameters& params) {
+UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& params) {
   const Eigen::Vector2d t_i = heading_vector(robot.theta);
   UnicycleCommand command;
-  for (const NeighbourObservation& neighbour : robot.neighbours) {
+  for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     command.u -= d_i.dot(t_i);  // -grad(g_a)^T t_i
     command.omega -= robot.theta - phi_of(robot, neighbour, params);
@@ -64,10 +63,10 @@ UnicycleCommand rendezvous_eq6(const RobotObservation& robot, const LawParameter
   return command;
 }
 
-UnicycleCommand formation_eq9(const RobotObservation& robot, const LawParameters& params) {
+UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& params) {
   const Eigen::Vector2d t_i = heading_vector(robot.theta);
   UnicycleCommand command;
-  for (const NeighbourObservation& neighbour : robot.neighbours) {
+  for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
     const double phi_ij = phi_of(robot, neighbour, params);
@@ -77,12 +76,12 @@ UnicycleCommand formation_eq9(const RobotObservation& robot, const LawParameters
   return command;
 }
 
-UnicycleCommand formation_travel_eq11(const RobotObservation& robot, const LawParameters& params) {
+UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParameters& params) {
   const Eigen::Vector2d t_i = heading_vector(robot.theta);
   const double sign = params.theta_d_sign == ThetaDSign::corrected ? 1.0 : -1.0;
   UnicycleCommand command;
   command.u = params.u_d;
-  for (const NeighbourObservation& neighbour : robot.neighbours) {
+  for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
     const double phi_ij = phi_of(robot, neighbour, params);
@@ -92,10 +91,9 @@ UnicycleCommand formation_travel_eq11(const RobotObservation& robot, const LawPa
   return command;
 }
 
-UnicycleCommand invariant_eq13(std::span<const LocalNeighbourObservation> neighbours,
-                               const LawParameters& params) {
+UnicycleCommand invariant_eq13(const Observation& robot, const LawParameters& params) {
   UnicycleCommand command;
-  for (const LocalNeighbourObservation& neighbour : neighbours) {
+  for (const NeighbourView& neighbour : robot.neighbours) {
     const double distance = neighbour.relative.norm();
     if (distance == 0.0) continue;  // no direction to a coincident neighbour
     // In the robot's frame t_i = (1, 0) and n_i = (0, 1): e . t_i and e . n_i are e's components.

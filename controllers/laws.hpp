@@ -1,5 +1,6 @@
-// The paper's control laws, one function per equation, named after it. Each takes a plain
-// observation built by the caller (sim/ or a test) and returns the unicycle command (u, omega).
+// The paper's control laws, one function per equation, named after it. Each takes the
+// Observation of controller.hpp (built by the control stage, or by a test) and returns the
+// unicycle command (u, omega). paper_laws.cpp makes them rows of the law table.
 // Eigen only: no Box2D, no GL, no I/O, so the same functions could drive a real robot.
 //
 // Notation follows the paper: robot i at r_i = (x_i, y_i) with heading theta_i (UNWRAPPED, as
@@ -8,21 +9,14 @@
 // heard neighbour j the difference d_i = r_i - r_j.
 #pragma once
 
-#include <limits>
+#include <numbers>
 #include <optional>
-#include <span>
 
 #include <Eigen/Core>
 
-namespace swarmbox {
+#include "controllers/controller.hpp"
 
-/// The paper's control laws, named after their equations.
-enum class Law {
-  rendezvous,        ///< eq. (6)
-  formation,         ///< eq. (9)
-  formation_travel,  ///< eq. (11)
-  invariant,         ///< eq. (13)
-};
+namespace swarmbox {
 
 /// Bearing phi_ij of eq. (4). docs/reproduction.md #1.
 enum class Bearing {
@@ -36,36 +30,7 @@ enum class ThetaDSign {
   printed,    ///< +(k_d - 1) theta_d as printed: pulls headings towards -theta_d
 };
 
-struct UnicycleCommand {
-  double u = 0.0;      ///< forward speed, m/s
-  double omega = 0.0;  ///< turn rate, rad/s
-};
-
-/// One heard neighbour, in inertial coordinates (laws 6, 9, 11 use inertial information).
-struct NeighbourObservation {
-  Eigen::Vector2d position{0.0, 0.0};  ///< r_j, m
-  double c = 0.0;  ///< equilibrium squared distance of this edge, m^2 (eqs. 8, 10)
-  /// Branch of phi_ij to stay on, rad (NaN = none). Eq. (4) jumps by 2 pi (atan2) or pi
-  /// (arctan) when the neighbour crosses a ray; an integrator that evaluates the law inside a
-  /// control period passes the bearing seen at the period's start, so the law is smooth within
-  /// the period and the jump happens between periods, as on a sampled controller.
-  double bearing_branch = std::numeric_limits<double>::quiet_NaN();
-};
-
-/// What robot i knows at the instant the law is evaluated.
-struct RobotObservation {
-  Eigen::Vector2d position{0.0, 0.0};  ///< r_i, m
-  double theta = 0.0;                  ///< theta_i, rad, unwrapped
-  std::span<const NeighbourObservation> neighbours;
-};
-
-/// One sensed neighbour for the invariant law (13): position relative to robot i, expressed in
-/// robot i's own frame [t_i, n_i] (x forward, y to the left). No inertial information.
-struct LocalNeighbourObservation {
-  Eigen::Vector2d relative{0.0, 0.0};  ///< m
-  double c = 0.0;                      ///< m^2
-};
-
+/// The parameters of the paper's laws; each law's row lists those it reads (paper_laws.cpp).
 struct LawParameters {
   Bearing bearing = Bearing::atan2;
   ThetaDSign theta_d_sign = ThetaDSign::corrected;
@@ -78,6 +43,11 @@ struct LawParameters {
 /// Eq. (4): bearing of neighbour j seen from robot i. arctan(0/0) := 0 as in the paper's [3];
 /// for Bearing::arctan a vertical line (x_j = x_i, y_j != y_i) gives +-pi/2.
 double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Bearing bearing);
+
+/// The period of eq. (4)'s jump: 2 pi for atan2, pi for arctan.
+inline double bearing_period(Bearing bearing) {
+  return bearing == Bearing::atan2 ? 2.0 * std::numbers::pi : std::numbers::pi;
+}
 
 /// phi (from bearing_eq4) moved by whole periods of the bearing (2 pi for atan2, pi for arctan)
 /// to lie within half a period of `branch`; phi itself when branch is NaN.
@@ -94,23 +64,24 @@ double repulsive_potential_eq8(const Eigen::Vector2d& d, double c);
 double k_d_eq10(double squared_distance, double c, std::optional<double> gain_limit = {});
 
 /// Eq. (6), rendezvous: u_i = -sum_j d_i . t_i,  omega_i = -sum_j (theta_i - phi_ij).
-UnicycleCommand rendezvous_eq6(const RobotObservation& robot, const LawParameters& params);
+/// The inertial laws (6), (9), (11) read robot.position, robot.theta and each neighbour's position,
+/// c and branch (phi_ij is taken on NeighbourView::branch when it is not NaN).
+UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& params);
 
 /// Eq. (9), formation: u_i = -sum_j (d_i . t_i) k_d,  omega_i = -sum_j (theta_i - k_d phi_ij).
-UnicycleCommand formation_eq9(const RobotObservation& robot, const LawParameters& params);
+UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& params);
 
 /// Eq. (11), formation travel: eq. (9) + u_d on u and, per heard neighbour, the theta_d term
 /// (1 - k_d) theta_d (corrected) or (k_d - 1) theta_d (printed). The paper writes (11) for the
 /// ring, where each robot hears one neighbour; with several neighbours the term is summed with the
 /// rest of omega's sum so that theta_i -> theta_d at the formation.
-UnicycleCommand formation_travel_eq11(const RobotObservation& robot, const LawParameters& params);
+UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParameters& params);
 
 /// Eq. (13), invariant local law, with phi_i made concrete (docs/reproduction.md #5): for each
 /// sensed neighbour e = unit vector from i to j in i's frame, u_i += k_d (e . t_i), omega_i += e .
 /// n_i. Drives towards the neighbour when farther than sqrt(c), away when closer, turning towards
-/// it.
-UnicycleCommand invariant_eq13(std::span<const LocalNeighbourObservation> neighbours,
-                               const LawParameters& params);
+/// it. Reads only each neighbour's `relative` position and c: no inertial information.
+UnicycleCommand invariant_eq13(const Observation& robot, const LawParameters& params);
 
 /// Eq. (14), obstacle avoidance: u_i = k_u sin alpha_o, omega_i = cos alpha_o, where alpha_o is
 /// the signed angle from the heading t_i to d_o (robot -> nearest obstacle point), rad.

@@ -3,4 +3,4 @@
 swarmbox_layer(physics FOLDER sim/physics
   SOURCES backend.cpp kinematic/kinematic_backend.cpp
           box2d/box2d_world.cpp box2d/box2d_backend.cpp box2d/diff_drive.cpp
-  LAYERS scenario geometry base PRIVATE box2d::box2d)
+  LAYERS scenario controllers geometry base PRIVATE box2d::box2d)

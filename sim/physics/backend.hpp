@@ -1,12 +1,14 @@
 // The seam between the step loop and the physics. Two backends plug in here: `kinematic` (the
 // paper's model (1), integrated exactly) and `box2d` (bodies, wheels, contacts). The step loop
-// (simulation.cpp) owns sense and control; a backend does act + physics and reports state.
+// (simulation.cpp) owns sense and control; a backend does act + physics and reports state and
+// its own event counts. Nothing in the step loop asks which backend it has.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <span>
 
+#include "controllers/controller.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace swarmbox {
@@ -21,12 +23,6 @@ struct RobotState {
   double slip = 0.0;   ///< achieved lateral speed at the body centre, m/s (0 for kinematic)
 };
 
-/// The law's output for one robot for one control period.
-struct Command {
-  double u = 0.0;      ///< m/s
-  double omega = 0.0;  ///< rad/s
-};
-
 /// The closed loop as a function of the robots' poses, for backends that integrate the law
 /// continuously inside a control period (kinematic). Neighbour sets and avoidance modes are
 /// those chosen in the step's sense stage; only the poses vary.
@@ -34,7 +30,8 @@ class ClosedLoop {
  public:
   virtual ~ClosedLoop() = default;
   /// Writes the command of every robot for poses (x, y, theta) given in `states`.
-  virtual void commands(std::span<const RobotState> states, std::span<Command> out) const = 0;
+  virtual void commands(std::span<const RobotState> states,
+                        std::span<UnicycleCommand> out) const = 0;
   /// The loop holds the branch of its discontinuous terms (the jump of eq. (4)'s bearing when a
   /// neighbour crosses a ray) so that it is smooth between rebranch() calls. An integrator asks
   /// whether a jump is due at these poses, locates it in time, then takes it with rebranch().
@@ -45,7 +42,8 @@ class ClosedLoop {
 
 /// Event counters a backend accumulates over the run.
 struct BackendCounters {
-  std::int64_t robot_contacts = 0;     ///< robot-robot begin-contacts
+  /// robot-robot begin-contacts (kinematic: footprint overlaps that begin, as it has no contacts)
+  std::int64_t robot_contacts = 0;
   std::int64_t obstacle_contacts = 0;  ///< robot-obstacle (and wall) begin-contacts
   std::int64_t skid_events = 0;        ///< wheels entering lateral-grip saturation
   double max_slip = 0.0;               ///< m/s, largest lateral speed seen
@@ -58,7 +56,12 @@ class Backend {
   virtual std::span<const RobotState> states() const = 0;
   /// Act + physics: hold `commands` (computed from states() at the start of the step) for dt.
   /// A backend may re-evaluate `loop` at intermediate poses (the kinematic one does).
-  virtual void advance(double dt, std::span<const Command> commands, ClosedLoop& loop) = 0;
+  virtual void advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop& loop) = 0;
+  /// Whether advance() evaluates `loop` at poses inside the control period (the kinematic
+  /// backend integrates the closed loop). If not, the law is evaluated once per period, at its
+  /// start, and has no discontinuity inside a period to hold a branch of.
+  virtual bool evaluates_loop_within_period() const = 0;
+  /// The events counted since the start (including at the initial state).
   virtual BackendCounters counters() const = 0;
 };
 

@@ -44,10 +44,15 @@ double group_diameter(std::span<const Eigen::Vector2d> points) {
 double formation_error(const Scenario& scenario, const CommunicationGraph& graph,
                        std::span<const Eigen::Vector2d> positions, std::span<const int> nearest) {
   const ControllerSpec& controller = scenario.controller;
-  if (controller.law == Law::rendezvous) return group_diameter(positions);
+  switch (*controller.law().error_kind) {
+    case FormationErrorKind::group_diameter:
+      return group_diameter(positions);
+    case FormationErrorKind::edge_spacing:
+      break;
+  }
   double worst = 0.0;
   const int n = static_cast<int>(positions.size());
-  if (controller.law == Law::invariant && controller.sensing == Sensing::nearest) {
+  if (controller.sensing == Sensing::nearest) {
     const double spacing = std::sqrt(controller.c);
     for (int i = 0; i < n && i < static_cast<int>(nearest.size()); ++i)
       if (nearest[i] >= 0)
@@ -65,9 +70,9 @@ double formation_error(const Scenario& scenario, const CommunicationGraph& graph
 }
 
 std::optional<double> heading_error(const Scenario& scenario, std::span<const double> headings) {
-  const Law law = scenario.controller.law;
-  if (law == Law::invariant) return std::nullopt;
-  const double reference = law == Law::formation_travel ? scenario.controller.theta_d : 0.0;
+  const std::optional<double> reference_angle = heading_reference(scenario.controller.parameters);
+  if (!reference_angle) return std::nullopt;
+  const double reference = *reference_angle;
   double worst = 0.0;
   for (double theta : headings) worst = std::max(worst, std::abs(wrap_angle(theta - reference)));
   return worst;
@@ -75,13 +80,15 @@ std::optional<double> heading_error(const Scenario& scenario, std::span<const do
 
 double default_tolerance(const Scenario& scenario) {
   if (scenario.metrics.tolerance) return *scenario.metrics.tolerance;
-  if (scenario.controller.law == Law::rendezvous)
-    return scenario.physics == Physics::box2d ? 0.1 + 4.0 * scenario.model.radius : 0.01;
-  double spacing = std::sqrt(scenario.controller.c);
+  ToleranceInputs in;
+  in.robots = scenario.robot_count();
+  in.smallest_spacing = std::sqrt(scenario.controller.c);
   if (scenario.graph.kind == GraphKind::edges)
     for (const Edge& e : scenario.graph.edges)
-      if (!std::isnan(e.spacing)) spacing = std::min(spacing, e.spacing);
-  return 0.05 * spacing;
+      if (!std::isnan(e.spacing)) in.smallest_spacing = std::min(in.smallest_spacing, e.spacing);
+  in.robot_radius = scenario.model.radius;
+  in.rigid_bodies = scenario.physics == Physics::box2d;
+  return scenario.controller.law().default_tolerance(in);
 }
 
 std::optional<double> convergence_time(std::span<const double> times,
@@ -104,7 +111,7 @@ std::vector<double> formation_error_series(const Scenario& scenario, const Recor
   for (int k = 0; k < recording.sample_count(); ++k) {
     for (int i = 0; i < n; ++i) positions[i] = {recording.at(k, i).x, recording.at(k, i).y};
     graph.update(positions);
-    if (scenario.controller.law == Law::invariant &&
+    if (scenario.controller.law().error_kind == FormationErrorKind::edge_spacing &&
         scenario.controller.sensing == Sensing::nearest) {
       grid.build(positions);
       grid.nearest_of_each(nearest);

@@ -19,19 +19,21 @@ namespace swarmbox {
 /// Largest distance between any two points (convex hull, then all hull pairs), m.
 double group_diameter(std::span<const Eigen::Vector2d> points);
 
-/// formation_error [m]: rendezvous -> group diameter; the other laws -> max over the edges the
-/// law acts on of | ||p_i - p_j|| - spacing_ij |. `nearest` (robot i's nearest robot) is used for
-/// the invariant law with `sensing: nearest`, otherwise ignored.
+/// formation_error [m], as the law's row says (FormationErrorKind): the group diameter, or the
+/// max over the edges the law acts on of | ||p_i - p_j|| - spacing_ij |. `nearest` (robot i's
+/// nearest robot) is used with `sensing: nearest`, otherwise ignored.
 double formation_error(const Scenario& scenario, const CommunicationGraph& graph,
                        std::span<const Eigen::Vector2d> positions, std::span<const int> nearest);
 
-/// heading_error [rad]: max_i |wrap(theta_i - theta_ref)|, theta_ref = theta_d for
-/// formation_travel, 0 for rendezvous and formation; absent for the invariant law.
+/// heading_error [rad]: max_i |wrap(theta_i - theta_ref)|, theta_ref = the law's heading
+/// reference (theta_d for formation_travel, 0 for rendezvous and formation); absent when the law
+/// has none (the invariant law).
 std::optional<double> heading_error(const Scenario& scenario, std::span<const double> headings);
 
-/// The formation_error tolerance for `converged`: metrics.tolerance, else 0.05 sqrt(c) (the
-/// smallest edge spacing when edges carry their own), else for rendezvous 0.1 m + 4 radius on
-/// box2d (bodies cannot meet at a point) and 0.01 m on kinematic.
+/// The formation_error tolerance for `converged`: metrics.tolerance, else the law's
+/// default_tolerance rule (the paper's laws: 0.05 sqrt(c), or 5 % of the smallest edge spacing
+/// when edges carry their own; rendezvous 0.1 m + 4 radius on box2d, where bodies cannot meet at
+/// a point, and 0.01 m on kinematic).
 double default_tolerance(const Scenario& scenario);
 
 /// Earliest sample time after which errors[k] <= tolerance up to the end; absent if never.

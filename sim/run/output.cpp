@@ -18,7 +18,7 @@ std::string summary_json(const Scenario& scenario, const RunResult& result) {
   out << "{\n";
   out << "  \"scenario\": " << json::quote(scenario.name) << ",\n";
   out << "  \"physics\": " << json::quote(to_string(scenario.physics)) << ",\n";
-  out << "  \"law\": " << json::quote(to_string(scenario.controller.law)) << ",\n";
+  out << "  \"law\": " << json::quote(scenario.controller.law().name) << ",\n";
   out << "  \"seed\": " << scenario.seed << ",\n";
   out << "  \"robots\": " << scenario.robot_count() << ",\n";
   out << "  \"duration\": " << json::number(scenario.duration) << ",\n";

@@ -2,8 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace swarmbox {
+
+namespace {
+
+const LawDefinition& registered(std::string_view name) {
+  const LawDefinition* law = find_law(name);
+  if (!law) throw std::invalid_argument("no registered law `" + std::string(name) + "`");
+  return *law;
+}
+
+}  // namespace
+
+ControllerSpec::ControllerSpec() : parameters(registered(kDefaultLaw)) {}
+
+void ControllerSpec::set_law(std::string_view name) {
+  parameters = ParameterValues(registered(name));
+}
 
 std::int64_t Scenario::step_count() const {
   return static_cast<std::int64_t>(std::llround(duration / dt));
@@ -21,28 +38,6 @@ const char* to_string(Physics value) {
       return "kinematic";
   }
   return "?";
-}
-
-const char* to_string(Law value) {
-  switch (value) {
-    case Law::rendezvous:
-      return "rendezvous";
-    case Law::formation:
-      return "formation";
-    case Law::formation_travel:
-      return "formation_travel";
-    case Law::invariant:
-      return "invariant";
-  }
-  return "?";
-}
-
-const char* to_string(Bearing value) {
-  return value == Bearing::atan2 ? "atan2" : "arctan";
-}
-
-const char* to_string(ThetaDSign value) {
-  return value == ThetaDSign::corrected ? "corrected" : "printed";
 }
 
 const char* to_string(Sensing value) {

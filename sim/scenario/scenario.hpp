@@ -8,20 +8,22 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "controllers/laws.hpp"
+#include "controllers/controller.hpp"
 
 namespace swarmbox {
 
 enum class Physics { box2d, kinematic };
 
-/// Whom the invariant law (13) senses. docs/reproduction.md #5.
+/// Whom each robot senses (`controller.sensing`, for laws whose row allows nearest_sensing, e.g.
+/// the invariant law (13), docs/reproduction.md #5).
 enum class Sensing {
   graph,    ///< the robots of the communication graph (ring = cyclic sensing)
-  nearest,  ///< the single nearest robot, as the paper's text says
+  nearest,  ///< the single nearest robot, as the paper's text says for law (13)
 };
 
 enum class GraphKind { complete, ring, edges, k_nearest, disk };
@@ -71,17 +73,25 @@ struct GraphSpec {
   double radius = 2.0;      ///< kind == disk: communication radius, m
 };
 
+/// `controller.law` when a file does not say.
+inline constexpr std::string_view kDefaultLaw = "formation_travel";
+
+/// The control law (a row of the law table, controllers/controller.hpp) and its values.
 struct ControllerSpec {
-  Law law = Law::formation_travel;
-  /// Equilibrium SQUARED distance of eqs. (8)/(10), m^2; the spacing is sqrt(c).
+  /// kDefaultLaw with every parameter at its default.
+  ControllerSpec();
+  /// Switches to the registered law `name` with its parameters at their defaults (c and sensing
+  /// stay). Throws std::invalid_argument for a name that is not registered.
+  void set_law(std::string_view name);
+  const LawDefinition& law() const { return parameters.law(); }
+
+  /// The law's own parameters (its row's ParameterSpecs), validated by the loader.
+  ParameterValues parameters;
+  /// Equilibrium SQUARED distance of eqs. (8)/(10), m^2; the spacing is sqrt(c). Only laws that
+  /// use_spacing read it (`controller.c` / `controller.spacing`).
   double c = 8.0;
-  double u_d = 0.0;      ///< eq. (11) desired speed, m/s
-  double theta_d = 0.0;  ///< eq. (11) desired heading, rad
-  Bearing bearing = Bearing::atan2;
-  ThetaDSign theta_d_sign = ThetaDSign::corrected;
-  Sensing sensing = Sensing::graph;  ///< invariant law only
-  /// |k_d| is clamped to this, 1; absent = no clamp (the laws as printed). docs/reproduction.md #7.
-  std::optional<double> gain_limit;
+  /// Only laws with nearest_sensing may sense the nearest robot; the others sense the graph.
+  Sensing sensing = Sensing::graph;
 };
 
 enum class AlphaConvention {
@@ -191,9 +201,6 @@ struct Scenario {
 };
 
 const char* to_string(Physics);
-const char* to_string(Law);
-const char* to_string(Bearing);
-const char* to_string(ThetaDSign);
 const char* to_string(Sensing);
 const char* to_string(GraphKind);
 const char* to_string(Layout);

@@ -53,9 +53,6 @@ constexpr std::size_t kMaxFileBytes = 256u * 1024 * 1024;
 constexpr double kMinPolygonArea = 1e-9;  ///< m^2
 
 constexpr Physics kPhysics[] = {Physics::box2d, Physics::kinematic};
-constexpr Law kLaws[] = {Law::rendezvous, Law::formation, Law::formation_travel, Law::invariant};
-constexpr Bearing kBearings[] = {Bearing::atan2, Bearing::arctan};
-constexpr ThetaDSign kThetaDSigns[] = {ThetaDSign::corrected, ThetaDSign::printed};
 constexpr Sensing kSensings[] = {Sensing::graph, Sensing::nearest};
 constexpr Layout kLayouts[] = {Layout::random_disk, Layout::grid, Layout::circle};
 constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
@@ -72,8 +69,7 @@ constexpr std::string_view kModelKeys[] = {"radius",          "wheel_base",     
 constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
                                               "min_spacing", "center", "heading"};
 constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
-constexpr std::string_view kControllerKeys[] = {
-    "law", "c", "spacing", "u_d", "theta_d", "bearing", "theta_d_sign", "sensing", "gain_limit"};
+// The controller's keys depend on its law (controller_keys below): the law table says them.
 constexpr std::string_view kAvoidanceKeys[] = {"enabled", "r_detection", "k_u",
                                                "r_exit",  "min_dwell",   "alpha"};
 constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
@@ -86,13 +82,15 @@ constexpr std::string_view kRecordKeys[] = {"every"};
 constexpr std::string_view kMetricsKeys[] = {"tolerance"};
 constexpr std::string_view kKinematicKeys[] = {"tolerance", "min_step", "locate_jumps_up_to",
                                                "saturate"};
-/// Where a misplaced top-level key belongs (`--set c=4` -> `controller.c`).
-constexpr yaml::Section kSections[] = {
-    {"robots.model", kModelKeys},  {"robots.generate", kGenerateKeys},
-    {"graph", kGraphKeys},         {"controller", kControllerKeys},
-    {"avoidance", kAvoidanceKeys}, {"sensor", kSensorKeys},
-    {"arena", kArenaKeys},         {"record", kRecordKeys},
-    {"metrics", kMetricsKeys},     {"kinematic", kKinematicKeys}};
+/// Where a misplaced top-level key belongs (`--set c=4` -> `controller.c`); `controller_keys`
+/// are the keys of every registered law.
+std::vector<yaml::Section> sections(std::span<const std::string_view> controller_keys) {
+  return {{"robots.model", kModelKeys},  {"robots.generate", kGenerateKeys},
+          {"graph", kGraphKeys},         {"controller", controller_keys},
+          {"avoidance", kAvoidanceKeys}, {"sensor", kSensorKeys},
+          {"arena", kArenaKeys},         {"record", kRecordKeys},
+          {"metrics", kMetricsKeys},     {"kinematic", kKinematicKeys}};
+}
 
 template <class E, std::size_t N>
 std::span<const E> all(const E (&values)[N]) {
@@ -370,23 +368,157 @@ void read_graph(Problems& problems, const Field& field, GraphSpec& graph,
   }
 }
 
-void read_controller(const MapReader& m, ControllerSpec& controller) {
-  m.choice("law", controller.law, all(kLaws));
-  m.number("c", controller.c, Limits::positive(1e12));
-  if (const auto spacing = m.get("spacing")) {
-    if (m.has("c")) {
-      m.problems().report(*spacing, "give either c or spacing, not both (c = spacing^2)");
-    } else if (const auto value =
-                   yaml::read_number(m.problems(), *spacing, Limits::positive(kMaxLength))) {
-      controller.c = *value * *value;
+// ---------------------------------------------------------------------------------------------
+// The controller: its law first, then that law's keys (the law table, controllers/controller.hpp)
+
+/// The `controller` keys of `law`: law, c and spacing (uses_spacing), sensing (nearest_sensing),
+/// then its parameters. The views point into the law table, whose rows never move.
+std::vector<std::string_view> controller_keys(const LawDefinition& law) {
+  std::vector<std::string_view> keys{"law"};
+  if (law.uses_spacing) keys.insert(keys.end(), {"c", "spacing"});
+  if (law.nearest_sensing) keys.emplace_back("sensing");
+  for (const ParameterSpec& p : law.parameters) keys.emplace_back(p.name);
+  return keys;
+}
+
+/// The keys of every registered law, each once.
+std::vector<std::string_view> all_controller_keys() {
+  std::vector<std::string_view> keys;
+  for (const LawDefinition* law : registered_laws())
+    for (const std::string_view key : controller_keys(*law))
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  return keys;
+}
+
+/// "formation_travel", "formation and invariant", "formation, formation_travel and invariant".
+std::string names_text(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    text += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
+  return text;
+}
+
+/// One parameter of the law from `field` into `values` (left at its default when invalid).
+void read_parameter(Problems& problems, const Field& field, const ParameterSpec& p,
+                    ParameterValues& values) {
+  using Kind = ParameterSpec::Kind;
+  const Limits limits{p.min, p.max, p.min_open, p.max_open};
+  switch (p.kind) {
+    case Kind::number:
+      if (const auto value = yaml::read_number(problems, field, limits)) values.set(p.name, *value);
+      break;
+    case Kind::angle:
+      if (const auto value = yaml::read_angle(problems, field, limits)) values.set(p.name, *value);
+      break;
+    case Kind::optional_number:
+      if (field.node.IsNull())  // `gain_limit:` or `gain_limit: null` = absent
+        values.set(p.name, kNotObserved);
+      else if (const auto value = yaml::read_number(problems, field, limits))
+        values.set(p.name, *value);
+      break;
+    case Kind::integer: {
+      constexpr double kWidest = 9.2e18;  // within std::int64_t
+      const double lo = std::max(-kWidest, p.min_open ? std::floor(p.min) + 1 : std::ceil(p.min));
+      const double hi = std::min(kWidest, p.max_open ? std::ceil(p.max) - 1 : std::floor(p.max));
+      if (const auto value = yaml::read_integer(problems, field, static_cast<std::int64_t>(lo),
+                                                static_cast<std::int64_t>(hi)))
+        values.set(p.name, static_cast<double>(*value));
+      break;
+    }
+    case Kind::boolean:
+      if (const auto value = yaml::read_bool(problems, field)) values.set(p.name, *value ? 1 : 0);
+      break;
+    case Kind::choice: {
+      const std::vector<std::string_view> names(p.choices.begin(), p.choices.end());
+      if (const auto index = yaml::read_choice(problems, field, names))
+        values.set(p.name, static_cast<double>(*index));
+      break;
     }
   }
-  m.number("u_d", controller.u_d, Limits::symmetric(kMaxSpeed));
-  m.angle("theta_d", controller.theta_d, Limits::symmetric(kMaxAngle));
-  m.choice("bearing", controller.bearing, all(kBearings));
-  m.choice("theta_d_sign", controller.theta_d_sign, all(kThetaDSigns));
-  m.choice("sensing", controller.sensing, all(kSensings));
-  m.optional_number("gain_limit", controller.gain_limit, Limits::positive(1e6));
+}
+
+/// The keys of `law` in `m` that `wanted` accepts, into `controller` (whose law is `law`).
+template <class Wanted>
+void read_law_keys(const MapReader& m, const LawDefinition& law, ControllerSpec& controller,
+                   Wanted&& wanted) {
+  Problems& problems = m.problems();
+  if (law.uses_spacing) {
+    if (wanted("c")) m.number("c", controller.c, Limits::positive(1e12));
+    if (const auto spacing = m.get("spacing"); spacing && wanted("spacing")) {
+      if (m.has("c")) {
+        problems.report(*spacing, "give either c or spacing, not both (c = spacing^2)");
+      } else if (const auto value =
+                     yaml::read_number(problems, *spacing, Limits::positive(kMaxLength))) {
+        controller.c = *value * *value;
+      }
+    }
+  }
+  if (law.nearest_sensing && wanted("sensing"))
+    m.choice("sensing", controller.sensing, all(kSensings));
+  for (const ParameterSpec& p : law.parameters)
+    if (const auto value = m.get(p.name); value && wanted(p.name))
+      read_parameter(problems, *value, p, controller.parameters);
+}
+
+/// `controller`: the law (default kDefaultLaw), then the keys that law has. A key of another
+/// law is reported as such (which laws have it); any other unknown key gets the closest key of
+/// this law. With an unknown law each key is checked as the first law that has it would check
+/// it, so a typo in the law's name does not hide the other problems.
+void read_controller(Problems& problems, const Field& field, ControllerSpec& controller) {
+  const std::vector<const LawDefinition*> laws = registered_laws();
+  const LawDefinition* law = &controller.law();
+  bool law_known = true;
+  if (const auto law_field = lookup(field, "law")) {
+    std::vector<std::string_view> names;
+    for (const LawDefinition* row : laws) names.emplace_back(row->name);
+    if (const auto index = yaml::read_choice(problems, *law_field, names))
+      law = laws[*index];
+    else
+      law_known = false;
+  }
+  if (law != &controller.law()) controller.set_law(law->name);
+  std::vector<std::string_view> keys = law_known ? controller_keys(*law) : all_controller_keys();
+
+  // Keys of other laws: say which laws have them, and let MapReader accept them (it would
+  // report them again, as unknown keys).
+  if (field.node.IsMap()) {
+    const std::size_t own = keys.size();
+    for (const auto& entry : field.node) {
+      if (!entry.first.IsScalar()) continue;
+      const std::string key = entry.first.Scalar();
+      if (std::find(keys.begin(), keys.begin() + own, key) != keys.begin() + own) continue;
+      std::vector<std::string> homes;
+      std::string_view home_key;  // the key as the law table spells it (outlives this loop)
+      for (const LawDefinition* row : laws)
+        for (const std::string_view theirs : controller_keys(*row))
+          if (theirs == key) {
+            homes.push_back(row->name);
+            home_key = theirs;
+          }
+      if (homes.empty()) continue;  // unknown everywhere: MapReader suggests the closest key
+      const YAML::Mark mark = entry.first.Mark().is_null() ? field.mark : entry.first.Mark();
+      problems.report(mark, field.path + "." + key,
+                      "not a parameter of law " + law_label(*law) + "; " + key +
+                          " is a parameter of " + names_text(homes));
+      if (std::find(keys.begin(), keys.end(), home_key) == keys.end()) keys.push_back(home_key);
+    }
+  }
+  const MapReader m(problems, field, keys);
+  if (!m.is_map()) return;
+  if (law_known) {
+    read_law_keys(m, *law, controller, [](std::string_view) { return true; });
+    return;
+  }
+  std::vector<std::string_view> checked{"law"};
+  for (const LawDefinition* row : laws) {
+    ControllerSpec scratch;
+    scratch.set_law(row->name);
+    read_law_keys(m, *row, scratch, [&](std::string_view key) {
+      if (std::find(checked.begin(), checked.end(), key) != checked.end()) return false;
+      checked.push_back(key);
+      return true;
+    });
+  }
 }
 
 void read_avoidance(const MapReader& m, AvoidanceSpec& avoidance) {
@@ -504,7 +636,8 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   Scenario s;
   s.name = default_name;
   const Field top_field{root, "", root.Mark().is_null() ? YAML::Mark() : root.Mark()};
-  const MapReader top(problems, top_field, kTopKeys, kSections);
+  const std::vector<std::string_view> controller_keys_of_all_laws = all_controller_keys();
+  const MapReader top(problems, top_field, kTopKeys, sections(controller_keys_of_all_laws));
 
   if (const auto name = top.get("name")) {
     if (const auto text = yaml::read_string(problems, *name)) {
@@ -540,7 +673,7 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
 
   if (const auto graph = top.get("graph")) read_graph(problems, *graph, s.graph, robot_count);
   if (const auto controller = top.get("controller"))
-    read_controller(MapReader(problems, *controller, kControllerKeys), s.controller);
+    read_controller(problems, *controller, s.controller);
   if (const auto avoidance = top.get("avoidance"))
     read_avoidance(MapReader(problems, *avoidance, kAvoidanceKeys), s.avoidance);
   if (const auto sensor = top.get("sensor"))

@@ -41,6 +41,32 @@ std::string vertices_text(const std::vector<Eigen::Vector2d>& vertices) {
   return text + "]";
 }
 
+/// "  name: value  # unit" for one parameter of the law, its value fully resolved.
+std::string parameter_text(const ParameterSpec& p, const ParameterValues& values) {
+  using Kind = ParameterSpec::Kind;
+  std::string text = "  " + p.name + ": ";
+  switch (p.kind) {
+    case Kind::number:
+    case Kind::angle:
+      text += number_text(values.number(p.name));
+      break;
+    case Kind::optional_number:
+      text += optional_text(values.optional_number(p.name));
+      break;
+    case Kind::integer:
+      text += std::to_string(std::llround(values.number(p.name)));
+      break;
+    case Kind::boolean:
+      text += bool_text(values.flag(p.name));
+      break;
+    case Kind::choice:
+      text += values.choice_name(p.name);
+      break;
+  }
+  if (!p.unit.empty()) text += "  # " + p.unit;
+  return text;
+}
+
 }  // namespace
 
 std::string write_scenario_yaml(const Scenario& s) {
@@ -109,15 +135,14 @@ std::string write_scenario_yaml(const Scenario& s) {
     }
   }
   const ControllerSpec& c = s.controller;
+  const LawDefinition& law = c.law();
   out << "controller:\n";
-  out << "  law: " << to_string(c.law) << "\n";
-  out << "  c: " << number_text(c.c) << "  # m^2, squared spacing\n";
-  out << "  u_d: " << number_text(c.u_d) << "  # m/s\n";
-  out << "  theta_d: " << number_text(c.theta_d) << "  # rad\n";
-  out << "  bearing: " << to_string(c.bearing) << "\n";
-  out << "  theta_d_sign: " << to_string(c.theta_d_sign) << "\n";
-  out << "  sensing: " << to_string(c.sensing) << "\n";
-  out << "  gain_limit: " << optional_text(c.gain_limit) << "\n";
+  out << "  law: " << law.name;
+  if (!law.equation.empty()) out << "  # eq. " << law.equation;
+  out << "\n";
+  if (law.uses_spacing) out << "  c: " << number_text(c.c) << "  # m^2, squared spacing\n";
+  if (law.nearest_sensing) out << "  sensing: " << to_string(c.sensing) << "\n";
+  for (const ParameterSpec& p : law.parameters) out << parameter_text(p, c.parameters) << "\n";
   const AvoidanceSpec& a = s.avoidance;
   out << "avoidance:\n";
   out << "  enabled: " << bool_text(a.enabled) << "\n";

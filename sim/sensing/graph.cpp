@@ -17,7 +17,8 @@ CommunicationGraph::CommunicationGraph(const Scenario& scenario)
       robot_count_(scenario.robot_count()),
       k_(scenario.graph.k),
       disk_radius_(scenario.graph.radius),
-      default_c_(scenario.controller.c) {
+      default_c_(scenario.controller.c),
+      default_spacing_(std::sqrt(scenario.controller.c)) {
   const int n = robot_count_;
   offsets_.assign(n + 1, 0);
   switch (kind_) {
@@ -56,6 +57,7 @@ CommunicationGraph::CommunicationGraph(const Scenario& scenario)
       for (const Edge& e : edges) {
         targets_.push_back(e.j);
         edge_c_.push_back(std::isnan(e.spacing) ? default_c_ : e.spacing * e.spacing);
+        edge_spacing_.push_back(std::isnan(e.spacing) ? default_spacing_ : e.spacing);
         offsets_[e.i + 1] = static_cast<int>(targets_.size());
       }
       for (int i = 0; i < n; ++i) offsets_[i + 1] = std::max(offsets_[i + 1], offsets_[i]);
@@ -74,7 +76,17 @@ CommunicationGraph::CommunicationGraph(const Scenario& scenario)
     case GraphKind::disk:
       targets_.reserve(static_cast<std::size_t>(n) * 8);
       edge_c_.reserve(static_cast<std::size_t>(n) * 8);
+      edge_spacing_.reserve(static_cast<std::size_t>(n) * 8);
       break;
+  }
+  if (kind_ != GraphKind::edges) edge_spacing_.assign(edge_c_.size(), default_spacing_);
+  // Static rows never change; a k-nearest row has k; a disk may one day hold every other robot.
+  if (kind_ == GraphKind::disk) {
+    most_neighbours_ = static_cast<std::size_t>(std::max(0, n - 1));
+  } else {
+    for (int i = 0; i < n; ++i)
+      most_neighbours_ =
+          std::max(most_neighbours_, static_cast<std::size_t>(offsets_[i + 1] - offsets_[i]));
   }
   if (time_varying()) {
     std::vector<Eigen::Vector2d> positions;
@@ -101,6 +113,7 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
     offsets_[i + 1] = static_cast<int>(targets_.size());
   }
   edge_c_.assign(targets_.size(), default_c_);
+  edge_spacing_.assign(targets_.size(), default_spacing_);
 }
 
 namespace {
@@ -171,14 +184,15 @@ std::vector<std::string> feasibility_warnings(const Scenario& scenario, const Gr
   if (report.time_varying)
     warnings.push_back("graph." + std::string(to_string(scenario.graph.kind)) +
                        " is time-varying; the paper's analysis assumes a static graph");
-  const Law law = scenario.controller.law;
-  const bool one_spacing = law == Law::formation || law == Law::formation_travel ||
-                           (law == Law::invariant && scenario.controller.sensing == Sensing::graph);
+  // A law that holds one spacing on every edge it senses (its row's uses_spacing; with nearest
+  // sensing it senses no graph edges).
+  const LawDefinition& law = scenario.controller.law();
+  const bool one_spacing = law.uses_spacing && scenario.controller.sensing == Sensing::graph;
   if (one_spacing && scenario.graph.kind == GraphKind::complete && n > 3)
     warnings.push_back("a complete graph of " + std::to_string(n) +
                        " robots cannot hold one spacing sqrt(c) on every edge in the plane (at "
                        "most 3 robots can be pairwise equidistant): law " +
-                       std::string(to_string(law)) +
+                       law.name +
                        " will settle in a frustrated shape; use a ring or explicit edges "
                        "(docs/reproduction.md #4)");
   return warnings;

@@ -33,6 +33,12 @@ class CommunicationGraph {
   std::span<const double> edge_c(int i) const {
     return {edge_c_.data() + offsets_[i], edge_c_.data() + offsets_[i + 1]};
   }
+  /// Desired distance of each edge of neighbours(i), m: the edge's own spacing, else sqrt(c).
+  std::span<const double> edge_spacing(int i) const {
+    return {edge_spacing_.data() + offsets_[i], edge_spacing_.data() + offsets_[i + 1]};
+  }
+  /// The most neighbours a robot can ever have in this graph (also after update()).
+  std::size_t most_neighbours() const { return most_neighbours_; }
   std::size_t edge_count() const { return targets_.size(); }
   /// Index of robot i's first edge in the graph's edge order (for per-edge data).
   std::size_t row_start(int i) const { return static_cast<std::size_t>(offsets_[i]); }
@@ -45,9 +51,12 @@ class CommunicationGraph {
   int k_ = 0;
   double disk_radius_ = 0.0;
   double default_c_ = 0.0;
-  std::vector<int> offsets_;    // size n + 1
-  std::vector<int> targets_;    // heard robots, row by row
-  std::vector<double> edge_c_;  // per edge
+  double default_spacing_ = 0.0;  // sqrt(default_c_)
+  std::size_t most_neighbours_ = 0;
+  std::vector<int> offsets_;          // size n + 1
+  std::vector<int> targets_;          // heard robots, row by row
+  std::vector<double> edge_c_;        // per edge
+  std::vector<double> edge_spacing_;  // per edge
   SpatialGrid grid_;
   std::vector<int> scratch_;
 };

@@ -309,7 +309,9 @@ TEST(CliCheck, ShippedFilesAreValidBalancedAndStronglyConnected) {
 TEST(CliCheck, WarnsThatACompleteGraphOfFourCannotHoldOneSpacingButExitsZero) {
   TempFolder folder("check_infeasible");
   const CliResult result = run_cli(
-      {"check", "paper/fig3", "--set", "graph=complete", "--set", "controller.law=formation"},
+      // The whole controller map: fig3's u_d and theta_d are not parameters of law (9).
+      {"check", "paper/fig3", "--set", "graph=complete", "--set",
+       "controller={law: formation, c: 8}"},
       folder.path());
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("warning"), std::string::npos) << result.err;

@@ -1,1 +1,2 @@
-swarmbox_add_test(test_controllers SOURCES test_laws.cpp test_supervisor.cpp LIBS swarmbox_controllers)
+swarmbox_add_test(test_controllers SOURCES test_laws.cpp test_law_table.cpp test_supervisor.cpp
+  LIBS swarmbox_controllers)

@@ -12,9 +12,38 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-RobotObservation observe(Eigen::Vector2d position, double theta,
-                         const std::vector<NeighbourObservation>& neighbours) {
-  return {position, theta, neighbours};
+/// A neighbour at world position r_j with squared spacing c (inertial laws).
+NeighbourView at(Eigen::Vector2d position, double c) {
+  NeighbourView view;
+  view.position = position;
+  view.c = c;
+  view.spacing = std::sqrt(c);
+  return view;
+}
+
+/// A neighbour at `relative` in the robot's own frame (the local law (13)).
+NeighbourView sensed(Eigen::Vector2d relative, double c) {
+  NeighbourView view;
+  view.relative = relative;
+  view.c = c;
+  view.spacing = std::sqrt(c);
+  return view;
+}
+
+Observation observe(Eigen::Vector2d position, double theta,
+                    const std::vector<NeighbourView>& neighbours) {
+  Observation observation;
+  observation.position = position;
+  observation.theta = theta;
+  observation.neighbours = neighbours;
+  return observation;
+}
+
+/// What the local law (13) sees: neighbours in its own frame, nothing inertial.
+Observation local(const std::vector<NeighbourView>& neighbours) {
+  Observation observation;
+  observation.neighbours = neighbours;
+  return observation;
 }
 
 TEST(BearingEq4, Atan2PointsAtTheNeighbourAndArctanIsALineDirection) {
@@ -47,42 +76,42 @@ TEST(PotentialsEq5Eq8, BalanceWhereTheSquaredDistanceIsC) {
 }
 
 TEST(RendezvousEq6, DrivesTowardsANeighbourAheadAndTurnsTowardsItsBearing) {
-  const std::vector<NeighbourObservation> ahead{{{3.0, 0.0}, 0.0}};
+  const std::vector<NeighbourView> ahead{at({3.0, 0.0}, 0.0)};
   const UnicycleCommand towards = rendezvous_eq6(observe({0, 0}, 0.0, ahead), {});
   EXPECT_DOUBLE_EQ(towards.u, 3.0);  // -d . t = 3
   EXPECT_DOUBLE_EQ(towards.omega, 0.0);
-  const std::vector<NeighbourObservation> left{{{0.0, 2.0}, 0.0}};
+  const std::vector<NeighbourView> left{at({0.0, 2.0}, 0.0)};
   const UnicycleCommand turn = rendezvous_eq6(observe({0, 0}, 0.0, left), {});
   EXPECT_DOUBLE_EQ(turn.u, 0.0);
   EXPECT_DOUBLE_EQ(turn.omega, pi / 2);  // -(0 - pi/2)
   // Two neighbours: the sums of eq. (6).
-  const std::vector<NeighbourObservation> two{{{3.0, 0.0}, 0.0}, {{0.0, 2.0}, 0.0}};
+  const std::vector<NeighbourView> two{at({3.0, 0.0}, 0.0), at({0.0, 2.0}, 0.0)};
   const UnicycleCommand both = rendezvous_eq6(observe({0, 0}, 0.0, two), {});
   EXPECT_DOUBLE_EQ(both.u, 3.0);
   EXPECT_DOUBLE_EQ(both.omega, pi / 2);
 }
 
 TEST(RendezvousEq6, UsesTheRawUnwrappedHeading) {
-  const std::vector<NeighbourObservation> ahead{{{3.0, 0.0}, 0.0}};
+  const std::vector<NeighbourView> ahead{at({3.0, 0.0}, 0.0)};
   const UnicycleCommand wound = rendezvous_eq6(observe({0, 0}, 2 * pi, ahead), {});
   EXPECT_NEAR(wound.omega, -2 * pi, 1e-12);  // not wrapped to 0 (docs/reproduction.md #8)
 }
 
 TEST(FormationEq9, RestsAtTheSpacingAndRepelsWhenTooClose) {
   const double c = 4.0;
-  const std::vector<NeighbourObservation> at_spacing{{{2.0, 0.0}, c}};
+  const std::vector<NeighbourView> at_spacing{at({2.0, 0.0}, c)};
   const UnicycleCommand rest = formation_eq9(observe({0, 0}, 0.3, at_spacing), {});
   EXPECT_NEAR(rest.u, 0.0, 1e-12);
   EXPECT_NEAR(rest.omega, -0.3, 1e-12);  // k_d = 0: heading consensus to 0
-  const std::vector<NeighbourObservation> close{{{1.0, 0.0}, c}};
+  const std::vector<NeighbourView> close{at({1.0, 0.0}, c)};
   EXPECT_LT(formation_eq9(observe({0, 0}, 0.0, close), {}).u, 0.0);  // backs away
-  const std::vector<NeighbourObservation> far{{{5.0, 0.0}, c}};
+  const std::vector<NeighbourView> far{at({5.0, 0.0}, c)};
   EXPECT_GT(formation_eq9(observe({0, 0}, 0.0, far), {}).u, 0.0);
 }
 
 TEST(FormationTravelEq11, CorrectedSignSteersToThetaDAndPrintedToMinusThetaD) {
   const double c = 8.0;
-  const std::vector<NeighbourObservation> at_spacing{{{std::sqrt(c), 0.0}, c}};
+  const std::vector<NeighbourView> at_spacing{at({std::sqrt(c), 0.0}, c)};
   LawParameters params;
   params.u_d = 0.5;
   params.theta_d = pi / 4;
@@ -99,18 +128,18 @@ TEST(FormationTravelEq11, CorrectedSignSteersToThetaDAndPrintedToMinusThetaD) {
 
 TEST(InvariantEq13, ApproachesWhenFarRetreatsWhenCloseTurnsTowardsTheNeighbour) {
   const double c = 1.0;
-  const std::vector<LocalNeighbourObservation> far{{{3.0, 0.0}, c}};
-  const UnicycleCommand approach = invariant_eq13(far, {});
+  const std::vector<NeighbourView> far{sensed({3.0, 0.0}, c)};
+  const UnicycleCommand approach = invariant_eq13(local(far), {});
   EXPECT_GT(approach.u, 0.9);
   EXPECT_DOUBLE_EQ(approach.omega, 0.0);
-  const std::vector<LocalNeighbourObservation> close{{{0.5, 0.0}, c}};
-  EXPECT_LT(invariant_eq13(close, {}).u, 0.0);
-  const std::vector<LocalNeighbourObservation> left{{{0.0, 2.0}, c}};
-  const UnicycleCommand turn = invariant_eq13(left, {});
+  const std::vector<NeighbourView> close{sensed({0.5, 0.0}, c)};
+  EXPECT_LT(invariant_eq13(local(close), {}).u, 0.0);
+  const std::vector<NeighbourView> left{sensed({0.0, 2.0}, c)};
+  const UnicycleCommand turn = invariant_eq13(local(left), {});
   EXPECT_NEAR(turn.u, 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(turn.omega, 1.0);
-  const std::vector<LocalNeighbourObservation> at_spacing{{{0.6, 0.8}, c}};
-  EXPECT_NEAR(invariant_eq13(at_spacing, {}).u, 0.0, 1e-12);
+  const std::vector<NeighbourView> at_spacing{sensed({0.6, 0.8}, c)};
+  EXPECT_NEAR(invariant_eq13(local(at_spacing), {}).u, 0.0, 1e-12);
 }
 
 TEST(AvoidanceEq14, DrivesAlongTheObstacleWhenItIsAbeam) {

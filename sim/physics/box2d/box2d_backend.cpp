@@ -27,7 +27,7 @@ int Box2dBackend::substeps(double dt) const {
   return std::max(1, static_cast<int>(std::ceil(dt / max_physics_step_ - 1e-9)));
 }
 
-void Box2dBackend::advance(double dt, std::span<const Command> commands, ClosedLoop&) {
+void Box2dBackend::advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop&) {
   assert(commands.size() == states_.size());
   assert(dt > 0.0);
   const int n = substeps(dt);

@@ -26,7 +26,9 @@ class Box2dBackend final : public Backend {
 
   std::span<const RobotState> states() const override { return states_; }
   /// `loop` is ignored: Box2D cannot re-evaluate the law inside a step.
-  void advance(double dt, std::span<const Command> commands, ClosedLoop& loop) override;
+  void advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop& loop) override;
+  /// false: commands are held for the whole period (zero-order hold).
+  bool evaluates_loop_within_period() const override { return false; }
   BackendCounters counters() const override;
 
   /// Number of substeps a control period of dt seconds is cut into.

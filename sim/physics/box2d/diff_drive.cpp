@@ -8,7 +8,7 @@
 
 namespace swarmbox {
 
-WheelSpeeds wheel_speeds(const Command& command, const RobotModel& model) {
+WheelSpeeds wheel_speeds(const UnicycleCommand& command, const RobotModel& model) {
   const double half = 0.5 * model.wheel_base;
   WheelSpeeds wheels{command.u - command.omega * half, command.u + command.omega * half};
   const double fastest = std::max(std::abs(wheels.left), std::abs(wheels.right));
@@ -20,7 +20,7 @@ WheelSpeeds wheel_speeds(const Command& command, const RobotModel& model) {
   return wheels;
 }
 
-Command body_velocity(const WheelSpeeds& wheels, const RobotModel& model) {
+UnicycleCommand body_velocity(const WheelSpeeds& wheels, const RobotModel& model) {
   return {0.5 * (wheels.left + wheels.right), (wheels.right - wheels.left) / model.wheel_base};
 }
 
@@ -58,8 +58,8 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 }  // namespace
 
-void DiffDrive::apply_traction(std::span<b2Body* const> bodies, std::span<const Command> commands,
-                               double h) {
+void DiffDrive::apply_traction(std::span<b2Body* const> bodies,
+                               std::span<const UnicycleCommand> commands, double h) {
   assert(bodies.size() == commands.size());
   const double half = 0.5 * model_.wheel_base;
   const double cap = model_.max_wheel_force;

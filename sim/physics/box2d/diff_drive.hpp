@@ -31,17 +31,18 @@ struct WheelSpeeds {
 
 /// v_L = u - omega b/2, v_R = u + omega b/2, both scaled down together when either exceeds
 /// max_wheel_speed, so the curvature omega/u of the command is kept.
-WheelSpeeds wheel_speeds(const Command& command, const RobotModel& model);
+WheelSpeeds wheel_speeds(const UnicycleCommand& command, const RobotModel& model);
 
 /// The body velocity (u, omega) the wheel speeds give.
-Command body_velocity(const WheelSpeeds& wheels, const RobotModel& model);
+UnicycleCommand body_velocity(const WheelSpeeds& wheels, const RobotModel& model);
 
 class DiffDrive {
  public:
   DiffDrive(const RobotModel& model, int robot_count);
 
   /// Stage 1 of a substep: traction forces toward the commanded wheel speeds.
-  void apply_traction(std::span<b2Body* const> bodies, std::span<const Command> commands, double h);
+  void apply_traction(std::span<b2Body* const> bodies, std::span<const UnicycleCommand> commands,
+                      double h);
   /// Stage 2 of a substep, after the world step: lateral grip impulses (and skid counting).
   void apply_grip(std::span<b2Body* const> bodies, double h);
 

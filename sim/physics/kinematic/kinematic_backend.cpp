@@ -4,14 +4,18 @@
 // control period is integrated by an adaptive Dormand-Prince 5(4) method, so the stiff start of
 // docs/reproduction.md #7 (|u| of tens of m/s, k_d down to -e^c) is taken in as many small internal
 // steps as accuracy needs while calm stretches take one step per period. No contacts, no
-// saturation unless `kinematic.saturate` asks for the wheel-speed limit of the robot model.
+// saturation unless `kinematic.saturate` asks for the wheel-speed limit of the robot model; robot
+// contacts are counted as footprint overlaps that begin (OverlapCounter).
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "sim/base/errors.hpp"
+#include "sim/geometry/spatial_grid.hpp"
 #include "sim/physics/kinematic/kinematic_backend.hpp"
 
 namespace swarmbox {
@@ -40,6 +44,42 @@ constexpr int kLocatedJumpsPerPeriod = 2;
 /// Internal steps allowed in one control period before the run is declared too stiff.
 constexpr int kMaxInternalSteps = 200000;
 
+/// Robot pairs whose footprints overlap, for the kinematic backend's contact count (it has no
+/// contact solver, so contacts are geometric overlaps that begin): circles of the model's
+/// radius whose centres are closer than two radii.
+class OverlapCounter {
+ public:
+  OverlapCounter(int robots, double contact_distance)
+      : contact_distance_(contact_distance), positions_(static_cast<std::size_t>(robots)) {}
+
+  /// Counts the pairs that overlap at these states and did not at the last call.
+  void update(std::span<const RobotState> states) {
+    const int n = static_cast<int>(positions_.size());
+    if (n < 2) return;
+    for (int i = 0; i < n; ++i) positions_[i] = {states[i].x, states[i].y};
+    grid_.build(positions_);
+    current_.clear();
+    for (int i = 0; i < n; ++i)
+      grid_.for_each_within(i, contact_distance_, [&](int j) {
+        if (j > i)
+          current_.push_back(static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
+      });
+    std::sort(current_.begin(), current_.end());
+    for (std::uint64_t pair : current_)
+      if (!std::binary_search(previous_.begin(), previous_.end(), pair)) ++begin_events_;
+    previous_.swap(current_);
+  }
+
+  std::int64_t begin_events() const { return begin_events_; }
+
+ private:
+  double contact_distance_;
+  std::vector<Eigen::Vector2d> positions_;
+  SpatialGrid grid_;
+  std::vector<std::uint64_t> previous_, current_;
+  std::int64_t begin_events_ = 0;
+};
+
 class KinematicBackend final : public Backend {
  public:
   explicit KinematicBackend(const Scenario& scenario)
@@ -50,7 +90,8 @@ class KinematicBackend final : public Backend {
         saturate_(scenario.kinematic.saturate),
         half_wheel_base_(0.5 * scenario.model.wheel_base),
         max_wheel_speed_(scenario.model.max_wheel_speed),
-        h_(scenario.dt) {
+        h_(scenario.dt),
+        overlaps_(scenario.robot_count(), 2.0 * scenario.model.radius) {
     const std::size_t size = 3 * static_cast<std::size_t>(n_);
     y_.resize(size);
     for (auto* k : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_}) k->resize(size);
@@ -64,13 +105,20 @@ class KinematicBackend final : public Backend {
       y_[3 * i + 2] = p.theta;
       states_[i] = {p.x, p.y, p.theta, 0.0, 0.0, 0.0};
     }
+    overlaps_.update(states_);
   }
 
   std::span<const RobotState> states() const override { return states_; }
 
-  BackendCounters counters() const override { return {}; }
+  bool evaluates_loop_within_period() const override { return true; }
 
-  void advance(double dt, std::span<const Command> commands, ClosedLoop& loop) override {
+  BackendCounters counters() const override {
+    BackendCounters counters;
+    counters.robot_contacts = overlaps_.begin_events();
+    return counters;
+  }
+
+  void advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop& loop) override {
     // k1 at the period's start is the command the step loop already computed.
     for (int i = 0; i < n_; ++i) derivative(i, commands[i], y_, k1_);
     double t = 0.0;
@@ -121,10 +169,11 @@ class KinematicBackend final : public Backend {
       const double u = std::cos(theta) * k1_[3 * i] + std::sin(theta) * k1_[3 * i + 1];
       states_[i] = {x, y, theta, u, k1_[3 * i + 2], 0.0};
     }
+    overlaps_.update(states_);
   }
 
  private:
-  Command limited(Command c) const {
+  UnicycleCommand limited(UnicycleCommand c) const {
     if (!saturate_) return c;
     // Wheel speeds v = u -+ omega b/2, scaled together to keep the curvature.
     const double largest = std::abs(c.u) + std::abs(c.omega) * half_wheel_base_;
@@ -136,7 +185,8 @@ class KinematicBackend final : public Backend {
     return c;
   }
 
-  void derivative(int i, Command c, const std::vector<double>& y, std::vector<double>& out) const {
+  void derivative(int i, UnicycleCommand c, const std::vector<double>& y,
+                  std::vector<double>& out) const {
     c = limited(c);
     const double theta = y[3 * i + 2];
     out[3 * i] = c.u * std::cos(theta);
@@ -202,7 +252,8 @@ class KinematicBackend final : public Backend {
   double h_;  // internal step carried from period to period, s
   std::vector<double> y_, y_new_, stage_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
   std::vector<RobotState> states_, scratch_states_;
-  std::vector<Command> commands_;
+  std::vector<UnicycleCommand> commands_;
+  OverlapCounter overlaps_;
 };
 
 }  // namespace

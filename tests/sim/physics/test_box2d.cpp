@@ -18,7 +18,7 @@ constexpr double kPi = std::numbers::pi;
 
 class NoLoop : public ClosedLoop {
  public:
-  void commands(std::span<const RobotState>, std::span<Command>) const override {}
+  void commands(std::span<const RobotState>, std::span<UnicycleCommand>) const override {}
 };
 NoLoop no_loop;  // the box2d backend never calls the loop: commands are held for the period
 
@@ -29,8 +29,8 @@ Scenario scenario_with(std::vector<Pose> poses) {
 }
 
 /// Runs `steps` control periods holding one command for every robot.
-void drive(Box2dBackend& backend, Command command, int steps, double dt = 0.01) {
-  const std::vector<Command> commands(backend.states().size(), command);
+void drive(Box2dBackend& backend, UnicycleCommand command, int steps, double dt = 0.01) {
+  const std::vector<UnicycleCommand> commands(backend.states().size(), command);
   for (int s = 0; s < steps; ++s) backend.advance(dt, commands, no_loop);
 }
 
@@ -46,7 +46,7 @@ TEST(WheelSpeeds, SaturationScalesBothWheelsAndKeepsTheCurvature) {
   model.max_wheel_speed = 2.0;
   const WheelSpeeds wheels = wheel_speeds({3.0, 2.0}, model);
   EXPECT_DOUBLE_EQ(std::max(std::abs(wheels.left), std::abs(wheels.right)), 2.0);
-  const Command achieved = body_velocity(wheels, model);
+  const UnicycleCommand achieved = body_velocity(wheels, model);
   EXPECT_NEAR(achieved.omega / achieved.u, 2.0 / 3.0, 1e-12);
 }
 
@@ -186,7 +186,7 @@ std::pair<double, double> jam_penetration(double max_physics_step) {
   Box2dBackend backend(scenario_with(poses), max_physics_step);
   double arriving = 0.0, jammed = 0.0;
   for (int s = 0; s < 1500; ++s) {
-    std::vector<Command> commands;
+    std::vector<UnicycleCommand> commands;
     for (const RobotState& r : backend.states()) {
       const double error = std::remainder(std::atan2(-r.y, -r.x) - r.theta, 2 * kPi);
       commands.push_back({std::min(1.0, std::hypot(r.x, r.y)) * std::cos(error), 2.0 * error});
@@ -348,7 +348,7 @@ TEST(Box2dDeterminism, TwoRunsGiveIdenticalStates) {
     std::vector<Pose> poses;
     for (int i = 0; i < 20; ++i) poses.push_back({0.5 * i, 0.1 * (i % 3), 0.3 * i});
     Box2dBackend backend(scenario_with(poses));
-    std::vector<Command> commands;
+    std::vector<UnicycleCommand> commands;
     for (int i = 0; i < 20; ++i) commands.push_back({0.5 + 0.05 * i, 0.3 * (i % 5) - 0.6});
     for (int s = 0; s < 300; ++s) backend.advance(0.01, commands, no_loop);
     return std::vector<RobotState>(backend.states().begin(), backend.states().end());

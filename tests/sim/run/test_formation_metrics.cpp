@@ -31,18 +31,18 @@ TEST(ConvergenceTime, IsTheStartOfTheFinalStretchWithinTolerance) {
 
 TEST(HeadingError, WrapsAgainstTheLawsReference) {
   Scenario s;
-  s.controller.law = Law::formation_travel;
-  s.controller.theta_d = std::numbers::pi / 4;
+  s.controller.set_law("formation_travel");
+  s.controller.parameters.set("theta_d", std::numbers::pi / 4);
   const std::vector<double> headings{std::numbers::pi / 4 + 2 * std::numbers::pi, 0.0};
   EXPECT_NEAR(*heading_error(s, headings), std::numbers::pi / 4, 1e-12);
-  s.controller.law = Law::invariant;
+  s.controller.set_law("invariant");
   EXPECT_FALSE(heading_error(s, headings).has_value());
 }
 
 TEST(FormationError, UsesEachEdgesOwnSpacing) {
   Scenario s;
   s.poses = {{0, 0, 0}, {3, 0, 0}, {3, 2, 0}};
-  s.controller.law = Law::formation;
+  s.controller.set_law("formation");
   s.controller.c = 4.0;
   s.graph.kind = GraphKind::edges;
   s.graph.edges = {{0, 1, 3.0}, {1, 2}};

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "controllers/laws.hpp"
 #include "sim/base/errors.hpp"
 #include "sim/run/formation_metrics.hpp"
 #include "sim/run/simulation.hpp"
@@ -68,7 +69,7 @@ TEST(KinematicFig2, LyapunovFunctionNeverIncreases) {
 
 TEST(KinematicFig2, PrintedArctanBearingStacksTheRobotsOnAVerticalLine) {
   Scenario scenario = fig2();
-  scenario.controller.bearing = Bearing::arctan;
+  scenario.controller.parameters.set_choice("bearing", "arctan");
   scenario.duration = 20.0;
   const RunResult result = run_scenario(scenario);
   const auto p = final_positions(result.recording);
@@ -102,7 +103,7 @@ TEST(KinematicFig3, RingClosesAtSqrtCHeadsToThetaDAndTravelsAtUd) {
 
 TEST(KinematicFig3, PrintedThetaDSignDoesNotTravel) {
   Scenario scenario = fig3();
-  scenario.controller.theta_d_sign = ThetaDSign::printed;
+  scenario.controller.parameters.set_choice("theta_d_sign", "printed");
   const RunResult result = run_scenario(scenario);
   EXPECT_LT(result.metrics.centroid_speed, 0.05);  // the spring term balances u_d
   ASSERT_TRUE(result.metrics.heading_error.has_value());
@@ -144,7 +145,7 @@ TEST(KinematicFig5, NearestSensingPairsTheRobotsOff) {
 }
 
 TEST(KinematicFormationEq9, CompleteGraphOfFourIsFrustrated) {
-  Scenario scenario = testing::paper_scenario(Law::formation, 40.0);
+  Scenario scenario = testing::paper_scenario("formation", 40.0);
   const RunResult result = run_scenario(scenario);
   EXPECT_GT(result.metrics.formation_error, 0.5);  // docs/reproduction.md #4
   EXPECT_FALSE(result.metrics.converged);
@@ -157,7 +158,7 @@ TEST(KinematicIntegration, HalvingDtChangesFinalPositionsByLessThanOneCentimetre
     const auto fine = final_positions(run_scenario(scenario).recording);
     for (std::size_t i = 0; i < coarse.size(); ++i)
       EXPECT_LT((coarse[i] - fine[i]).norm(), 0.01)
-          << to_string(scenario.controller.law) << " robot " << i;
+          << scenario.controller.law().name << " robot " << i;
   }
 }
 
@@ -187,7 +188,7 @@ TEST(KinematicIntegration, TwoRunsGiveIdenticalBytes) {
 
 TEST(KinematicIntegration, StiffStartStaysFinite) {
   // Two robots started 1 cm apart with c = 8: k_d ~ -3000 at the start (docs/reproduction.md #7).
-  Scenario scenario = testing::paper_scenario(Law::formation, 5.0);
+  Scenario scenario = testing::paper_scenario("formation", 5.0);
   scenario.poses = {{0.0, 0.0, 0.0}, {0.01, 0.0, pi}};
   const RunResult result = run_scenario(scenario);
   for (const RobotSample& s : result.recording.samples) {

@@ -90,8 +90,10 @@ TEST_F(Fig7OnBox2d, IsTheFig3FormationOnBox2dWithAvoidance) {
   }
   EXPECT_EQ(scenario_->graph.kind, fig3.graph.kind);
   EXPECT_EQ(scenario_->controller.c, fig3.controller.c);
-  EXPECT_EQ(scenario_->controller.u_d, fig3.controller.u_d);
-  EXPECT_EQ(scenario_->controller.theta_d, fig3.controller.theta_d);
+  EXPECT_EQ(scenario_->controller.parameters.number("u_d"),
+            fig3.controller.parameters.number("u_d"));
+  EXPECT_EQ(scenario_->controller.parameters.number("theta_d"),
+            fig3.controller.parameters.number("theta_d"));
 }
 
 TEST_F(Fig7OnBox2d, NoRobotTouchesAnObstacle) {

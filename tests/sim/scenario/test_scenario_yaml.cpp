@@ -75,10 +75,6 @@ graph:
 controller:
   law: invariant
   spacing: 3
-  u_d: 0.5
-  theta_d: 30deg
-  bearing: arctan
-  theta_d_sign: printed
   sensing: nearest
   gain_limit: 2.5
 avoidance:
@@ -97,6 +93,18 @@ record: {every: 0.1}
 metrics: {tolerance: 0.02}
 kinematic: {tolerance: 1e-8, saturate: true}
 )";
+
+/// kFullFile with law (11) and every one of its parameters: the controller keys are the law's.
+std::string full_travel_file() {
+  std::string text = kFullFile;
+  const std::string invariant =
+      "controller:\n  law: invariant\n  spacing: 3\n  sensing: nearest\n  gain_limit: 2.5\n";
+  const std::string travel =
+      "controller:\n  law: formation_travel\n  spacing: 3\n  u_d: 0.5\n  theta_d: 30deg\n"
+      "  bearing: arctan\n  theta_d_sign: printed\n  gain_limit: 2.5\n";
+  text.replace(text.find(invariant), invariant.size(), travel);
+  return text;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Valid files
@@ -132,14 +140,10 @@ TEST(ScenarioYaml, FullFileFillsEveryField) {
   EXPECT_EQ(s.graph.edges[1].j, 2);
   EXPECT_EQ(s.graph.edges[1].spacing, 1.5);
   EXPECT_TRUE(std::isnan(s.graph.edges[0].spacing));
-  EXPECT_EQ(s.controller.law, Law::invariant);
+  EXPECT_EQ(s.controller.law().name, "invariant");
   EXPECT_EQ(s.controller.c, 9.0);  // spacing 3 -> c = 9
-  EXPECT_EQ(s.controller.u_d, 0.5);
-  EXPECT_DOUBLE_EQ(s.controller.theta_d, kPi / 6);
-  EXPECT_EQ(s.controller.bearing, Bearing::arctan);
-  EXPECT_EQ(s.controller.theta_d_sign, ThetaDSign::printed);
   EXPECT_EQ(s.controller.sensing, Sensing::nearest);
-  EXPECT_EQ(s.controller.gain_limit, 2.5);
+  EXPECT_EQ(s.controller.parameters.optional_number("gain_limit"), 2.5);
   EXPECT_TRUE(s.avoidance.enabled);
   EXPECT_EQ(s.avoidance.r_detection, 2.5);
   EXPECT_EQ(s.avoidance.k_u, 0.4);
@@ -173,6 +177,19 @@ TEST(ScenarioYaml, FullFileFillsEveryField) {
   EXPECT_TRUE(s.kinematic.saturate);
 }
 
+TEST(ScenarioYaml, EveryParameterOfTheLawIsRead) {
+  const Scenario s = load_scenario_text(full_travel_file(), "dir/full.yaml");
+  const ParameterValues& p = s.controller.parameters;
+  EXPECT_EQ(s.controller.law().name, "formation_travel");
+  EXPECT_EQ(s.controller.c, 9.0);  // spacing 3 -> c = 9
+  EXPECT_EQ(p.number("u_d"), 0.5);
+  EXPECT_DOUBLE_EQ(p.number("theta_d"), kPi / 6);
+  EXPECT_EQ(p.choice_name("bearing"), "arctan");
+  EXPECT_EQ(p.choice_name("theta_d_sign"), "printed");
+  EXPECT_EQ(p.optional_number("gain_limit"), 2.5);
+  EXPECT_EQ(s.controller.sensing, Sensing::graph);  // law (11) senses its graph neighbours
+}
+
 TEST(ScenarioYaml, AbsentKeysKeepTheModelDefaults) {
   const Scenario s = load_scenario_text(kTwoRobots, "some/where/two-robots.yaml");
   const Scenario defaults;
@@ -184,9 +201,10 @@ TEST(ScenarioYaml, AbsentKeysKeepTheModelDefaults) {
   EXPECT_EQ(s.model.radius, defaults.model.radius);
   EXPECT_TRUE(s.model.footprint.empty());
   EXPECT_EQ(s.graph.kind, defaults.graph.kind);
-  EXPECT_EQ(s.controller.law, defaults.controller.law);
+  EXPECT_EQ(&s.controller.law(), &defaults.controller.law());
+  EXPECT_EQ(s.controller.law().name, kDefaultLaw);
   EXPECT_EQ(s.controller.c, defaults.controller.c);
-  EXPECT_FALSE(s.controller.gain_limit);
+  EXPECT_FALSE(s.controller.parameters.optional_number("gain_limit"));
   EXPECT_FALSE(s.avoidance.enabled);
   EXPECT_FALSE(s.avoidance.r_exit);
   EXPECT_EQ(s.sensor.rays, defaults.sensor.rays);
@@ -229,7 +247,7 @@ obstacles: [{box: {center: [5, 5], size: [1, 1], angle: -30deg}}]
   EXPECT_DOUBLE_EQ(s.poses[0].theta, -kPi / 2);
   EXPECT_DOUBLE_EQ(s.poses[1].theta, kPi / 4);
   EXPECT_EQ(s.poses[2].theta, 0.5);
-  EXPECT_DOUBLE_EQ(s.controller.theta_d, deg(120));
+  EXPECT_DOUBLE_EQ(s.controller.parameters.number("theta_d"), deg(120));
   EXPECT_EQ(s.sensor.fov, 2 * kPi);
   EXPECT_DOUBLE_EQ(s.obstacles[0].angle, -kPi / 6);
   const Scenario g = load_scenario_text(
@@ -553,6 +571,61 @@ TEST(ScenarioYamlErrors, MissingFileAndDirectory) {
   }
 }
 
+TEST(ScenarioYamlErrors, ControllerKeysAreThoseOfItsLaw) {
+  // A parameter of another law says which law has it.
+  expect_single_error(std::string(kTwoRobots) + "controller: {law: rendezvous, u_d: 0.5}\n",
+                      "test.yaml:5:31: controller.u_d: not a parameter of law rendezvous (6); "
+                      "u_d is a parameter of formation_travel");
+  expect_single_error(std::string(kTwoRobots) + "controller: {law: rendezvous, c: 4}\n",
+                      "test.yaml:5:31: controller.c: not a parameter of law rendezvous (6); c is a "
+                      "parameter of formation, formation_travel and invariant");
+  expect_single_error(std::string(kTwoRobots) + "controller: {law: formation, sensing: nearest}\n",
+                      "test.yaml:5:30: controller.sensing: not a parameter of law formation (9); "
+                      "sensing is a parameter of invariant");
+  // The law is read first, wherever it stands in the map.
+  expect_single_error(std::string(kTwoRobots) + "controller: {theta_d: 1, law: invariant}\n",
+                      "test.yaml:5:14: controller.theta_d: not a parameter of law invariant (13); "
+                      "theta_d is a parameter of formation_travel");
+  // --set controller.law= switches the keys the rest of the map may have.
+  expect_single_error(std::string(kTwoRobots) + "controller: {u_d: 0.5}\n",
+                      "test.yaml:5:14: controller.u_d: not a parameter of law formation (9)",
+                      {{"controller.law", "formation"}});
+  // Unknown everywhere: the closest key of this law.
+  expect_single_error(std::string(kTwoRobots) + "controller: {law: rendezvous, bearng: atan2}\n",
+                      "test.yaml:5:31: controller.bearng: unknown key, did you mean `bearing`?");
+  expect_single_error(std::string(kTwoRobots) + "controller: {law: invariant, gain_limt: 2}\n",
+                      "test.yaml:5:30: controller.gain_limt: unknown key, did you mean "
+                      "`gain_limit`?");
+}
+
+TEST(ScenarioYamlErrors, LawParametersAreValidatedByTheirSpecs) {
+  expect_single_error(std::string(kTwoRobots) + "controller: {u_d: 2000}\n",
+                      "test.yaml:5:19: controller.u_d: expected a number >= -1000 and <= 1000, got "
+                      "2000");
+  expect_single_error(std::string(kTwoRobots) + "controller: {theta_d: 99999deg}\n",
+                      "test.yaml:5:23: controller.theta_d: expected an angle >= -1000 and <= 1000 "
+                      "rad, got");
+  expect_single_error(std::string(kTwoRobots) + "controller: {bearing: atan}\n",
+                      "test.yaml:5:23: controller.bearing: expected one of atan2, arctan, got "
+                      "\"atan\", did you mean `atan2`?");
+  expect_single_error(std::string(kTwoRobots) + "controller: {theta_d_sign: print}\n",
+                      "test.yaml:5:28: controller.theta_d_sign: expected one of corrected, "
+                      "printed, got \"print\", did you mean `printed`?");
+  expect_single_error(
+      std::string(kTwoRobots) + "controller: {gain_limit: 0}\n",
+      "test.yaml:5:26: controller.gain_limit: expected a number > 0 and <= 1000000, got 0");
+  expect_single_error(std::string(kTwoRobots) + "controller: {law: invariant, sensing: closest}\n",
+                      "test.yaml:5:39: controller.sensing: expected one of graph, nearest, got "
+                      "\"closest\"");
+  // An optional parameter: null or an empty value is absent.
+  for (const char* absent : {"null", ""}) {
+    SCOPED_TRACE(absent);
+    const Scenario s = load_scenario_text(
+        std::string(kTwoRobots) + "controller:\n  gain_limit: " + absent + "\n", "t.yaml");
+    EXPECT_FALSE(s.controller.parameters.optional_number("gain_limit"));
+  }
+}
+
 TEST(ScenarioYamlErrors, EveryProblemOfAFileIsReportedInFileOrder) {
   const auto messages = errors_of(R"(name: many-problems
 duration: forever
@@ -595,7 +668,7 @@ TEST(ScenarioYamlOverrides, ParseOverride) {
 }
 
 TEST(ScenarioYamlOverrides, ScalarsSequenceItemsAndMaps) {
-  const std::string file = std::string(kFullFile);
+  const std::string file = full_travel_file();
   const Scenario s = load_scenario_text(
       file, "t.yaml",
       {parse_override("controller.u_d=0.25"), parse_override("robots.poses.0.2=0"),
@@ -603,7 +676,7 @@ TEST(ScenarioYamlOverrides, ScalarsSequenceItemsAndMaps) {
        parse_override("obstacles=[]"), parse_override("sensor={rays: 8}"),
        parse_override("controller.theta_d=90deg"), parse_override("seed=99"),
        parse_override("controller.gain_limit=")});
-  EXPECT_EQ(s.controller.u_d, 0.25);
+  EXPECT_EQ(s.controller.parameters.number("u_d"), 0.25);
   EXPECT_EQ(s.poses[0].theta, 0.0);
   EXPECT_EQ(s.poses[1].x, -3.0);
   EXPECT_EQ(s.poses[1].y, -12.0);  // the rest of the pose stays
@@ -611,10 +684,11 @@ TEST(ScenarioYamlOverrides, ScalarsSequenceItemsAndMaps) {
   EXPECT_TRUE(s.obstacles.empty());
   EXPECT_EQ(s.sensor.rays, 8);
   EXPECT_EQ(s.sensor.range, SensorSpec{}.range);  // the whole sensor map was replaced
-  EXPECT_DOUBLE_EQ(s.controller.theta_d, kPi / 2);
+  EXPECT_DOUBLE_EQ(s.controller.parameters.number("theta_d"), kPi / 2);
   EXPECT_EQ(s.seed, 99u);
-  EXPECT_FALSE(s.controller.gain_limit);        // an empty value = absent
-  EXPECT_EQ(s.controller.law, Law::invariant);  // untouched keys stay
+  EXPECT_FALSE(s.controller.parameters.optional_number("gain_limit"));  // an empty value = absent
+  EXPECT_EQ(s.controller.law().name, "formation_travel");               // untouched keys stay
+  EXPECT_EQ(s.controller.parameters.choice_name("bearing"), "arctan");
 }
 
 TEST(ScenarioYamlOverrides, CreateMissingMapsAndReplaceScalarsInTheWay) {
@@ -860,14 +934,15 @@ void expect_same_scenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.graph.edges[k].j, b.graph.edges[k].j);
     expect_same_double(a.graph.edges[k].spacing, b.graph.edges[k].spacing, "edge spacing");
   }
-  EXPECT_EQ(a.controller.law, b.controller.law);
+  EXPECT_EQ(a.controller.law().name, b.controller.law().name);
   EXPECT_EQ(a.controller.c, b.controller.c);
-  EXPECT_EQ(a.controller.u_d, b.controller.u_d);
-  EXPECT_EQ(a.controller.theta_d, b.controller.theta_d);
-  EXPECT_EQ(a.controller.bearing, b.controller.bearing);
-  EXPECT_EQ(a.controller.theta_d_sign, b.controller.theta_d_sign);
+  // Every parameter of the law, each value exactly (two absent optionals are equal).
+  EXPECT_TRUE(a.controller.parameters == b.controller.parameters);
+  ASSERT_EQ(a.controller.parameters.values().size(), b.controller.parameters.values().size());
+  for (std::size_t k = 0; k < a.controller.parameters.values().size(); ++k)
+    expect_same_double(a.controller.parameters.values()[k], b.controller.parameters.values()[k],
+                       a.controller.law().parameters[k].name.c_str());
   EXPECT_EQ(a.controller.sensing, b.controller.sensing);
-  EXPECT_EQ(a.controller.gain_limit, b.controller.gain_limit);
   EXPECT_EQ(a.avoidance.enabled, b.avoidance.enabled);
   EXPECT_EQ(a.avoidance.r_detection, b.avoidance.r_detection);
   EXPECT_EQ(a.avoidance.k_u, b.avoidance.k_u);
@@ -918,6 +993,20 @@ TEST(ScenarioYamlRoundTrip, FullFile) {
   expect_round_trip(load_scenario_text(kFullFile, "t.yaml"));
 }
 
+TEST(ScenarioYamlRoundTrip, FullFileOfLawEleven) {
+  expect_round_trip(load_scenario_text(full_travel_file(), "t.yaml"));
+}
+
+TEST(ScenarioYamlRoundTrip, EveryRegisteredLawWithItsDefaults) {
+  for (const LawDefinition* law : registered_laws()) {
+    SCOPED_TRACE(law->name);
+    const Scenario s = load_scenario_text(
+        std::string(kTwoRobots) + "controller: {law: " + law->name + "}\n", "t.yaml");
+    EXPECT_EQ(&s.controller.law(), law);
+    expect_round_trip(s);
+  }
+}
+
 TEST(ScenarioYamlRoundTrip, DefaultsOnly) {
   expect_round_trip(load_scenario_text(kTwoRobots, "t.yaml"));
 }
@@ -949,8 +1038,8 @@ TEST(ScenarioYamlRoundTrip, DoublesThatDoNotPrintShort) {
   s.physics = Physics::kinematic;
   s.poses = {{std::nextafter(1.0, 2.0), -1e-300, kPi}, {123456.789012345678, 5e-324, -kPi}};
   s.controller.c = 2.0 / 3.0;
-  s.controller.theta_d = 1.0 / 7.0;
-  s.controller.gain_limit = std::sqrt(2.0);
+  s.controller.parameters.set("theta_d", 1.0 / 7.0);
+  s.controller.parameters.set("gain_limit", std::sqrt(2.0));
   s.metrics.tolerance = 1e-7;
   s.kinematic.tolerance = 1.2345678901234567e-10;
   s.sensor.fov = 0.1 * kPi;

@@ -137,14 +137,14 @@ TEST(Graph, KNearestFollowsThePositions) {
 TEST(GraphFeasibility, WarnsWhenACompleteGraphOfFourMustHoldOneSpacing) {
   Scenario s = robots(4);
   s.graph.kind = GraphKind::complete;
-  s.controller.law = Law::formation;
+  s.controller.set_law("formation");
   const auto warnings = feasibility_warnings(s, analyse_graph(s));
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("complete graph of 4"), std::string::npos);
   s.graph.kind = GraphKind::ring;
   EXPECT_TRUE(feasibility_warnings(s, analyse_graph(s)).empty());
   s.graph.kind = GraphKind::complete;
-  s.controller.law = Law::rendezvous;  // a point needs no spacing
+  s.controller.set_law("rendezvous");  // a point needs no spacing
   EXPECT_TRUE(feasibility_warnings(s, analyse_graph(s)).empty());
 }
 

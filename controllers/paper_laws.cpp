@@ -1,0 +1,189 @@
+// The paper's laws as rows of the law table. Each row says everything that differs per law;
+// each evaluator calls the law's equation function of laws.hpp. A law written in a user's own
+// project looks exactly like one of these: a row, an evaluator, register_law().
+#include "controllers/paper_laws.hpp"
+
+#include "controllers/controller.hpp"
+#include "controllers/laws.hpp"
+
+namespace swarmbox {
+
+namespace {
+
+using Kind = ParameterSpec::Kind;
+
+// The parameters the paper's laws share (scenarios/README.md lists them per law). The limits
+// are sanity limits: far beyond any sensible value, tight enough to catch a slipped exponent.
+constexpr double kMaxSpeed = 1000.0;  ///< |u_d|, m/s
+constexpr double kMaxAngle = 1000.0;  ///< |theta_d|, rad (about 159 turns)
+
+ParameterSpec bearing_parameter() {
+  ParameterSpec p;
+  p.name = "bearing";
+  p.kind = Kind::choice;
+  p.choices = {"atan2", "arctan"};  // the order of enum Bearing
+  p.description = "bearing of eq. (4): two-argument, or as printed (docs/reproduction.md #1)";
+  return p;
+}
+
+ParameterSpec gain_limit_parameter() {
+  ParameterSpec p;
+  p.name = "gain_limit";
+  p.kind = Kind::optional_number;
+  p.default_value = kNotObserved;  // absent
+  p.min = 0.0;
+  p.min_open = true;
+  p.max = 1e6;
+  p.description =
+      "clamp |k_d| of eq. (10) to this; absent = no clamp, the law as printed "
+      "(docs/reproduction.md #7)";
+  return p;
+}
+
+ParameterSpec u_d_parameter() {
+  ParameterSpec p;
+  p.name = "u_d";
+  p.min = -kMaxSpeed;
+  p.max = kMaxSpeed;
+  p.unit = "m/s";
+  p.description = "eq. (11) desired speed";
+  return p;
+}
+
+ParameterSpec theta_d_parameter() {
+  ParameterSpec p;
+  p.name = "theta_d";
+  p.kind = Kind::angle;
+  p.min = -kMaxAngle;
+  p.max = kMaxAngle;
+  p.unit = "rad";
+  p.description = "eq. (11) desired heading";
+  return p;
+}
+
+ParameterSpec theta_d_sign_parameter() {
+  ParameterSpec p;
+  p.name = "theta_d_sign";
+  p.kind = Kind::choice;
+  p.choices = {"corrected", "printed"};  // the order of enum ThetaDSign
+  p.description = "sign of the theta_d term of eq. (11) (docs/reproduction.md #3)";
+  return p;
+}
+
+/// The values of a paper law's parameters; those its row does not list keep their defaults.
+LawParameters paper_parameters(const ParameterValues& values) {
+  LawParameters p;
+  if (values.has("bearing") && values.choice_name("bearing") == "arctan")
+    p.bearing = Bearing::arctan;
+  if (values.has("theta_d_sign") && values.choice_name("theta_d_sign") == "printed")
+    p.theta_d_sign = ThetaDSign::printed;
+  if (values.has("u_d")) p.u_d = values.number("u_d");
+  if (values.has("theta_d")) p.theta_d = values.number("theta_d");
+  if (values.has("gain_limit")) p.gain_limit = values.optional_number("gain_limit");
+  return p;
+}
+
+/// Laws (6), (9), (11): inertial, with eq. (4)'s bearing on every edge, whose jump the
+/// kinematic backend locates in time (branch_period / branch_angle).
+template <UnicycleCommand (*Equation)(const Observation&, const LawParameters&)>
+class BearingLaw final : public Controller {
+ public:
+  explicit BearingLaw(const ParameterValues& values) : params_(paper_parameters(values)) {}
+  UnicycleCommand command(const Observation& observation) const override {
+    return Equation(observation, params_);
+  }
+  double branch_period() const override { return bearing_period(params_.bearing); }
+  double branch_angle(const Observation& observation,
+                      const NeighbourView& neighbour) const override {
+    return bearing_eq4(observation.position, neighbour.position, params_.bearing);
+  }
+
+ private:
+  LawParameters params_;
+};
+
+/// Law (13): local frame only, smooth (no branch to hold).
+class InvariantLaw final : public Controller {
+ public:
+  explicit InvariantLaw(const ParameterValues& values) : params_(paper_parameters(values)) {}
+  UnicycleCommand command(const Observation& observation) const override {
+    return invariant_eq13(observation, params_);
+  }
+
+ private:
+  LawParameters params_;
+};
+
+template <class Evaluator>
+std::unique_ptr<Controller> make(const ParameterValues& values) {
+  return std::make_unique<Evaluator>(values);
+}
+
+/// The spacing laws' default tolerance: 5 % of the smallest desired distance.
+double spacing_tolerance(const ToleranceInputs& in) {
+  return 0.05 * in.smallest_spacing;
+}
+
+}  // namespace
+
+void register_paper_laws() {
+  LawDefinition rendezvous;
+  rendezvous.name = "rendezvous";
+  rendezvous.equation = "(6)";
+  rendezvous.description = "rendezvous: the robots meet at one point";
+  rendezvous.frame = ObservationFrame::inertial;
+  rendezvous.uses_spacing = false;
+  rendezvous.error_kind = FormationErrorKind::group_diameter;
+  rendezvous.heading_reference = HeadingReference{HeadingReference::Kind::fixed, 0.0, {}};
+  // Rigid bodies cannot meet at a point: a jam of discs stays about two diameters wide.
+  rendezvous.default_tolerance = [](const ToleranceInputs& in) {
+    return in.rigid_bodies ? 0.1 + 4.0 * in.robot_radius : 0.01;
+  };
+  rendezvous.parameters = {bearing_parameter()};
+  rendezvous.make = make<BearingLaw<rendezvous_eq6>>;
+  register_law(std::move(rendezvous));
+
+  LawDefinition formation;
+  formation.name = "formation";
+  formation.equation = "(9)";
+  formation.description = "formation: every heard neighbour at distance sqrt(c)";
+  formation.frame = ObservationFrame::inertial;
+  formation.uses_spacing = true;
+  formation.error_kind = FormationErrorKind::edge_spacing;
+  formation.heading_reference = HeadingReference{HeadingReference::Kind::fixed, 0.0, {}};
+  formation.default_tolerance = spacing_tolerance;
+  formation.parameters = {bearing_parameter(), gain_limit_parameter()};
+  formation.make = make<BearingLaw<formation_eq9>>;
+  register_law(std::move(formation));
+
+  LawDefinition travel;
+  travel.name = "formation_travel";
+  travel.equation = "(11)";
+  travel.description = "formation travel: law (9) moving at u_d towards heading theta_d";
+  travel.frame = ObservationFrame::inertial;
+  travel.uses_spacing = true;
+  travel.error_kind = FormationErrorKind::edge_spacing;
+  travel.heading_reference = HeadingReference{HeadingReference::Kind::parameter, 0.0, "theta_d"};
+  travel.default_tolerance = spacing_tolerance;
+  travel.parameters = {u_d_parameter(), theta_d_parameter(), bearing_parameter(),
+                       theta_d_sign_parameter(), gain_limit_parameter()};
+  travel.make = make<BearingLaw<formation_travel_eq11>>;
+  register_law(std::move(travel));
+
+  LawDefinition invariant;
+  invariant.name = "invariant";
+  invariant.equation = "(13)";
+  invariant.description =
+      "invariant local law: spacing sqrt(c) from neighbours sensed in the robot's own frame";
+  invariant.frame = ObservationFrame::local;
+  invariant.uses_spacing = true;
+  invariant.nearest_sensing = true;  // the paper's text: each robot senses its nearest robot
+  invariant.error_kind = FormationErrorKind::edge_spacing;
+  invariant.heading_reference = HeadingReference{HeadingReference::Kind::none, 0.0, {}};
+  invariant.default_tolerance = spacing_tolerance;
+  invariant.parameters = {gain_limit_parameter()};
+  invariant.make = make<InvariantLaw>;
+  register_law(std::move(invariant));
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,198 @@
+#include "sim/run/control_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controllers/laws.hpp"
+
+namespace swarmbox {
+
+ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& graph,
+                           bool within_period)
+    : scenario_(scenario),
+      graph_(graph),
+      law_(scenario.controller.law()),
+      controller_(law_.make(scenario.controller.parameters)),
+      nearest_sensing_(scenario.controller.sensing == Sensing::nearest),
+      branch_period_(controller_->branch_period()),
+      hold_branches_(within_period && branch_period_ > 0.0),
+      c_(scenario.controller.c),
+      spacing_(std::sqrt(scenario.controller.c)),
+      supervisor_params_{scenario.avoidance.r_detection,
+                         scenario.avoidance.r_exit.value_or(scenario.avoidance.r_detection),
+                         scenario.avoidance.min_dwell},
+      supervisors_(static_cast<std::size_t>(scenario.robot_count())),
+      avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
+      views_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())) {}
+
+void ControlStage::run(std::span<const RobotState> states,
+                       std::span<const ObstacleReading> readings, std::span<const int> nearest,
+                       double time, std::span<UnicycleCommand> commands) {
+  const double dt = scenario_.dt;
+  const int n = static_cast<int>(states.size());
+  // Section V's supervisor: a robot in avoidance holds law (14)'s command for the period.
+  if (!readings.empty()) {
+    for (int i = 0; i < n; ++i) {
+      const ObstacleReading& reading = readings[i];
+      double alpha_o = alpha_o_of(reading.d_o, states[i].theta);
+      if (scenario_.avoidance.alpha == AlphaConvention::obstacle_to_heading) alpha_o = -alpha_o;
+      if (update_supervisor(supervisors_[i], reading.detected, reading.distance, states[i].u,
+                            alpha_o, supervisor_params_, dt))
+        ++avoidance_switches_;
+      avoiding_[i] = supervisors_[i].avoiding;
+      if (avoiding_[i]) {
+        commands[i] = avoidance_eq14(alpha_o, scenario_.avoidance.k_u);
+        time_in_avoidance_ += dt;
+      }
+    }
+  }
+  time_ = time;
+  nearest_ = nearest;
+  held_ = commands;
+  rebranch(states);                // the branches at the period's start
+  law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
+}
+
+namespace {
+
+/// Builds robot i's Observation at one set of states into the stage's scratch. Made once per pass
+/// over the robots and specialised on what the law observes (frame), whom robots sense (graph
+/// row or nearest robot) and whether branches are held, so the per-robot code has no branches on
+/// them and reads its inputs from locals.
+template <bool kInertial, bool kNearest, bool kHold>
+class Observer {
+ public:
+  struct Inputs {
+    std::span<const RobotState> states;
+    const CommunicationGraph* graph;
+    const int* nearest;      // kNearest: each robot's nearest robot (-1 = none)
+    const double* c;         // kNearest: controller.c
+    const double* spacing;   // kNearest: sqrt(controller.c)
+    const double* branches;  // kHold: per sensed edge (graph edge, or robot for nearest)
+    NeighbourView* views;    // scratch, the fields the frame does not observe NaN
+    double time, dt;
+  };
+  explicit Observer(const Inputs& in) : in_(in) {}
+
+  Observation operator()(int i) const {
+    const int* ids;
+    const double* c;
+    const double* spacing;
+    std::size_t count, slot;
+    if constexpr (kNearest) {
+      ids = in_.nearest + i;
+      c = in_.c;
+      spacing = in_.spacing;
+      count = *ids >= 0 ? 1 : 0;
+      slot = static_cast<std::size_t>(i);
+    } else {
+      const auto row = in_.graph->neighbours(i);
+      ids = row.data();
+      c = in_.graph->edge_c(i).data();
+      spacing = in_.graph->edge_spacing(i).data();
+      count = row.size();
+      slot = in_.graph->row_start(i);
+    }
+    const RobotState& me = in_.states[i];
+    Observation o;
+    o.robot = i;
+    o.time = in_.time;
+    o.dt = in_.dt;
+    [[maybe_unused]] double cos_t = 0.0, sin_t = 0.0;
+    if constexpr (kInertial) {
+      o.position = {me.x, me.y};
+      o.theta = me.theta;
+    } else {
+      cos_t = std::cos(me.theta);
+      sin_t = std::sin(me.theta);
+    }
+    for (std::size_t e = 0; e < count; ++e) {
+      NeighbourView& view = in_.views[e];
+      const RobotState& other = in_.states[ids[e]];
+      if constexpr (kInertial) {
+        view.position = {other.x, other.y};
+      } else {  // only the neighbour's position in the robot's own frame [t_i, n_i]
+        const double dx = other.x - me.x, dy = other.y - me.y;
+        view.relative = {cos_t * dx + sin_t * dy, -sin_t * dx + cos_t * dy};
+      }
+      view.spacing = spacing[e];
+      view.c = c[e];
+      if constexpr (kHold) view.branch = in_.branches[slot + e];
+      view.id = ids[e];
+    }
+    o.neighbours = {in_.views, count};
+    return o;
+  }
+
+ private:
+  Inputs in_;
+};
+
+}  // namespace
+
+template <class Visit>
+void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& visit) const {
+  const auto pass = [&]<bool kInertial, bool kNearest, bool kHold>() {
+    using Builder = Observer<kInertial, kNearest, kHold>;
+    const Builder observe(typename Builder::Inputs{states, &graph_, nearest_.data(), &c_, &spacing_,
+                                                   branch_.data(), views_.data(), time_,
+                                                   scenario_.dt});
+    for (int i = 0; i < static_cast<int>(states.size()); ++i)
+      if (!visit(i, observe)) return;
+  };
+  const bool inertial = law_.frame == ObservationFrame::inertial;
+  if (inertial && !nearest_sensing_ && hold_branches_)
+    return pass.template operator()<true, false, true>();
+  if (inertial && !nearest_sensing_) return pass.template operator()<true, false, false>();
+  if (inertial && hold_branches_) return pass.template operator()<true, true, true>();
+  if (inertial) return pass.template operator()<true, true, false>();
+  if (!nearest_sensing_ && hold_branches_) return pass.template operator()<false, false, true>();
+  if (!nearest_sensing_) return pass.template operator()<false, false, false>();
+  if (hold_branches_) return pass.template operator()<false, true, true>();
+  return pass.template operator()<false, true, false>();
+}
+
+void ControlStage::law_commands(std::span<const RobotState> states,
+                                std::span<UnicycleCommand> out) const {
+  for_each_robot(states, [&](int i, const auto& observe) {
+    out[i] = avoiding_[i] ? held_[i] : controller_->command(observe(i));
+    return true;
+  });
+}
+
+void ControlStage::commands(std::span<const RobotState> states,
+                            std::span<UnicycleCommand> out) const {
+  law_commands(states, out);
+}
+
+bool ControlStage::jump_due(std::span<const RobotState> states) const {
+  if (!hold_branches_) return false;
+  bool due = false;
+  for_each_robot(states, [&](int i, const auto& observe) {
+    const Observation o = observe(i);
+    for (const NeighbourView& view : o.neighbours) {
+      const double raw = controller_->branch_angle(o, view);
+      if (angle_on_branch(raw, view.branch, branch_period_) != raw) {
+        due = true;
+        return false;  // stop: one jump is enough
+      }
+    }
+    return true;
+  });
+  return due;
+}
+
+void ControlStage::rebranch(std::span<const RobotState> states) {
+  if (!hold_branches_) return;  // evaluated as is: once per period, or no angle that jumps
+  branch_.resize(nearest_sensing_ ? states.size() : graph_.edge_count());
+  for_each_robot(states, [&](int i, const auto& observe) {
+    const Observation o = observe(i);
+    double* branch =
+        branch_.data() + (nearest_sensing_ ? static_cast<std::size_t>(i) : graph_.row_start(i));
+    for (std::size_t e = 0; e < o.neighbours.size(); ++e)
+      branch[e] = controller_->branch_angle(o, o.neighbours[e]);
+    return true;
+  });
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,82 @@
+// Stage 2 of the step, control: Section V's supervisor picks, per robot, the scenario's law or
+// avoidance (14); the law's evaluator (a row of the law table, controllers/controller.hpp) gets
+// each robot's Observation, built here from the robots' states and this period's neighbour sets.
+// The stage is also the closed loop a backend integrates inside a period (ClosedLoop): the same
+// commands as functions of the poses, with modes, neighbour sets and held commands fixed.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "controllers/controller.hpp"
+#include "controllers/supervisor.hpp"
+#include "sim/physics/backend.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/sensing/graph.hpp"
+#include "sim/sensing/ray_sensor.hpp"
+
+namespace swarmbox {
+
+class ControlStage final : public ClosedLoop {
+ public:
+  /// `within_period`: the backend evaluates the loop inside a control period
+  /// (Backend::evaluates_loop_within_period); the stage then holds the branch of the law's
+  /// jumping angle (Controller::branch_period) between jumps that the backend locates.
+  ControlStage(const Scenario& scenario, const CommunicationGraph& graph, bool within_period);
+
+  /// The stage: modes from the latest obstacle readings (`readings` empty = no sensor, no
+  /// avoidance), then every robot's command for the period starting at `time`, s, into
+  /// `commands` (kept as the held commands of robots in avoidance for the period). `nearest` is
+  /// each robot's nearest robot (for `sensing: nearest`); graph_ is this period's graph. Both
+  /// spans must stay valid for the period.
+  void run(std::span<const RobotState> states, std::span<const ObstacleReading> readings,
+           std::span<const int> nearest, double time, std::span<UnicycleCommand> commands);
+
+  bool avoiding(int robot) const { return avoiding_[robot] != 0; }
+  std::int64_t avoidance_switches() const { return avoidance_switches_; }
+  double time_in_avoidance() const { return time_in_avoidance_; }  ///< s, summed over robots
+
+  // ClosedLoop
+  void commands(std::span<const RobotState> states, std::span<UnicycleCommand> out) const override;
+  bool jump_due(std::span<const RobotState> states) const override;
+  void rebranch(std::span<const RobotState> states) override;
+
+ private:
+  /// visit(i, observe) for every robot i while it returns true; observe(i) is robot i's
+  /// Observation at these states (its neighbours live in views_ until the next call).
+  template <class Visit>
+  void for_each_robot(std::span<const RobotState> states, Visit&& visit) const;
+  /// Every robot's command at these states: the law's, or the held one in avoidance.
+  void law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out) const;
+
+  const Scenario& scenario_;
+  const CommunicationGraph& graph_;
+  const LawDefinition& law_;
+  const std::unique_ptr<const Controller> controller_;
+  const bool nearest_sensing_;  // sense the nearest robot rather than the graph row
+  const double branch_period_;  // rad; 0 = the law has no jumping angle
+  const bool hold_branches_;    // the backend integrates inside a period and the law jumps
+  const double c_, spacing_;    // of `sensing: nearest` (controller.c and its square root)
+  const SupervisorParameters supervisor_params_;
+
+  // This period's inputs.
+  double time_ = 0.0;
+  std::span<const int> nearest_;
+  std::span<const UnicycleCommand> held_;
+  std::vector<double> branch_;  // per sensed edge (graph edge, or robot for nearest), rad
+
+  // Per-robot state of the supervisor.
+  std::vector<SupervisorState> supervisors_;
+  std::vector<char> avoiding_;
+  std::int64_t avoidance_switches_ = 0;
+  double time_in_avoidance_ = 0.0;
+
+  // Scratch for one robot's neighbours, sized once for the most a robot can have. The fields
+  // the law's frame does not observe are NaN from the start and never written. The stage runs
+  // on one thread; evaluating robots on several would need one scratch per thread.
+  mutable std::vector<NeighbourView> views_;
+};
+
+}  // namespace swarmbox
