@@ -1,12 +1,15 @@
 // Kinematic backend throughput: robot-steps per second of the whole step (sense, control,
 // act, physics, record) for 4 to 10,000 robots on a ring and on k-nearest (k = 4), and the
 // wall time of the paper's Fig. 3 run. Each figure is the median of `--repeats` runs, with the
-// spread printed so noise is visible. Usage: swarmbox_kinematic_bench [--repeats N] [--quick]
+// spread printed so noise is visible. `--robots N` measures that size only; `--cpu` divides by
+// the process's CPU time instead of wall time (steadier on a machine shared with other work).
+// Usage: swarmbox_kinematic_bench [--repeats N] [--quick] [--robots N] [--cpu]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <numbers>
 #include <vector>
 
@@ -59,6 +62,12 @@ struct Stats {
   double median, low, high;
 };
 
+double cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 template <class F>
 Stats measure(int repeats, F&& f) {
   std::vector<double> values;
@@ -72,26 +81,34 @@ Stats measure(int repeats, F&& f) {
 int main(int argc, char** argv) {
   int repeats = 5;
   bool quick = false;
+  bool cpu = false;
+  int only = 0;  // 0 = every size
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--repeats") && a + 1 < argc) repeats = std::atoi(argv[++a]);
+    if (!std::strcmp(argv[a], "--robots") && a + 1 < argc) only = std::atoi(argv[++a]);
     if (!std::strcmp(argv[a], "--quick")) quick = true;
+    if (!std::strcmp(argv[a], "--cpu")) cpu = true;
   }
-  std::printf("kinematic backend, formation law (9), dt = 0.01 s, median of %d [min..max]\n",
-              repeats);
+  std::printf("kinematic backend, formation law (9), dt = 0.01 s, median of %d [min..max], %s\n",
+              repeats, cpu ? "per CPU second" : "per wall second");
   std::printf("%8s %-10s %14s %24s\n", "robots", "graph", "M robot-steps/s", "spread");
   for (GraphKind graph : {GraphKind::ring, GraphKind::k_nearest}) {
     for (int n : {4, 100, 1000, 10000}) {
+      if (only > 0 && n != only) continue;
       // About 2e6 robot-steps per measurement (fewer with --quick), at least 10 steps.
       const double steps = std::max(10.0, (quick ? 2e5 : 2e6) / n);
       const Scenario s = swarm(n, graph, steps * 0.01);
       const Stats rate = measure(repeats, [&] {
+        const double start = cpu_seconds();
         const RunResult r = run_scenario(s);
-        return static_cast<double>(r.steps) * n / r.wall_seconds / 1e6;
+        const double seconds = cpu ? cpu_seconds() - start : r.wall_seconds;
+        return static_cast<double>(r.steps) * n / seconds / 1e6;
       });
       std::printf("%8d %-10s %14.3f %12.3f..%.3f\n", n, to_string(graph), rate.median, rate.low,
                   rate.high);
     }
   }
+  if (only > 0) return 0;
   const Scenario paper = fig3();
   const Stats wall = measure(repeats * 2, [&] { return run_scenario(paper).wall_seconds * 1e3; });
   std::printf("paper fig3 (4 robots, 40 s simulated): %.2f ms wall [%.2f..%.2f]\n", wall.median,
