@@ -164,6 +164,24 @@ void run_sweep_command(const SweepOptions& options) {
   request.seeds = options.seeds;
   request.base_seed = base.seed;
   const SweepPlan plan = make_sweep_plan(request);
+  if (options.seeds > 1) {
+    // Seeds only matter if something draws on them, at some grid point (a point whose values
+    // are invalid becomes an error row of the sweep; it draws on nothing).
+    bool random = false;
+    for (const PlannedRun& run : plan.runs) {
+      if (run.seed_index != 0) continue;
+      try {
+        random = depends_on_seed(load_scenario_file(scenario_file, run.overrides));
+      } catch (const InputError&) {
+      }
+      if (random) break;
+    }
+    if (!random)
+      std::cerr << "sweep: warning: nothing in this scenario is random (no random_disk layout, "
+                   "no noise, no comm.dropout, no ray noise with avoidance), so its "
+                << options.seeds << " seeds give " << options.seeds
+                << " identical runs of each point\n";
+  }
   std::optional<Shard> shard;
   if (!options.shard.empty()) shard = parse_shard(options.shard);
 

@@ -8,7 +8,16 @@
 
 namespace swarmbox {
 
-enum class RandomPurpose : std::uint64_t { sensor_noise = 1, layout = 2, sweep_seed = 3 };
+enum class RandomPurpose : std::uint64_t {
+  sensor_noise = 1,
+  layout = 2,
+  sweep_seed = 3,
+  range_noise = 4,    ///< noise.range_std: counter (step << 32) | neighbour
+  bearing_noise = 5,  ///< noise.bearing_std: counter (step << 32) | neighbour
+  heading_noise = 6,  ///< noise.heading_std: counter step
+  wheel_noise = 7,    ///< noise.wheel_std: counter 2 step (left wheel), 2 step + 1 (right)
+  comm_dropout = 8,   ///< comm.dropout: counter (step << 32) | neighbour
+};
 
 /// SplitMix64 finaliser: a good 64-bit mixer.
 constexpr std::uint64_t mix64(std::uint64_t z) {

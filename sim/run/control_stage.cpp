@@ -23,7 +23,10 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
                          scenario.avoidance.min_dwell},
       supervisors_(static_cast<std::size_t>(scenario.robot_count())),
       avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
-      views_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())) {}
+      views_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())),
+      info_(scenario, views_.size(), law_.frame == ObservationFrame::inertial),
+      actuated_(scenario.noise.wheel_std > 0.0 ? static_cast<std::size_t>(scenario.robot_count())
+                                               : 0) {}
 
 void ControlStage::run(std::span<const RobotState> states,
                        std::span<const ObstacleReading> readings, std::span<const int> nearest,
@@ -48,6 +51,9 @@ void ControlStage::run(std::span<const RobotState> states,
   }
   time_ = time;
   nearest_ = nearest;
+  if (info_.active() || info_.wheel_noise())
+    info_.receive(std::llround(time / dt), states, graph_,
+                  nearest_sensing_ ? nearest : std::span<const int>());
   held_ = commands;
   rebranch(states);                // the branches at the period's start
   law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
@@ -71,10 +77,12 @@ class Observer {
     const double* branches;  // kHold: per sensed edge (graph edge, or robot for nearest)
     NeighbourView* views;    // scratch, the fields the frame does not observe NaN
     double time, dt;
+    const NeighbourInformation* info;  // `noise` / `comm`; nullptr = exact current states
   };
   explicit Observer(const Inputs& in) : in_(in) {}
 
   Observation operator()(int i) const {
+    if (in_.info) return realistic(i);
     const int* ids;
     const double* c;
     const double* spacing;
@@ -125,6 +133,72 @@ class Observer {
   }
 
  private:
+  /// operator() with `noise` and `comm`: held (possibly late) messages and noisy measurements.
+  Observation realistic(int i) const {
+    const NeighbourInformation& info = *in_.info;
+    const RobotState& me = in_.states[i];
+    Observation o;
+    o.robot = i;
+    o.time = in_.time;
+    o.dt = in_.dt;
+    const Eigen::Vector2d r_i(me.x, me.y);
+    const double cos_t = std::cos(me.theta), sin_t = std::sin(me.theta);
+    if constexpr (kInertial) {
+      o.position = r_i;
+      o.theta = me.theta + info.heading_noise(i);
+    }
+    std::size_t slot = 0;
+    // One neighbour: `held` is its message's value (nullptr = its current state), `step` the
+    // step of the state it carries (which keys the measurement's noise).
+    const auto add = [&](std::size_t e, int id, double spacing, double c,
+                         const Eigen::Vector2d* held, std::int64_t step) {
+      NeighbourView& view = in_.views[e];
+      const RobotState& other = in_.states[id];
+      const Eigen::Vector2d noise = info.measurement_noise(i, id, step);
+      const bool noisy = noise.x() != 0.0 || noise.y() != 0.0;
+      if constexpr (kInertial) {
+        const Eigen::Vector2d p = held ? *held : Eigen::Vector2d(other.x, other.y);
+        view.position =
+            noisy ? Eigen::Vector2d(r_i + noisy_relative(p - r_i, noise.x(), noise.y())) : p;
+      } else {
+        const double dx = other.x - me.x, dy = other.y - me.y;
+        const Eigen::Vector2d d =
+            held ? *held : Eigen::Vector2d(cos_t * dx + sin_t * dy, -sin_t * dx + cos_t * dy);
+        view.relative = noisy ? noisy_relative(d, noise.x(), noise.y()) : d;
+      }
+      view.spacing = spacing;
+      view.c = c;
+      if constexpr (kHold) view.branch = in_.branches[slot + e];
+      view.id = id;
+    };
+    std::size_t count = 0;
+    if (info.holds_messages()) {
+      const auto messages = info.messages(i);
+      slot = kNearest ? static_cast<std::size_t>(i) : in_.graph->row_start(i);
+      count = messages.size();
+      for (std::size_t e = 0; e < count; ++e) {
+        const HeldMessage& m = messages[e];
+        add(e, m.id, m.spacing, m.c, m.fresh ? nullptr : &m.value, m.step);
+      }
+    } else if constexpr (kNearest) {
+      slot = static_cast<std::size_t>(i);
+      if (in_.nearest[i] >= 0) {
+        add(0, in_.nearest[i], *in_.spacing, *in_.c, nullptr, info.step());
+        count = 1;
+      }
+    } else {
+      const auto row = in_.graph->neighbours(i);
+      const auto c = in_.graph->edge_c(i);
+      const auto spacing = in_.graph->edge_spacing(i);
+      slot = in_.graph->row_start(i);
+      count = row.size();
+      for (std::size_t e = 0; e < count; ++e)
+        add(e, row[e], spacing[e], c[e], nullptr, info.step());
+    }
+    o.neighbours = {in_.views, count};
+    return o;
+  }
+
   Inputs in_;
 };
 
@@ -134,9 +208,9 @@ template <class Visit>
 void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& visit) const {
   const auto pass = [&]<bool kInertial, bool kNearest, bool kHold>() {
     using Builder = Observer<kInertial, kNearest, kHold>;
-    const Builder observe(typename Builder::Inputs{states, &graph_, nearest_.data(), &c_, &spacing_,
-                                                   branch_.data(), views_.data(), time_,
-                                                   scenario_.dt});
+    const Builder observe(typename Builder::Inputs{
+        states, &graph_, nearest_.data(), &c_, &spacing_, branch_.data(), views_.data(), time_,
+        scenario_.dt, info_.active() ? &info_ : nullptr});
     for (int i = 0; i < static_cast<int>(states.size()); ++i)
       if (!visit(i, observe)) return;
   };
@@ -163,6 +237,16 @@ void ControlStage::law_commands(std::span<const RobotState> states,
 void ControlStage::commands(std::span<const RobotState> states,
                             std::span<UnicycleCommand> out) const {
   law_commands(states, out);
+  if (info_.wheel_noise())
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = info_.actuated(static_cast<int>(i), out[i]);
+}
+
+std::span<const UnicycleCommand> ControlStage::actuated(std::span<const UnicycleCommand> commands) {
+  if (!info_.wheel_noise()) return commands;
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    actuated_[i] = info_.actuated(static_cast<int>(i), commands[i]);
+  return actuated_;
 }
 
 bool ControlStage::jump_due(std::span<const RobotState> states) const {

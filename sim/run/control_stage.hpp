@@ -13,6 +13,7 @@
 #include "controllers/controller.hpp"
 #include "controllers/supervisor.hpp"
 #include "sim/physics/backend.hpp"
+#include "sim/run/neighbour_information.hpp"
 #include "sim/scenario/scenario.hpp"
 #include "sim/sensing/graph.hpp"
 #include "sim/sensing/ray_sensor.hpp"
@@ -33,6 +34,10 @@ class ControlStage final : public ClosedLoop {
   /// spans must stay valid for the period.
   void run(std::span<const RobotState> states, std::span<const ObstacleReading> readings,
            std::span<const int> nearest, double time, std::span<UnicycleCommand> commands);
+
+  /// What the backend is told to hold: `commands` itself, or with noise.wheel_std the commands
+  /// as each robot's noisy wheels carry them out this period (in the stage's own buffer).
+  std::span<const UnicycleCommand> actuated(std::span<const UnicycleCommand> commands);
 
   bool avoiding(int robot) const { return avoiding_[robot] != 0; }
   std::int64_t avoidance_switches() const { return avoidance_switches_; }
@@ -77,6 +82,10 @@ class ControlStage final : public ClosedLoop {
   // the law's frame does not observe are NaN from the start and never written. The stage runs
   // on one thread; evaluating robots on several would need one scratch per thread.
   mutable std::vector<NeighbourView> views_;
+
+  // `noise` and `comm`: held messages, delay line and draws (inactive when all are zero).
+  NeighbourInformation info_;
+  std::vector<UnicycleCommand> actuated_;  // noise.wheel_std: the commands the wheels carry out
 };
 
 }  // namespace swarmbox

@@ -68,7 +68,7 @@ class Simulation {
 
     // 3. act and 4. physics: the backend holds the commands for dt (one that integrates inside
     // the period evaluates the closed loop through control_).
-    backend_->advance(scenario_.dt, commands_, control_);
+    backend_->advance(scenario_.dt, control_.actuated(commands_), control_);
     ++step_;
 
     // 5. record: the new state; a trajectory sample every record stride and at the end.

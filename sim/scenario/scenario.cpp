@@ -26,8 +26,17 @@ std::int64_t Scenario::step_count() const {
   return static_cast<std::int64_t>(std::llround(duration / dt));
 }
 
+std::int64_t Scenario::delay_steps() const {
+  return static_cast<std::int64_t>(std::llround(comm.delay / dt));
+}
+
 std::int64_t Scenario::record_stride() const {
   return std::max<std::int64_t>(1, std::llround(record.every / dt));
+}
+
+bool depends_on_seed(const Scenario& s) {
+  return (s.generate && s.generate->layout == Layout::random_disk) ||
+         (s.avoidance.enabled && s.sensor.noise_std > 0.0) || s.noise.any() || s.comm.dropout > 0.0;
 }
 
 const char* to_string(Physics value) {

@@ -129,6 +129,29 @@ struct SensorSpec {
   int threads = 2;
 };
 
+/// Measurement and actuation noise (`noise`). All zero (the default) = exact measurements and
+/// wheels: the run is byte-identical to one without the key. Draws come from the per-(seed,
+/// robot, purpose, counter) streams of sim/base/random.hpp (docs/noise.md says which).
+struct NoiseSpec {
+  double range_std = 0.0;    ///< Gaussian noise on each measured neighbour distance, m
+  double bearing_std = 0.0;  ///< Gaussian noise on each measured neighbour bearing, rad
+  double heading_std = 0.0;  ///< Gaussian noise on a robot's measurement of its own heading, rad
+  double wheel_std = 0.0;    ///< multiplicative Gaussian noise on each commanded wheel speed, 1
+  bool neighbours() const { return range_std > 0.0 || bearing_std > 0.0; }
+  bool any() const { return neighbours() || heading_std > 0.0 || wheel_std > 0.0; }
+};
+
+/// Communication (`comm`): what reaches a robot of its neighbours, and how late. All zero (the
+/// default) = every neighbour's current state, every control period.
+struct CommSpec {
+  /// Probability that a neighbour's message is lost in a control period, [0, 1). A robot then
+  /// uses the last message it received from that neighbour (docs/noise.md).
+  double dropout = 0.0;
+  /// Age of the neighbour information a law uses, s: a whole number of control periods.
+  double delay = 0.0;
+  bool any() const { return dropout > 0.0 || delay > 0.0; }
+};
+
 enum class ObstacleShape { circle, box, polygon };
 
 struct Obstacle {
@@ -187,6 +210,8 @@ struct Scenario {
   ControllerSpec controller;
   AvoidanceSpec avoidance;
   SensorSpec sensor;
+  NoiseSpec noise;
+  CommSpec comm;
   std::vector<Obstacle> obstacles;
   ArenaSpec arena;
   RecordSpec record;
@@ -196,9 +221,16 @@ struct Scenario {
   int robot_count() const { return static_cast<int>(poses.size()); }
   /// Number of control steps, rounded to the nearest whole step.
   std::int64_t step_count() const;
+  /// comm.delay in control steps (the loader makes it a whole number of them).
+  std::int64_t delay_steps() const;
   /// Control steps between two trajectory samples (>= 1).
   std::int64_t record_stride() const;
 };
+
+/// Whether anything in the run draws on `seed`: a random_disk layout, ray noise (with avoidance
+/// on, the only time rays are cast), `noise`, or `comm.dropout`. If not, every seed gives the
+/// same run (`sweep` says so when --seeds asks for several).
+bool depends_on_seed(const Scenario& scenario);
 
 const char* to_string(Physics);
 const char* to_string(Sensing);

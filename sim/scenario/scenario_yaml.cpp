@@ -62,8 +62,9 @@ constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
 
 // The keys of each map of the schema (scenarios/README.md has the table).
 constexpr std::string_view kTopKeys[] = {
-    "name",      "duration", "dt",        "seed",  "physics", "robots",  "graph",    "controller",
-    "avoidance", "sensor",   "obstacles", "arena", "record",  "metrics", "kinematic"};
+    "name",   "duration",   "dt",        "seed",   "physics",   "robots",
+    "graph",  "controller", "avoidance", "sensor", "obstacles", "arena",
+    "record", "metrics",    "kinematic", "noise",  "comm"};
 constexpr std::string_view kRobotsKeys[] = {"model", "poses", "generate"};
 constexpr std::string_view kModelKeys[] = {"radius",          "wheel_base",      "mass",
                                            "max_wheel_speed", "max_wheel_force", "lateral_friction",
@@ -76,6 +77,8 @@ constexpr std::string_view kAvoidanceKeys[] = {"enabled", "r_detection", "k_u",
                                                "r_exit",  "min_dwell",   "alpha"};
 constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
                                             "noise_std", "detect_robots", "period"};
+constexpr std::string_view kNoiseKeys[] = {"range_std", "bearing_std", "heading_std", "wheel_std"};
+constexpr std::string_view kCommKeys[] = {"dropout", "delay"};
 constexpr std::string_view kObstacleKeys[] = {"circle", "box", "polygon"};
 constexpr std::string_view kCircleKeys[] = {"center", "radius"};
 constexpr std::string_view kBoxKeys[] = {"center", "size", "angle"};
@@ -91,7 +94,8 @@ std::vector<yaml::Section> sections(std::span<const std::string_view> controller
           {"graph", kGraphKeys},         {"controller", controller_keys},
           {"avoidance", kAvoidanceKeys}, {"sensor", kSensorKeys},
           {"arena", kArenaKeys},         {"record", kRecordKeys},
-          {"metrics", kMetricsKeys},     {"kinematic", kKinematicKeys}};
+          {"metrics", kMetricsKeys},     {"kinematic", kKinematicKeys},
+          {"noise", kNoiseKeys},         {"comm", kCommKeys}};
 }
 
 template <class E, std::size_t N>
@@ -681,6 +685,18 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
     read_avoidance(MapReader(problems, *avoidance, kAvoidanceKeys), s.avoidance);
   if (const auto sensor = top.get("sensor"))
     read_sensor(MapReader(problems, *sensor, kSensorKeys), s.sensor);
+  if (const auto noise = top.get("noise")) {
+    const MapReader m(problems, *noise, kNoiseKeys);
+    m.number("range_std", s.noise.range_std, Limits::non_negative(kMaxLength));
+    m.angle("bearing_std", s.noise.bearing_std, Limits::non_negative(2.0 * std::numbers::pi));
+    m.angle("heading_std", s.noise.heading_std, Limits::non_negative(2.0 * std::numbers::pi));
+    m.number("wheel_std", s.noise.wheel_std, Limits::non_negative(1.0));
+  }
+  if (const auto comm = top.get("comm")) {
+    const MapReader m(problems, *comm, kCommKeys);
+    m.number("dropout", s.comm.dropout, Limits{0.0, 1.0, false, true});
+    m.number("delay", s.comm.delay, Limits::non_negative(kMaxDuration));
+  }
   if (const auto record = top.get("record")) {
     const MapReader m(problems, *record, kRecordKeys);
     m.number("every", s.record.every, Limits::positive(kMaxDuration));
@@ -731,6 +747,17 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
     const Field at = lookup(top.get("sensor"), "period").value_or(place_of("dt"));
     problems.report(at, "expected 0 (every control step) or a period >= dt = " + number_text(s.dt) +
                             ", got " + number_text(s.sensor.period));
+  }
+  if (s.comm.delay > 0.0) {
+    const Field at = lookup(top.get("comm"), "delay").value_or(place_of("dt"));
+    const double periods = s.comm.delay / s.dt;
+    if (std::abs(periods - std::round(periods)) > 1e-9 * std::max(1.0, periods))
+      problems.report(at, "expected a whole number of control periods dt = " + number_text(s.dt) +
+                              " s, got " + number_text(s.comm.delay) +
+                              " s = " + number_text(periods) + " periods");
+    else if (s.comm.delay > s.duration)
+      problems.report(at, "expected a delay <= duration = " + number_text(s.duration) + " s, got " +
+                              number_text(s.comm.delay));
   }
   // What a backend would build, once the placement input reads cleanly: validate_scenario's two
   // halves, shape_problems and start_overlaps, with robots.generate expanded between them.

@@ -159,6 +159,14 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "  noise_std: " << number_text(r.noise_std) << "  # m\n";
   out << "  detect_robots: " << bool_text(r.detect_robots) << "\n";
   out << "  period: " << number_text(r.period) << "  # s, 0 = every step\n";
+  out << "noise:\n";
+  out << "  range_std: " << number_text(s.noise.range_std) << "  # m\n";
+  out << "  bearing_std: " << number_text(s.noise.bearing_std) << "  # rad\n";
+  out << "  heading_std: " << number_text(s.noise.heading_std) << "  # rad\n";
+  out << "  wheel_std: " << number_text(s.noise.wheel_std) << "  # fraction of each wheel speed\n";
+  out << "comm:\n";
+  out << "  dropout: " << number_text(s.comm.dropout) << "  # per message per control period\n";
+  out << "  delay: " << number_text(s.comm.delay) << "  # s\n";
   out << "obstacles:" << (s.obstacles.empty() ? " []" : "") << "\n";
   for (const Obstacle& o : s.obstacles) {
     switch (o.shape) {

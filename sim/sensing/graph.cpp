@@ -195,6 +195,21 @@ std::vector<std::string> feasibility_warnings(const Scenario& scenario, const Gr
                        law.name +
                        " will settle in a frustrated shape; use a ring or explicit edges "
                        "(docs/reproduction.md #4)");
+  // Noise that cannot act (docs/noise.md).
+  if (scenario.sensor.noise_std > 0.0 && !scenario.avoidance.enabled)
+    warnings.push_back(
+        "sensor.noise_std perturbs only the obstacle ray scan, which is cast only with "
+        "avoidance.enabled: here it changes nothing (noise.range_std and noise.bearing_std "
+        "perturb what robots measure of their neighbours)");
+  const bool hears_nobody =
+      n < 2 || (scenario.controller.sensing == Sensing::graph && report.edges == 0);
+  if (hears_nobody && (scenario.comm.any() || scenario.noise.neighbours()))
+    warnings.push_back(std::string(scenario.comm.any() ? "comm" : "noise.range_std/bearing_std") +
+                       " settings act on neighbour information, but no robot hears another" + when +
+                       ": they change nothing here");
+  if (scenario.noise.heading_std > 0.0 && law.frame == ObservationFrame::local)
+    warnings.push_back("noise.heading_std perturbs a robot's own heading, which law " + law.name +
+                       " (local frame) does not observe: it changes nothing here");
   return warnings;
 }
 

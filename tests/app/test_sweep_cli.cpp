@@ -289,8 +289,14 @@ TEST_F(SweepCli, AFullDiskIsARuntimeFailureNamingResultsCsv) {
   const int code = wait_for(pid, std::chrono::seconds(120));
   if (code == 0) GTEST_SKIP() << "the sweep finished before the disk filled (a faster machine)";
   EXPECT_EQ(code, 1) << read_file(err);
-  EXPECT_EQ(read_file(err), "swarmbox: sweep failed: cannot write " +
-                                (dir("full") / "results.csv").string() + ": File too large\n");
+  // (after the warning that fig3's 20 seeds are 20 identical runs)
+  const std::string failure = "swarmbox: sweep failed: cannot write " +
+                              (dir("full") / "results.csv").string() + ": File too large\n";
+  const std::string text = read_file(err);
+  EXPECT_TRUE(text.size() >= failure.size() &&
+              text.compare(text.size() - failure.size(), failure.size(), failure) == 0 &&
+              text.find('\n') >= text.size() - failure.size() - 1)
+      << text;
   Strings names;
   for (const auto& entry : fs::directory_iterator(dir("full")))
     names.push_back(entry.path().filename().string());
@@ -348,4 +354,26 @@ TEST_F(SweepCli, ANonNumericKeyGetsNoPlotAndANoteSayingWhy) {
             std::string::npos)
       << result.err;
   EXPECT_FALSE(fs::exists(dir("no_plot") / "plot_formation_error.png"));
+}
+
+TEST_F(SweepCli, SeedsOfAScenarioWithNothingRandomGetAWarning) {
+  const std::string warning = "nothing in this scenario is random";
+  const auto fixed =
+      run_swarmbox({"sweep", "paper/fig3", "--set", "duration=2", "--param", "controller.u_d=0.5",
+                    "--seeds", "2", "-q", "-o", dir("seeds_fixed").string()});
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  EXPECT_NE(fixed.err.find(warning + " (no random_disk layout, no noise, no comm.dropout, no ray "
+                                     "noise with avoidance), so its 2 seeds give 2 identical runs"),
+            std::string::npos)
+      << fixed.err;
+  // One grid point with noise is enough for the seeds to matter; one seed needs no warning.
+  const auto noisy = run_swarmbox({"sweep", "paper/fig3", "--set", "duration=2", "--param",
+                                   "noise.range_std=0,0.1", "--seeds", "2", "-q", "-o",
+                                   dir("seeds_noisy").string()});
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.err;
+  EXPECT_EQ(noisy.err.find(warning), std::string::npos) << noisy.err;
+  const auto one = run_swarmbox({"sweep", "paper/fig3", "--set", "duration=2", "--param",
+                                 "controller.u_d=0.5", "-q", "-o", dir("seeds_one").string()});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.err.find(warning), std::string::npos) << one.err;
 }
