@@ -3,9 +3,10 @@
 docs/reproduction.md #10): three `swarmbox sweep`s of paper/fig3 over seeds, their plots copied to
 docs/noise_*.png, and per grid point the mean final formation error with its 95 % confidence
 interval over seeds (Student t), the fraction of seeds that converged with its 95 % Wilson
-interval, and the mean convergence time.
+interval, the fraction whose formation is held (final formation error below HELD m; fig3's
+spacing is 2.83 m) and the mean convergence time.
 
-  scripts/noise-findings.py build/app/swarmbox [SEEDS] [-j N]     # about 6 min on 2 cores
+  scripts/noise-findings.py build/app/swarmbox [SEEDS] [-j N]     # 20 seeds: about 2 min on 2 cores
 
 Delay alone is deterministic (every seed gives the same run), so the delay sweep adds a small
 range noise (0.01 m) for the seeds to differ: the confidence is over that noise.
@@ -18,13 +19,14 @@ import subprocess
 import sys
 import tempfile
 
+HELD = 1.0  # m
 ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), ".."))
 
 # name, swept key and values, extra --sets
 SWEEPS = [
-    ("range", "noise.range_std=0:0.3:0.03", []),
-    ("dropout", "comm.dropout=0:0.9:0.1", []),
-    ("delay", "comm.delay=0:1.5:0.1", ["noise.range_std=0.01"]),
+    ("range", "noise.range_std=0:0.3:0.02", []),
+    ("dropout", "comm.dropout=0:0.95:0.05", []),
+    ("delay", "comm.delay=0:1:0.02", ["noise.range_std=0.01"]),
 ]
 
 # two-sided 97.5 % Student t quantiles by degrees of freedom
@@ -66,10 +68,11 @@ def sweep(exe, name, param, sets, seeds, jobs, work):
             if row["status"] != "ok":
                 raise SystemExit(f"{name}: run {row['run_id']} failed: {row['error']}")
             points.setdefault(float(row[key]), []).append(row)
-    print(f"| {key} | final formation_error, m: mean ± 95 % CI | converged | 95 % Wilson | "
-          "mean convergence_time, s |")
+    print(f"| {key} | final formation_error, m: mean ± 95 % CI | converged (95 % Wilson) | "
+          f"held, error < {HELD:g} m (95 % Wilson) | mean convergence_time, s |")
     print("|---|---|---|---|---|")
     lost = None
+    broken = None
     for value in sorted(points):
         rows = points[value]
         errors = [float(r["formation_error"]) for r in rows]
@@ -81,14 +84,19 @@ def sweep(exe, name, param, sets, seeds, jobs, work):
         lo, hi = wilson(len(converged), n)
         times = [float(r["convergence_time"]) for r in converged if r["convergence_time"]]
         time_text = f"{sum(times) / len(times):.2f}" if times else "–"
-        print(f"| {value:g} | {mean:.4g} ± {half:.2g} | {len(converged)}/{n} | "
-              f"[{lo:.2f}, {hi:.2f}] | {time_text} |")
+        held = [e for e in errors if e < HELD]
+        hlo, hhi = wilson(len(held), n)
+        print(f"| {value:g} | {mean:.4g} ± {half:.2g} | {len(converged)}/{n} [{lo:.2f}, {hi:.2f}] | "
+              f"{len(held)}/{n} [{hlo:.2f}, {hhi:.2f}] | {time_text} |")
         if lost is None and len(converged) * 2 < n:
             lost = value
-    if lost is not None:
-        print(f"\nFirst {key} at which fewer than half the seeds converge: {lost:g}")
-    else:
-        print(f"\nEvery {key} swept converges for at least half the seeds")
+        if broken is None and len(held) * 2 < n:
+            broken = value
+    for what, at in (("converge", lost), (f"hold the formation (error < {HELD:g} m)", broken)):
+        if at is not None:
+            print(f"\nFirst {key} at which fewer than half the seeds {what}: {at:g}")
+        else:
+            print(f"\nEvery {key} swept: at least half the seeds {what}")
 
 
 def main():
@@ -100,7 +108,7 @@ def main():
     if "-j" in args:
         jobs = args[args.index("-j") + 1]
         del args[args.index("-j"):args.index("-j") + 2]
-    seeds = int(args[1]) if len(args) > 1 else 10
+    seeds = int(args[1]) if len(args) > 1 else 20
     work = tempfile.mkdtemp(prefix="swarmbox-noise-")
     try:
         for name, param, sets in SWEEPS:
