@@ -6,7 +6,7 @@ interval over seeds (Student t), the fraction of seeds that converged with its 9
 interval, the fraction whose formation is held (final formation error below HELD m; fig3's
 spacing is 2.83 m) and the mean convergence time.
 
-  scripts/noise-findings.py build/app/swarmbox [SEEDS] [-j N]     # 20 seeds: about 2 min on 2 cores
+  scripts/noise-findings.py build/app/swarmbox [SEEDS] [-j N]     # 20 seeds: about 3 min on 2 cores
 
 Delay alone is deterministic (every seed gives the same run), so the delay sweep adds a small
 range noise (0.01 m) for the seeds to differ: the confidence is over that noise.
@@ -26,7 +26,7 @@ ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), ".."))
 SWEEPS = [
     ("range", "noise.range_std=0:0.3:0.02", []),
     ("dropout", "comm.dropout=0:0.95:0.05", []),
-    ("delay", "comm.delay=0:1:0.02", ["noise.range_std=0.01"]),
+    ("delay", "comm.delay=0:1:0.01", ["noise.range_std=0.01"]),
 ]
 
 # two-sided 97.5 % Student t quantiles by degrees of freedom
@@ -92,6 +92,33 @@ def sweep(exe, name, param, sets, seeds, jobs, work):
             lost = value
         if broken is None and len(held) * 2 < n:
             broken = value
+    # Per seed: the first swept value from which that seed never holds the formation again.
+    by_seed = {}
+    for value in sorted(points):
+        for r in points[value]:
+            by_seed.setdefault(r["seed"], []).append((value, float(r["formation_error"]) < HELD))
+    thresholds = []
+    for seed, held_at in by_seed.items():
+        at = None
+        for value, held in held_at:
+            if held:
+                at = None
+            elif at is None:
+                at = value
+        if at is not None:
+            thresholds.append(at)
+    if len(thresholds) == len(by_seed) and len(thresholds) > 1:
+        n = len(thresholds)
+        mean = sum(thresholds) / n
+        sd = math.sqrt(sum((t - mean) ** 2 for t in thresholds) / (n - 1))
+        step = sorted(points)[1] - sorted(points)[0]
+        if min(thresholds) == max(thresholds):
+            print(f"\nPer seed, the {key} from which the formation stays lost: {mean:g} for every "
+                  f"one of the {n} seeds (grid step {step:g})")
+        else:
+            print(f"\nPer seed, the {key} from which the formation stays lost: min "
+                  f"{min(thresholds):g}, max {max(thresholds):g}, mean {mean:.4g} ± "
+                  f"{t975(n - 1) * sd / math.sqrt(n):.2g} (95 % CI over {n} seeds; grid step {step:g})")
     for what, at in (("converge", lost), (f"hold the formation (error < {HELD:g} m)", broken)):
         if at is not None:
             print(f"\nFirst {key} at which fewer than half the seeds {what}: {at:g}")
