@@ -377,3 +377,30 @@ TEST_F(SweepCli, SeedsOfAScenarioWithNothingRandomGetAWarning) {
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(one.err.find(warning), std::string::npos) << one.err;
 }
+
+TEST_F(SweepCli, NoisyRunsDoNotDependOnJobsButOnTheirSeed) {
+  // Every noise and comm setting at once, on both backends: the draws are pure functions of
+  // (seed, robot, purpose, counter), so the worker count cannot change a row, and seeds differ.
+  const Strings noisy{"sweep",   "paper/fig3",
+                      "--set",   "duration=5",
+                      "--set",   "noise.range_std=0.05",
+                      "--set",   "noise.bearing_std=0.02",
+                      "--set",   "noise.heading_std=0.01",
+                      "--set",   "noise.wheel_std=0.05",
+                      "--set",   "comm.dropout=0.3",
+                      "--set",   "comm.delay=0.1",
+                      "--param", "physics=kinematic,box2d",
+                      "--seeds", "3",
+                      "-q"};
+  ASSERT_EQ(run_swarmbox(with(noisy, {"-j", "1", "-o", dir("noisy_j1").string()})).exit_code, 0);
+  ASSERT_EQ(run_swarmbox(with(noisy, {"-j", "2", "-o", dir("noisy_j2").string()})).exit_code, 0);
+  const auto one = by_run(read_results(dir("noisy_j1")));
+  ASSERT_EQ(one.size(), 6u);
+  EXPECT_EQ(one, by_run(read_results(dir("noisy_j2"))));
+  const auto table = read_results(dir("noisy_j1"));
+  std::map<std::string, std::set<std::string>> errors;  // physics -> final errors over seeds
+  for (const auto& row : table.rows)
+    errors[table.column(row, "physics")].insert(table.column(row, "formation_error"));
+  EXPECT_EQ(errors["kinematic"].size(), 3u);
+  EXPECT_EQ(errors["box2d"].size(), 3u);
+}
