@@ -289,8 +289,14 @@ TEST_F(SweepCli, AFullDiskIsARuntimeFailureNamingResultsCsv) {
   const int code = wait_for(pid, std::chrono::seconds(120));
   if (code == 0) GTEST_SKIP() << "the sweep finished before the disk filled (a faster machine)";
   EXPECT_EQ(code, 1) << read_file(err);
-  EXPECT_EQ(read_file(err), "swarmbox: sweep failed: cannot write " +
-                                (dir("full") / "results.csv").string() + ": File too large\n");
+  // (after the warning that fig3's 20 seeds are 20 identical runs)
+  const std::string failure = "swarmbox: sweep failed: cannot write " +
+                              (dir("full") / "results.csv").string() + ": File too large\n";
+  const std::string text = read_file(err);
+  EXPECT_TRUE(text.size() >= failure.size() &&
+              text.compare(text.size() - failure.size(), failure.size(), failure) == 0 &&
+              text.find('\n') >= text.size() - failure.size() - 1)
+      << text;
   Strings names;
   for (const auto& entry : fs::directory_iterator(dir("full")))
     names.push_back(entry.path().filename().string());
@@ -348,4 +354,53 @@ TEST_F(SweepCli, ANonNumericKeyGetsNoPlotAndANoteSayingWhy) {
             std::string::npos)
       << result.err;
   EXPECT_FALSE(fs::exists(dir("no_plot") / "plot_formation_error.png"));
+}
+
+TEST_F(SweepCli, SeedsOfAScenarioWithNothingRandomGetAWarning) {
+  const std::string warning = "nothing in this scenario is random";
+  const auto fixed =
+      run_swarmbox({"sweep", "paper/fig3", "--set", "duration=2", "--param", "controller.u_d=0.5",
+                    "--seeds", "2", "-q", "-o", dir("seeds_fixed").string()});
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  EXPECT_NE(fixed.err.find(warning + " (no random_disk layout, no noise, no comm.dropout, no ray "
+                                     "noise with avoidance), so its 2 seeds give 2 identical runs"),
+            std::string::npos)
+      << fixed.err;
+  // One grid point with noise is enough for the seeds to matter; one seed needs no warning.
+  const auto noisy = run_swarmbox({"sweep", "paper/fig3", "--set", "duration=2", "--param",
+                                   "noise.range_std=0,0.1", "--seeds", "2", "-q", "-o",
+                                   dir("seeds_noisy").string()});
+  ASSERT_EQ(noisy.exit_code, 0) << noisy.err;
+  EXPECT_EQ(noisy.err.find(warning), std::string::npos) << noisy.err;
+  const auto one = run_swarmbox({"sweep", "paper/fig3", "--set", "duration=2", "--param",
+                                 "controller.u_d=0.5", "-q", "-o", dir("seeds_one").string()});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.err.find(warning), std::string::npos) << one.err;
+}
+
+TEST_F(SweepCli, NoisyRunsDoNotDependOnJobsButOnTheirSeed) {
+  // Every noise and comm setting at once, on both backends: the draws are pure functions of
+  // (seed, robot, purpose, counter), so the worker count cannot change a row, and seeds differ.
+  const Strings noisy{"sweep",   "paper/fig3",
+                      "--set",   "duration=5",
+                      "--set",   "noise.range_std=0.05",
+                      "--set",   "noise.bearing_std=0.02",
+                      "--set",   "noise.heading_std=0.01",
+                      "--set",   "noise.wheel_std=0.05",
+                      "--set",   "comm.dropout=0.3",
+                      "--set",   "comm.delay=0.1",
+                      "--param", "physics=kinematic,box2d",
+                      "--seeds", "3",
+                      "-q"};
+  ASSERT_EQ(run_swarmbox(with(noisy, {"-j", "1", "-o", dir("noisy_j1").string()})).exit_code, 0);
+  ASSERT_EQ(run_swarmbox(with(noisy, {"-j", "2", "-o", dir("noisy_j2").string()})).exit_code, 0);
+  const auto one = by_run(read_results(dir("noisy_j1")));
+  ASSERT_EQ(one.size(), 6u);
+  EXPECT_EQ(one, by_run(read_results(dir("noisy_j2"))));
+  const auto table = read_results(dir("noisy_j1"));
+  std::map<std::string, std::set<std::string>> errors;  // physics -> final errors over seeds
+  for (const auto& row : table.rows)
+    errors[table.column(row, "physics")].insert(table.column(row, "formation_error"));
+  EXPECT_EQ(errors["kinematic"].size(), 3u);
+  EXPECT_EQ(errors["box2d"].size(), 3u);
 }
