@@ -1,11 +1,16 @@
 // swarmbox render: redraw a finished run from its folder (trajectory.csv + scenario.yaml).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "app/figures.hpp"
 #include "app/motion_outputs.hpp"
+#include "app/progress.hpp"
+#include "render/png.hpp"
 #include "render/render.hpp"
 #include "sim/base/errors.hpp"
 #include "sim/run/formation_metrics.hpp"
@@ -22,13 +27,50 @@ struct RenderCommandOptions {
   int height = 900;
   bool plots = false;
   bool quiet = false;
-  MotionOutputOptions motion;  ///< --video, --html and their options
+  MotionOutputOptions motion;    ///< --video, --html and their options
+  std::string view;              ///< --view x0,y0,x1,y1; empty = fit the content
+  std::vector<double> edges_at;  ///< --edges-at: times of extra graph snapshots, s
+  bool no_crop = false;
 };
 
 namespace {
 
+/// --view "x0,y0,x1,y1" as a box; InputError saying what is wrong.
+render::Box parse_view(const std::string& text) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string part = text.substr(start, comma - start);
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size() || !std::isfinite(value))
+      throw InputError("render: --view " + text + ": '" + part +
+                       "' is not a number (expected x0,y0,x1,y1 in metres, e.g. --view "
+                       "-5,-5,20,10)");
+    values.push_back(value);
+    start = comma + 1;
+  }
+  if (values.size() != 4)
+    throw InputError("render: --view " + text + ": expected 4 numbers x0,y0,x1,y1, got " +
+                     std::to_string(values.size()));
+  const render::Box box{values[0], values[1], values[2], values[3]};
+  if (!(box.x_max > box.x_min && box.y_max > box.y_min))
+    throw InputError("render: --view " + text + ": needs x1 > x0 and y1 > y0");
+  return box;
+}
+
 void render_command(const RenderCommandOptions& options) {
   check_motion_options(options.motion);
+  // The still's name decides its format: refuse any other before reading the run.
+  if (!options.output.empty()) render::image_format_of(options.output);
+  const std::optional<render::Box> view =
+      options.view.empty() ? std::nullopt : std::optional<render::Box>(parse_view(options.view));
   const fs::path dir(options.run_dir);
   if (!fs::is_directory(dir))
     throw InputError(options.run_dir +
@@ -50,10 +92,14 @@ void render_command(const RenderCommandOptions& options) {
   metrics.convergence_time =
       convergence_time(recording.time, recording.formation_error, metrics.tolerance);
 
+  check_overlay_times(options.edges_at, recording);
+
   render::RenderOptions render_options;
   render_options.width = options.width;
   render_options.height = options.height;
   render_options.plots = options.plots;
+  render_options.view = view;
+  render_options.crop_to_content = !options.no_crop;
   const render::RenderScene scene = render_scene_of(scenario, metrics);
   if (options.motion.any()) {
     write_motion_outputs(options.motion, scenario, recording, scene);
@@ -62,14 +108,28 @@ void render_command(const RenderCommandOptions& options) {
   }
   const std::string out =
       options.output.empty() ? (dir / "trajectory.png").string() : options.output;
-  render::render_trajectory_png(recording, scene, render_options, out);
-  if (!options.quiet) std::printf("wrote %s\n", out.c_str());
+  render::RenderScene still = scene;
+  add_graph_overlays(still, scenario, recording, options.edges_at, render_options);
+  // One progress bar over the figures: the trajectory map, then the two time series.
+  ProgressBar bar("figures", options.quiet);
+  const double share = options.plots ? 1.0 / 3.0 : 1.0;
+  if (bar.enabled())
+    render_options.progress = [&bar, share](double f) { bar.update(share * f, "trajectory"); };
+  render::render_trajectory_png(recording, still, render_options, out);
+  if (!options.plots) bar.finish();
+  if (!options.quiet && !options.plots) std::printf("wrote %s\n", out.c_str());
   if (options.plots) {
     const std::string folder = fs::path(out).parent_path().empty()
                                    ? std::string(".")
                                    : fs::path(out).parent_path().string();
+    if (bar.enabled())
+      render_options.progress = [&bar, share](double f) {
+        bar.update(share + (1.0 - share) * f, "time series");
+      };
     const render::TimeSeriesFiles files =
         render::render_time_series_pngs(recording, scene, render_options, folder);
+    bar.finish();
+    if (!options.quiet) std::printf("wrote %s\n", out.c_str());
     if (!options.quiet)
       for (const std::string& path : files.written) std::printf("wrote %s\n", path.c_str());
     for (const std::string& why : files.skipped) std::fprintf(stderr, "note: %s\n", why.c_str());
@@ -87,8 +147,22 @@ void setup_render(CLI::App& app) {
   render->add_option("RUN_DIR", options->run_dir, "Output folder of `swarmbox run`")->required();
   render
       ->add_option("-o,--output", options->output,
-                   "PNG file to write (default: RUN_DIR/trajectory.png)")
+                   "Image to write, its format by its name: .png or .jpg/.jpeg (default: "
+                   "RUN_DIR/trajectory.png)")
       ->type_name("FILE");
+  render
+      ->add_option("--view", options->view,
+                   "Show exactly this part of the world, m: x0,y0,x1,y1 (default: the content, "
+                   "cropped)")
+      ->type_name("X0,Y0,X1,Y1");
+  render
+      ->add_option("--edges-at", options->edges_at,
+                   "Also draw the graph's edges at these times, s (comma-separated); the edges "
+                   "at the end are always drawn")
+      ->delimiter(',')
+      ->type_name("T,...");
+  render->add_flag("--no-crop", options->no_crop,
+                   "Keep the exact --width x --height instead of cropping the map to its content");
   render->add_option("--width", options->width, "Image width, px (video: MP4 1280, GIF 800)")
       ->check(CLI::Range(64, 16384))
       ->capture_default_str();

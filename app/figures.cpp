@@ -4,7 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <algorithm>
+
+#include "app/motion_outputs.hpp"
 #include "render/render.hpp"
+#include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox::app {
 
@@ -68,15 +73,63 @@ render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& met
   return scene;
 }
 
+void check_overlay_times(const std::vector<double>& times, const Recording& recording) {
+  if (recording.time.empty()) return;
+  std::vector<std::string> problems;
+  for (double t : times)
+    if (!(t >= recording.time.front() - 1e-9 && t <= recording.time.back() + 1e-9))
+      problems.push_back(
+          "render: --edges-at " + significant_number(t, 6) +
+          " s is outside the run (t = " + significant_number(recording.time.front(), 6) + " to " +
+          significant_number(recording.time.back(), 6) + " s)");
+  if (!problems.empty()) throw InputError(problems);
+}
+
+void add_graph_overlays(render::RenderScene& scene, const Scenario& scenario,
+                        const Recording& recording, const std::vector<double>& times,
+                        const render::RenderOptions& options) {
+  if (recording.robot_count > options.density_threshold || recording.time.empty()) return;
+  const render::MotionScene motion = motion_scene_of(scenario, recording, {});
+  if (!motion.edges_at) return;
+  scene.graph_name = motion.graph_name;
+  std::vector<int> samples;
+  for (double t : times) {
+    const auto after = std::upper_bound(recording.time.begin(), recording.time.end(), t + 1e-9);
+    samples.push_back(static_cast<int>(
+        std::max<std::ptrdiff_t>(0, std::distance(recording.time.begin(), after) - 1)));
+  }
+  samples.push_back(recording.sample_count() - 1);
+  std::sort(samples.begin(), samples.end());
+  samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
+  scene.graph.clear();
+  for (int sample : samples) {
+    render::GraphSnapshot snapshot;
+    snapshot.sample = sample;
+    motion.edges_at(sample, snapshot.edges);
+    scene.graph.push_back(std::move(snapshot));
+  }
+}
+
 std::string write_figures(const std::string& dir, const Scenario& scenario, const Metrics& metrics,
                           const Recording& recording, const render::RenderOptions& options) {
-  const render::RenderScene scene = render_scene_of(scenario, metrics);
+  render::RenderScene scene = render_scene_of(scenario, metrics);
+  add_graph_overlays(scene, scenario, recording, {}, options);
   const std::filesystem::path folder(dir);
-  render::render_trajectory_png(recording, scene, options, (folder / "trajectory.png").string());
+  // One progress bar over the figures: the trajectory map, then the two time series.
+  render::RenderOptions map_options = options, plot_options = options;
+  if (options.progress) {
+    const double share = options.plots ? 1.0 / 3.0 : 1.0;
+    map_options.progress = [&options, share](double f) { options.progress(share * f); };
+    plot_options.progress = [&options, share](double f) {
+      options.progress(share + (1.0 - share) * f);
+    };
+  }
+  render::render_trajectory_png(recording, scene, map_options,
+                                (folder / "trajectory.png").string());
   std::string written = "trajectory.png";
   if (options.plots) {
     const render::TimeSeriesFiles files =
-        render::render_time_series_pngs(recording, scene, options, dir);
+        render::render_time_series_pngs(recording, scene, plot_options, dir);
     for (const std::string& path : files.written) {
       written += ',';
       written += std::filesystem::path(path).filename().string();

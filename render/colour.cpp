@@ -8,7 +8,9 @@ namespace swarmbox::render {
 
 namespace {
 
-// Okabe & Ito (2008), ordered so that the first four (the paper's groups) are the most distinct.
+// Okabe & Ito (2008), ordered so that the first four (the paper's groups) are the most distinct,
+// then four from Paul Tol's palettes (wine, olive, indigo, teal), told apart from the first eight
+// by hue and lightness, so 12 robots keep 12 names in the legend.
 constexpr std::array<Colour, kMaxDiscreteRobotColours> kOkabeIto{{
     {0, 114, 178},    // blue
     {213, 94, 0},     // vermillion
@@ -18,6 +20,10 @@ constexpr std::array<Colour, kMaxDiscreteRobotColours> kOkabeIto{{
     {86, 180, 233},   // sky blue
     {0, 0, 0},        // black
     {240, 228, 66},   // yellow
+    {136, 34, 85},    // wine (Tol)
+    {153, 153, 51},   // olive (Tol)
+    {51, 34, 136},    // indigo (Tol)
+    {68, 170, 153},   // teal (Tol)
 }};
 
 // matplotlib's viridis sampled at t = 0, 1/16, ..., 1.

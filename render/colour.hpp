@@ -12,11 +12,12 @@ struct Colour {
   friend bool operator==(const Colour&, const Colour&) = default;
 };
 
-/// Robots up to this count get distinct Okabe–Ito colours and a legend entry each; more robots
-/// are coloured by id along viridis and the legend shows a colour bar.
-inline constexpr int kMaxDiscreteRobotColours = 8;
+/// Robots up to this count get distinct colours (Okabe–Ito, then four darker ones) and a legend
+/// entry each; more robots are coloured by id along viridis and the legend shows a colour bar.
+inline constexpr int kMaxDiscreteRobotColours = 12;
 
-/// Colour of robot `id` out of `count`: Okabe–Ito for small groups, viridis for large ones.
+/// Colour of robot `id` out of `count`: the discrete colours for small groups, viridis for large
+/// ones.
 Colour robot_colour(int id, int count);
 
 /// Viridis at t in [0, 1] (clamped); the bright yellow end is kept out by robot_colour.

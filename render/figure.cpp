@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 
@@ -45,6 +46,45 @@ std::string pi_fraction(long halves) {
   return sign + (n == 1 ? "" : std::to_string(n)) + pi + "/2";
 }
 
+/// A log axis (world = log10(value)) spanning about a decade or less: plain-number ticks, always
+/// at least two: 1, 2, 5 x 10^k; else 1 .. 9 x 10^k; else evenly spaced values (a range within
+/// one 1-2-5 step, e.g. 0.31 .. 0.47), each at its log10.
+AxisTicks sub_decade_ticks(double lo, double hi, double wanted) {
+  AxisTicks ticks;
+  const auto mantissas = [&](std::initializer_list<double> ms) {
+    ticks = {};
+    for (int k = static_cast<int>(std::floor(lo)) - 1; k <= static_cast<int>(std::ceil(hi)); ++k)
+      for (double m : ms) {
+        const double v = std::log10(m) + k;
+        if (v < lo - 1e-9 || v > hi + 1e-9) continue;
+        ticks.values.push_back(v);
+        ticks.texts.push_back({significant_number(m * std::pow(10.0, k), 6), ""});
+      }
+    // Too dense for the axis (labels would overlap): not this set.
+    for (std::size_t k = 1; k < ticks.values.size(); ++k)
+      if (ticks.values[k] - ticks.values[k - 1] < 0.5 * wanted) return false;
+    return ticks.values.size() >= 2;
+  };
+  if (mantissas({1.0, 2.0, 5.0})) return ticks;
+  if (mantissas({1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0})) return ticks;
+  // Linear steps in the value: the range is narrow, so they are nearly even on the log axis.
+  ticks = {};
+  const double v_lo = std::pow(10.0, lo), v_hi = std::pow(10.0, hi);
+  double step = nice_step((v_hi - v_lo) / 4.0);
+  std::vector<double> values = ticks_in(v_lo, v_hi, step);
+  // x 0.4 then up to the next 1-2-5 step: 1 -> 0.5 -> 0.2 -> 0.1, always smaller.
+  for (int k = 0; k < 60 && values.size() < 2; ++k) {
+    step = nice_step(step * 0.4);
+    values = ticks_in(v_lo, v_hi, step);
+  }
+  for (double v : values) {
+    if (!(v > 0)) continue;
+    ticks.values.push_back(std::log10(v));
+    ticks.texts.push_back({tick_label(v, step), ""});
+  }
+  return ticks;
+}
+
 AxisTicks make_ticks(TickFormat format, double lo, double hi, double units_per_px,
                      double target_spacing_px) {
   AxisTicks ticks;
@@ -68,16 +108,10 @@ AxisTicks make_ticks(TickFormat format, double lo, double hi, double units_per_p
               const double v = k + std::log10(m);
               if (v >= lo && v <= hi) ticks.minor.push_back(v);
             }
-      } else {  // less than a decade: 1, 2, 5 x 10^k as plain numbers
-        for (int k = static_cast<int>(std::floor(lo)) - 1; k <= static_cast<int>(std::ceil(hi));
-             ++k)
-          for (double m : {1.0, 2.0, 5.0}) {
-            const double v = std::log10(m) + k;
-            if (v < lo - 1e-9 || v > hi + 1e-9) continue;
-            ticks.values.push_back(v);
-            ticks.texts.push_back({significant_number(m * std::pow(10.0, k), 6), ""});
-          }
+        if (ticks.values.size() >= 2) break;
+        ticks = {};  // one decade mark only (e.g. 0.05 .. 1.1): label 1, 2, 5 x 10^k instead
       }
+      ticks = sub_decade_ticks(lo, hi, wanted);
       break;
     }
     case TickFormat::pi_multiples: {
@@ -503,8 +537,8 @@ void add_legend_rows(LegendColumn& column, const std::vector<LegendItem>& items,
 
 /// The legend box right of the plot: value bar first, then the colour bar, then one row per
 /// item, on a background box as tall as they need.
-void add_legend(DrawList& list, const FrameSpec& spec, const FrameLayout& layout,
-                const PixelRect& plot, const FigureStyle& style, const TextMeasure& text) {
+double add_legend(DrawList& list, const FrameSpec& spec, const FrameLayout& layout,
+                  const PixelRect& plot, const FigureStyle& style, const TextMeasure& text) {
   LegendColumn column;
   column.x = layout.right + 2.0 * layout.gap;
   column.y = plot.top + layout.legend_pad;
@@ -520,6 +554,7 @@ void add_legend(DrawList& list, const FrameSpec& spec, const FrameLayout& layout
               Stroke{palette::kLegendEdge, style.grid_width_px, std::nullopt}});
   list.overlay.insert(list.overlay.end(), column.shapes.begin(), column.shapes.end());
   list.labels.insert(list.labels.end(), column.labels.begin(), column.labels.end());
+  return y;
 }
 
 }  // namespace
@@ -541,15 +576,58 @@ FigureStyle FigureStyle::for_size(int width, int height) {
 }
 
 Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& style,
-                   const TextMeasure& text) {
+                   const TextMeasure& text, double* legend_bottom_px) {
   const FrameLayout layout = lay_out_frame(list, spec, style, text);
   const PlotAxes axes = fit_axes(spec, style, text, layout);
   list.viewport = axes.viewport;
   if (spec.grid) add_grid(list, style, axes);
   add_axes(list, style, axes, layout.gap, text);
   add_axis_labels_and_title(list, spec, style, axes.viewport.pixels(), text);
-  if (layout.has_legend) add_legend(list, spec, layout, axes.viewport.pixels(), style, text);
+  double bottom = axes.viewport.pixels().top;
+  if (layout.has_legend)
+    bottom = add_legend(list, spec, layout, axes.viewport.pixels(), style, text);
+  if (legend_bottom_px != nullptr) *legend_bottom_px = bottom;
   return axes.viewport;
+}
+
+Box shown_data_box(const FrameSpec& spec) {
+  Box data = spec.data;
+  if (data.empty())
+    data = Box{-0.5 * spec.min_extent, -0.5 * spec.min_extent, 0.5 * spec.min_extent,
+               0.5 * spec.min_extent};
+  const auto widen = [&](double& lo, double& hi) {
+    if (hi - lo >= spec.min_extent * 1e-9 && hi - lo > 0) return;
+    const double centre = 0.5 * (lo + hi);
+    lo = centre - 0.5 * spec.min_extent;
+    hi = centre + 0.5 * spec.min_extent;
+  };
+  widen(data.x_min, data.x_max);
+  widen(data.y_min, data.y_max);
+  return data;
+}
+
+std::pair<int, int> cropped_size(const FrameSpec& spec, const FigureStyle& style,
+                                 const TextMeasure& text, int width, int height) {
+  if (!spec.equal_aspect) return {width, height};
+  DrawList probe;
+  probe.width = width;
+  probe.height = height;
+  double legend_bottom = 0.0;
+  const Viewport viewport = add_frame(probe, spec, style, text, &legend_bottom);
+  const Box data = shown_data_box(spec);
+  const double scale = viewport.scale_x();
+  const PixelRect& plot = viewport.pixels();
+  const double slack_w = plot.width() - (data.width() * scale + 2 * spec.padding_px);
+  const double slack_h = plot.height() - (data.height() * scale + 2 * spec.padding_px);
+  int w = width, h = height;
+  if (slack_h > 2.0) {
+    // Never shorter than the legend column (plus the frame's bottom border) needs.
+    const double legend_floor = legend_bottom + (height - plot.bottom);
+    h = static_cast<int>(std::ceil(std::max({height - slack_h, legend_floor, 150.0})));
+  } else if (slack_w > 2.0) {
+    w = static_cast<int>(std::ceil(std::max(width - slack_w, 200.0)));
+  }
+  return {std::min(w, width), std::min(h, height)};
 }
 
 namespace swatch {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/draw_list.hpp"
@@ -90,9 +91,19 @@ struct FrameSpec {
 };
 
 /// Adds title, grid (front of `list.data`), axes box, ticks and labels (overlay, labels) and the
-/// legend for `list.width` x `list.height`; sets and returns list.viewport.
+/// legend for `list.width` x `list.height`; sets and returns list.viewport. `legend_bottom_px`,
+/// when given, receives the legend box's bottom edge (the plot's top without a legend).
 Viewport add_frame(DrawList& list, const FrameSpec& spec, const FigureStyle& style,
-                   const TextMeasure& text);
+                   const TextMeasure& text, double* legend_bottom_px = nullptr);
+
+/// spec.data as the frame fits it (an empty or flat box given spec.min_extent).
+Box shown_data_box(const FrameSpec& spec);
+
+/// The largest size within width x height at which an equal-aspect frame leaves no blank band
+/// beside its data: the height (or the width) shrinks by the slack, but never below what the
+/// legend column needs, 150 px tall or 200 px wide. Other frames keep width x height.
+std::pair<int, int> cropped_size(const FrameSpec& spec, const FigureStyle& style,
+                                 const TextMeasure& text, int width, int height);
 
 /// Legend swatches shared by the plots.
 namespace swatch {

@@ -12,13 +12,6 @@
 
 namespace swarmbox::render {
 
-/// An undirected edge of the communication graph between robots a < b.
-struct GraphEdge {
-  int a = 0;
-  int b = 0;
-  friend bool operator==(const GraphEdge&, const GraphEdge&) = default;
-};
-
 struct MotionScene {
   RenderScene scene;
   /// Fills `out` with the graph's edges at recorded sample `sample` (each pair once); empty =

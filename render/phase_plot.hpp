@@ -1,6 +1,8 @@
 // The phase plot (trajectory.png) as a draw list: the paper's figure style (x-y in metres, equal
-// aspect, one colour per robot, "o" at the start, footprint + heading tick at the end,
-// avoidance stretches dashed over a light halo, obstacles filled grey, legend and title).
+// aspect, one colour per robot, "o" at the start, footprint + heading tick and id at the end,
+// avoidance stretches dashed over a light halo, obstacles filled grey, legend and title), with
+// the graph's edges at the end (and at chosen times) and the final formation's hull. Above
+// RenderOptions::density_threshold robots it is a density map of the time spent per area.
 #pragma once
 
 #include "render/draw_list.hpp"
@@ -8,6 +10,9 @@
 #include "sim/recording/recording.hpp"
 
 namespace swarmbox::render {
+
+/// Robot ids are written next to the final bodies up to this many robots.
+inline constexpr int kMaxIdLabels = 20;
 
 /// Throws InputError when the recording is empty or inconsistent, or the size is unusable.
 DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,

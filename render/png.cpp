@@ -3,28 +3,70 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <string>
 
 #include "render/render_error.hpp"
 #include "sim/base/atomic_file.hpp"
+#include "sim/base/errors.hpp"
 
 namespace swarmbox::render {
 
-void write_png(const Image& image, const std::string& path) {
-  std::string bytes;
-  const auto append = [](void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                               static_cast<std::size_t>(size));
-  };
-  if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(),
-                              image.width * 3))
-    throw RenderError("render: cannot encode " + path + " as PNG (" + std::to_string(image.width) +
-                      " x " + std::to_string(image.height) + " px)");
+namespace {
+
+void append_bytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                             static_cast<std::size_t>(size));
+}
+
+void store(const std::string& bytes, const std::string& path) {
   try {
     write_file_atomically(path, bytes);
   } catch (const RuntimeFailure& failure) {
     throw RenderError(failure.what());  // the same message; a renderer's failure to the caller
   }
+}
+
+}  // namespace
+
+ImageFormat image_format_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") return ImageFormat::png;
+  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::jpeg;
+  throw InputError(
+      path + ": " +
+      (ext.empty() ? std::string("no file extension") : "unknown image format '" + ext + "'") +
+      "; name the image .png or .jpg (.jpeg)");
+}
+
+void write_png(const Image& image, const std::string& path) {
+  std::string bytes;
+  if (!stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 3, image.rgb.data(),
+                              image.width * 3))
+    throw RenderError("render: cannot encode " + path + " as PNG (" + std::to_string(image.width) +
+                      " x " + std::to_string(image.height) + " px)");
+  store(bytes, path);
+}
+
+void write_jpeg(const Image& image, const std::string& path) {
+  std::string bytes;
+  // Quality 92: stb writes 4:4:4 above 90, so thin coloured lines keep their colour.
+  if (!stbi_write_jpg_to_func(append_bytes, &bytes, image.width, image.height, 3, image.rgb.data(),
+                              92))
+    throw RenderError("render: cannot encode " + path + " as JPEG (" + std::to_string(image.width) +
+                      " x " + std::to_string(image.height) + " px)");
+  store(bytes, path);
+}
+
+void write_image(const Image& image, const std::string& path) {
+  if (image_format_of(path) == ImageFormat::jpeg)
+    write_jpeg(image, path);
+  else
+    write_png(image, path);
 }
 
 Image read_png(const std::string& path) {

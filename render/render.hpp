@@ -21,7 +21,8 @@ namespace swarmbox::render {
 Image render_trajectory_image(const Recording& recording, const RenderScene& scene,
                               const RenderOptions& options);
 
-/// Writes the phase plot to `path` (trajectory.png), atomically.
+/// Writes the phase plot to `path` (trajectory.png), atomically, as PNG or JPEG by the name's
+/// extension; any other extension is an InputError before anything is drawn.
 void render_trajectory_png(const Recording& recording, const RenderScene& scene,
                            const RenderOptions& options, const std::string& path);
 

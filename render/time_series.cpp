@@ -1,6 +1,7 @@
 #include "render/time_series.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -65,6 +66,107 @@ void check_time_axis(const Recording& recording) {
       throw InputError("render: sample times must not decrease (sample " + std::to_string(k) +
                        ": t = " + std::to_string(recording.time[k]) + " after " +
                        std::to_string(recording.time[k - 1]) + ")");
+}
+
+/// A large group's headings at each sample as the spread about their circular mean: the mean
+/// (unwrapped along time, so it never jumps by 2 pi) plus the 5, 25, 50, 75 and 95 % points of
+/// wrap(theta_i - mean). Samples with no finite heading are left out.
+struct HeadingBands {
+  std::vector<double> t;
+  std::array<std::vector<double>, 5> q;  ///< 5, 25, 50, 75, 95 %
+};
+
+HeadingBands heading_bands(const Recording& recording, const RenderOptions& options) {
+  HeadingBands bands;
+  std::vector<double> headings, deviation;
+  double previous = 0.0;
+  const int samples = recording.sample_count();
+  for (int k = 0; k < samples; ++k) {
+    headings.clear();
+    double sx = 0.0, sy = 0.0;
+    for (int i = 0; i < recording.robot_count; ++i) {
+      const double theta = recording.at(k, i).theta;
+      if (!std::isfinite(theta)) continue;
+      headings.push_back(theta);
+      sx += std::cos(theta);
+      sy += std::sin(theta);
+    }
+    if (headings.empty()) continue;
+    const double mean = std::atan2(sy, sx);
+    // The first centre in (-pi, pi]; later ones continue from the previous (unwrapped).
+    const double centre = bands.t.empty() ? mean : previous + wrap_angle(mean - previous);
+    previous = centre;
+    deviation.clear();
+    for (double theta : headings) deviation.push_back(wrap_angle(theta - centre));
+    std::sort(deviation.begin(), deviation.end());
+    bands.t.push_back(recording.time[static_cast<std::size_t>(k)]);
+    const double fractions[5] = {0.05, 0.25, 0.5, 0.75, 0.95};
+    for (int b = 0; b < 5; ++b) {
+      // Linear interpolation between order statistics.
+      const double at = fractions[b] * static_cast<double>(deviation.size() - 1);
+      const auto lo = static_cast<std::size_t>(std::floor(at));
+      const std::size_t hi = std::min(lo + 1, deviation.size() - 1);
+      const double value = deviation[lo] + (deviation[hi] - deviation[lo]) * (at - lo);
+      bands.q[static_cast<std::size_t>(b)].push_back(centre + value);
+    }
+    if (options.progress && k % 64 == 0) options.progress(0.6 * k / samples);
+  }
+  return bands;
+}
+
+const Colour kBandColour{0, 114, 178};
+
+Colour outer_band() {
+  return mix(kBandColour, palette::kBackground, 0.82);
+}
+Colour inner_band() {
+  return mix(kBandColour, palette::kBackground, 0.6);
+}
+
+/// The bands (as one quad per sample interval, so no polygon gets large) and the median, each
+/// shifted by the multiples of 2 pi that bring a part into [-pi, pi].
+void add_heading_bands(DrawList& list, const HeadingBands& bands, double line_px) {
+  if (bands.t.empty()) return;
+  double extreme = 0.0;
+  for (const auto& q : bands.q)
+    for (double v : q) extreme = std::max(extreme, std::abs(v));
+  const int turns =
+      static_cast<int>(std::ceil((extreme + std::numbers::pi) / (2 * std::numbers::pi)));
+  const auto band = [&](std::size_t lo, std::size_t hi, Colour colour) {
+    const auto& a = bands.q[lo];
+    const auto& b = bands.q[hi];
+    for (int j = -turns; j <= turns; ++j) {
+      const double shift = 2 * std::numbers::pi * j;
+      for (std::size_t k = 0; k + 1 < bands.t.size(); ++k) {
+        const double y_min = std::min(a[k], a[k + 1]) + shift;
+        const double y_max = std::max(b[k], b[k + 1]) + shift;
+        if (y_max < -std::numbers::pi || y_min > std::numbers::pi) continue;
+        // A sliver of overlap with the next quad, so no seam shows.
+        const double t1 = bands.t[k + 1] + 1e-6 * (bands.t.back() - bands.t.front());
+        list.data.push_back(Polygon{{{bands.t[k], a[k] + shift},
+                                     {t1, a[k + 1] + shift},
+                                     {t1, b[k + 1] + shift},
+                                     {bands.t[k], b[k] + shift}},
+                                    colour,
+                                    std::nullopt});
+      }
+      if (bands.t.size() == 1)
+        list.data.push_back(Polyline{{{bands.t[0], a[0] + shift}, {bands.t[0], b[0] + shift}},
+                                     Stroke{colour, 2 * line_px, std::nullopt},
+                                     false});
+    }
+  };
+  band(0, 4, outer_band());
+  band(1, 3, inner_band());
+  for (int j = -turns; j <= turns; ++j) {
+    const double shift = 2 * std::numbers::pi * j;
+    std::vector<Point> median;
+    for (std::size_t k = 0; k < bands.t.size(); ++k)
+      median.push_back({bands.t[k], bands.q[2][k] + shift});
+    bool inside = false;
+    for (const Point& p : median) inside = inside || std::abs(p.y) <= std::numbers::pi;
+    if (inside) add_simplified(list, median, Stroke{kBandColour, line_px, std::nullopt});
+  }
 }
 
 }  // namespace
@@ -153,8 +255,9 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
   check_render_options(options);
   check_time_axis(recording);
   const int n = recording.robot_count;
+  const bool bands = n > options.density_threshold;
   const FigureStyle style = FigureStyle::for_size(options.width, options.height);
-  const double line_px = path_width_px(n) * style.ui;
+  const double line_px = bands ? 1.9 * style.ui : path_width_px(n) * style.ui;
 
   DrawList list;
   list.width = options.width;
@@ -166,7 +269,20 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
   frame.data.include({recording.time.front(), -std::numbers::pi});
   frame.data.include({recording.time.back(), std::numbers::pi});
   frame.y_format = TickFormat::pi_multiples;
-  if (n <= kMaxDiscreteRobotColours) {
+  if (bands) {
+    frame.legend.push_back({"median (about the mean heading)",
+                            [line_px](DrawList& l, const PixelRect& b, const FigureStyle&) {
+                              swatch::line(l, b, Stroke{kBandColour, line_px, std::nullopt});
+                            }});
+    frame.legend.push_back(
+        {"middle 50 % of robots", [](DrawList& l, const PixelRect& b, const FigureStyle&) {
+           swatch::patch(l, b, inner_band(), std::nullopt);
+         }});
+    frame.legend.push_back(
+        {"middle 90 % of robots", [](DrawList& l, const PixelRect& b, const FigureStyle&) {
+           swatch::patch(l, b, outer_band(), std::nullopt);
+         }});
+  } else if (n <= kMaxDiscreteRobotColours) {
     for (int i = 0; i < n; ++i) {
       const Colour colour = robot_colour(i, n);
       frame.legend.push_back(
@@ -189,25 +305,27 @@ DrawList build_headings_plot(const Recording& recording, const RenderScene& scen
   if (scene.convergence_time) frame.legend.push_back(convergence_legend(*scene.convergence_time));
   const Viewport viewport = add_frame(list, frame, style, text);
 
+  if (bands) add_heading_bands(list, heading_bands(recording, options), line_px);
   // Each robot's wrapped heading; the line breaks where it wraps around +-pi.
   std::vector<Point> piece;
-  for_each_robot_series(recording, [&](int robot, std::span<const RobotSample> samples) {
-    const Stroke stroke{robot_colour(robot, n), line_px, std::nullopt};
-    piece.clear();
-    double previous = 0.0;
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      const double theta = samples[k].theta;
-      if (!std::isfinite(theta)) continue;
-      const double wrapped = wrap_angle(theta);
-      if (!piece.empty() && std::abs(wrapped - previous) > std::numbers::pi) {
-        add_simplified(list, piece, stroke);
-        piece.clear();
+  if (!bands)
+    for_each_robot_series(recording, [&](int robot, std::span<const RobotSample> samples) {
+      const Stroke stroke{robot_colour(robot, n), line_px, std::nullopt};
+      piece.clear();
+      double previous = 0.0;
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const double theta = samples[k].theta;
+        if (!std::isfinite(theta)) continue;
+        const double wrapped = wrap_angle(theta);
+        if (!piece.empty() && std::abs(wrapped - previous) > std::numbers::pi) {
+          add_simplified(list, piece, stroke);
+          piece.clear();
+        }
+        piece.push_back({recording.time[k], wrapped});
+        previous = wrapped;
       }
-      piece.push_back({recording.time[k], wrapped});
-      previous = wrapped;
-    }
-    add_simplified(list, piece, stroke);
-  });
+      add_simplified(list, piece, stroke);
+    });
   // Reference and convergence time over the robots' lines: thin dashes hide little.
   if (scene.heading_reference) {
     const Box& w = viewport.world();

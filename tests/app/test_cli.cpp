@@ -347,21 +347,60 @@ TEST(CliRender, RedrawsARunAtTheAskedSize) {
   TempFolder folder("render");
   run_ok(folder.path(), {"paper/fig2", "-o", "o", "--no-png", "-q"});
   ASSERT_FALSE(fs::exists(folder.path() / "o" / "trajectory.png"));
-  CliResult result = run_cli({"render", "o"}, folder.path());
+  CliResult result = run_cli({"render", "o", "--no-crop"}, folder.path());
   EXPECT_EQ(result.exit_code, 0) << result.err;
   auto size = png_size(folder.path() / "o" / "trajectory.png");
   ASSERT_TRUE(size.has_value());
   EXPECT_EQ(*size, (std::pair{1200u, 900u}));
 
-  result =
-      run_cli({"render", "o", "-o", "small.png", "--width", "320", "--height", "200", "--plots"},
-              folder.path());
+  result = run_cli({"render", "o", "-o", "small.png", "--width", "320", "--height", "200",
+                    "--plots", "--no-crop"},
+                   folder.path());
   EXPECT_EQ(result.exit_code, 0) << result.err;
   size = png_size(folder.path() / "small.png");
   ASSERT_TRUE(size.has_value());
   EXPECT_EQ(*size, (std::pair{320u, 200u}));
   EXPECT_TRUE(png_size(folder.path() / "formation_error.png").has_value());
   EXPECT_TRUE(png_size(folder.path() / "headings.png").has_value());
+}
+
+TEST(CliRender, CropsToTheContentViewsABoxAndDrawsTheGraphAtChosenTimes) {
+  TempFolder folder("render_frame");
+  run_ok(folder.path(), {"paper/fig7", "-o", "o", "--no-png", "-q"});
+  // By default the map is cropped: as wide as asked, no taller than asked.
+  CliResult result = run_cli({"render", "o", "-o", "crop.png"}, folder.path());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  auto size = png_size(folder.path() / "crop.png");
+  ASSERT_TRUE(size.has_value());
+  EXPECT_LE(size->first, 1200u);
+  EXPECT_LE(size->second, 900u);
+  EXPECT_TRUE(size->first < 1200u || size->second < 900u) << size->first << "x" << size->second;
+  // A very wide view makes a short picture.
+  result = run_cli({"render", "o", "-o", "wide.png", "--view", "-20,0,20,5"}, folder.path());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  size = png_size(folder.path() / "wide.png");
+  ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(size->first, 1200u);
+  EXPECT_LT(size->second, 600u);
+  result = run_cli({"render", "o", "-o", "edges.png", "--edges-at", "5,10"}, folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(png_size(folder.path() / "edges.png").has_value());
+  // A time outside the run is bad input: exit 2, one line, nothing written.
+  result = run_cli({"render", "o", "-o", "late.png", "--edges-at", "1e6"}, folder.path());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find("--edges-at 1e+06 s is outside the run"), std::string::npos)
+      << result.err;
+  EXPECT_FALSE(fs::exists(folder.path() / "late.png"));
+}
+
+TEST(CliRender, AJpgNameWritesAJpeg) {
+  TempFolder folder("render_jpeg");
+  run_ok(folder.path(), {"paper/fig2", "-o", "o", "--no-png", "-q"});
+  const CliResult result = run_cli({"render", "o", "-o", "fig2.jpg"}, folder.path());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::string bytes = read_text(folder.path() / "fig2.jpg");
+  ASSERT_GE(bytes.size(), 3u);
+  EXPECT_EQ(bytes.substr(0, 3), std::string("\xFF\xD8\xFF"));  // JPEG, not PNG bytes
 }
 
 TEST(CliList, ListsTheShippedNames) {

@@ -1,7 +1,7 @@
 # tests of render/
 swarmbox_add_test(test_render
   SOURCES test_viewport.cpp test_simplify.cpp test_tessellate.cpp test_draw_list.cpp test_render_image.cpp
-    test_sweep_plot.cpp test_motion.cpp
+    test_sweep_plot.cpp test_motion.cpp test_stills.cpp
   LIBS swarmbox_render PkgConfig::STB)
 
 # The video (MP4 and GIF) of a real run, read back by ffprobe/ffmpeg and a GIF block reader; and

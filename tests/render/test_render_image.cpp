@@ -54,6 +54,7 @@ TEST_F(RenderImage, HasTheRequestedSize) {
   RenderOptions options;
   options.width = 640;
   options.height = 360;
+  options.crop_to_content = false;  // exactly this size (the crop is tested in test_stills)
   const Image image = render_trajectory_image(recording_, scene_, options);
   EXPECT_EQ(image.width, 640);
   EXPECT_EQ(image.height, 360);
@@ -61,7 +62,8 @@ TEST_F(RenderImage, HasTheRequestedSize) {
 }
 
 TEST_F(RenderImage, ObstacleMarkersRobotColoursAndBackgroundAreWhereTheyBelong) {
-  const RenderOptions options;  // 1200 x 900
+  RenderOptions options;  // 1200 x 900
+  options.crop_to_content = false;
   const Font font(find_font(""));
   const DrawList list = build_phase_plot(recording_, scene_, options, font);
   const Image image = render_trajectory_image(recording_, scene_, options);
@@ -140,7 +142,7 @@ TEST_F(RenderImage, PngHoldsTheRenderedPixelsAndNoTemporaryIsLeft) {
   const Image written = read_png(path);
   const Image rendered = render_trajectory_image(recording_, scene_, {});
   EXPECT_EQ(written.width, 1200);
-  EXPECT_EQ(written.height, 900);
+  EXPECT_EQ(written.height, rendered.height);  // cropped to the content, at most 900
   EXPECT_TRUE(written.rgb == rendered.rgb);
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(folder_))
