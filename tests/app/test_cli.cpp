@@ -92,8 +92,10 @@ TEST(CliRun, WritesEveryOutputWithTheDesignedContents) {
   EXPECT_TRUE(fs::is_regular_file(dir / "scenario.yaml"));
   const auto size = png_size(dir / "trajectory.png");
   ASSERT_TRUE(size.has_value()) << "trajectory.png is not a PNG";
-  EXPECT_EQ(size->first, 1200u);
-  EXPECT_EQ(size->second, 900u);
+  // 1200 x 900 cropped to the content: one side keeps its size, the other is no larger.
+  EXPECT_LE(size->first, 1200u);
+  EXPECT_LE(size->second, 900u);
+  EXPECT_TRUE(size->first == 1200u || size->second == 900u) << size->first << "x" << size->second;
   EXPECT_FALSE(fs::exists(dir / "formation_error.png"));
 }
 

@@ -13,3 +13,10 @@ add_test(NAME ReplayPageInBrowser
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/replay_browser_test.py
           $<TARGET_FILE:swarmbox>)
 set_tests_properties(VideoOutputs ReplayPageInBrowser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# One progress bar over the figures of `render --plots` on a terminal (script(1)), none under -q.
+add_test(NAME FigureProgress
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/figure_progress_test.py
+          $<TARGET_FILE:swarmbox>)
+set_tests_properties(FigureProgress PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+  ENVIRONMENT "SWARMBOX_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios")
