@@ -31,6 +31,7 @@ struct RenderCommandOptions {
   std::string view;              ///< --view x0,y0,x1,y1; empty = fit the content
   std::vector<double> edges_at;  ///< --edges-at: times of extra graph snapshots, s
   bool no_crop = false;
+  int density_above = render::RenderOptions{}.density_threshold;  ///< --density-above
 };
 
 namespace {
@@ -100,6 +101,7 @@ void render_command(const RenderCommandOptions& options) {
   render_options.plots = options.plots;
   render_options.view = view;
   render_options.crop_to_content = !options.no_crop;
+  render_options.density_threshold = options.density_above;
   const render::RenderScene scene = render_scene_of(scenario, metrics);
   if (options.motion.any()) {
     write_motion_outputs(options.motion, scenario, recording, scene);
@@ -161,6 +163,13 @@ void setup_render(CLI::App& app) {
                    "at the end are always drawn")
       ->delimiter(',')
       ->type_name("T,...");
+  render
+      ->add_option("--density-above", options->density_above,
+                   "Above this many robots the map is a density view and the headings plot "
+                   "shows the median and percentile bands")
+      ->check(CLI::Range(0, 100'000'000))
+      ->type_name("N")
+      ->capture_default_str();
   render->add_flag("--no-crop", options->no_crop,
                    "Keep the exact --width x --height instead of cropping the map to its content");
   render->add_option("--width", options->width, "Image width, px (video: MP4 1280, GIF 800)")

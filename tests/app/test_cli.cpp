@@ -387,6 +387,10 @@ TEST(CliRender, CropsToTheContentViewsABoxAndDrawsTheGraphAtChosenTimes) {
   result = run_cli({"render", "o", "-o", "edges.png", "--edges-at", "5,10"}, folder.path());
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(png_size(folder.path() / "edges.png").has_value());
+  // Four robots drawn as a density view: a different picture from the paths.
+  result = run_cli({"render", "o", "-o", "density.png", "--density-above", "2"}, folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(read_text(folder.path() / "density.png"), read_text(folder.path() / "crop.png"));
   // A time outside the run is bad input: exit 2, one line, nothing written.
   result = run_cli({"render", "o", "-o", "late.png", "--edges-at", "1e6"}, folder.path());
   EXPECT_EQ(result.exit_code, 2) << result.err;
