@@ -150,6 +150,7 @@ void run_sweep_command(const SweepOptions& options) {
   const std::string scenario_file = resolve_scenario(options.scenario);
   SweepRequest request;
   request.scenario = options.scenario;
+  request.program = program_name();
   request.sets = scenario_overrides(options.sets);
   std::vector<std::string> problems;
   for (const auto& param : options.params) {

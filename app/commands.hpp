@@ -3,6 +3,8 @@
 // InputError into exit code 2.
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace swarmbox::app {
@@ -13,5 +15,9 @@ void setup_check(CLI::App& app);
 void setup_list(CLI::App& app);
 void setup_render(CLI::App& app);
 void setup_sweep(CLI::App& app);
+
+/// The name the program was started as (argv[0] without its folder; "swarmbox" if none), for
+/// the commands a sweep writes: a user's own executable (docs/cpp-law.md) replays its own runs.
+const std::string& program_name();
 
 }  // namespace swarmbox::app

@@ -11,12 +11,22 @@ namespace fs = std::filesystem;
 
 namespace swarmbox::app {
 
-std::string scenario_dir() {
-  if (const char* env = std::getenv("SWARMBOX_SCENARIOS"); env && *env) return env;
-  return SWARMBOX_SCENARIO_DIR;
+namespace {
+
+/// Set by set_installed_scenario_dir (the Python module, from its own location).
+std::string& installed_hint() {
+  static std::string hint;
+  return hint;
 }
 
-namespace {
+/// <folder of the running executable>/../share/swarmbox/scenarios: where `cmake --install` puts
+/// the scenarios relative to bin/swarmbox. Empty when the executable's path is unknown.
+std::string next_to_executable() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (error || exe.empty()) return "";
+  return (exe.parent_path().parent_path() / kInstalledScenarioDir).lexically_normal().string();
+}
 
 std::string first_comment(const fs::path& path) {
   std::ifstream in(path);
@@ -32,6 +42,23 @@ std::string first_comment(const fs::path& path) {
 }
 
 }  // namespace
+
+void set_installed_scenario_dir(const std::string& folder) {
+  installed_hint() = folder;
+}
+
+std::string scenario_dir() {
+  if (const char* env = std::getenv("SWARMBOX_SCENARIOS"); env && *env) return env;
+  std::error_code error;
+  std::string first;
+  for (const std::string& candidate :
+       {installed_hint(), next_to_executable(), std::string(SWARMBOX_SCENARIO_DIR)}) {
+    if (candidate.empty()) continue;
+    if (first.empty()) first = candidate;
+    if (fs::is_directory(candidate, error)) return candidate;
+  }
+  return first;
+}
 
 std::vector<ShippedScenario> shipped_scenarios() {
   std::vector<ShippedScenario> found;

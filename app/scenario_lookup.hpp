@@ -9,8 +9,19 @@
 
 namespace swarmbox::app {
 
-/// The folder of shipped scenarios: $SWARMBOX_SCENARIOS if set, else the source tree's.
+/// Where `cmake --install` puts the shipped scenarios, relative to the install prefix.
+inline constexpr const char* kInstalledScenarioDir = "share/swarmbox/scenarios";
+
+/// The folder of shipped scenarios, the first of: $SWARMBOX_SCENARIOS if set and not empty; the
+/// folder given to set_installed_scenario_dir; PREFIX/share/swarmbox/scenarios when the running
+/// executable is PREFIX/bin/NAME (an installed swarmbox, wherever its prefix was moved); the
+/// source tree's scenarios/ (a build tree). Candidates that are not folders are skipped (except
+/// $SWARMBOX_SCENARIOS, which is taken as given); none -> the first candidate, for messages.
 std::string scenario_dir();
+
+/// Another installed scenario folder to try before the executable's own (the Python module
+/// passes PREFIX/share/swarmbox/scenarios, found from its own location). Empty = none.
+void set_installed_scenario_dir(const std::string& folder);
 
 struct ShippedScenario {
   std::string name;         ///< short name, e.g. "paper/fig3"

@@ -70,7 +70,17 @@ struct Observation {
   /// the paper's laws use theta_i - phi_ij on the raw angle). NaN for local-frame laws.
   Eigen::Vector2d position{kNotObserved, kNotObserved};
   double theta = kNotObserved;
+  /// The neighbours it hears (graph row) or senses (`sensing: nearest`), with each edge's
+  /// desired spacing: valid only during the call.
   std::span<const NeighbourView> neighbours;
+  /// Its latest ray scan (`sensor`; a sensor slower than the control rate keeps its last scan),
+  /// one range per beam, m: the distance to the first obstacle (or robot, with
+  /// sensor.detect_robots) the beam meets, +infinity where it meets nothing within sensor.range.
+  /// Beam k points at ray_angles[k], rad from the heading (counter-clockwise), in the robot's own
+  /// frame, so both frames observe it. Both empty when the scenario has no sensor (avoidance
+  /// off). Valid only during the call.
+  std::span<const double> ranges;
+  std::span<const double> ray_angles;
 };
 
 /// A law's evaluator, made once per run from the law's parameter values.

@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages swarmbox needs to build, test and render, when
 # missing (python3-jsonschema is for the ctest SummaryJsonSchema; libavcodec-dev, libavformat-dev,
 # libswscale-dev and libgif-dev for `render --video`; ffmpeg (ffprobe), chromium, chromium-driver
-# and python3-selenium for the ctests VideoOutputs and ReplayPageInBrowser). Idempotent; needs
+# and python3-selenium for the ctests VideoOutputs and ReplayPageInBrowser; python3-dev,
+# python3-pybind11, python3-numpy and python3-pytest for the Python module and its tests). Idempotent; needs
 # root (or sudo). Set SWARMBOX_WITH_SLURM=1 to also install the one-node Slurm cluster the sweep-shard
 # test uses.
 set -euo pipefail
@@ -10,7 +11,8 @@ packages=(build-essential cmake ninja-build pkg-config
   libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev fonts-dejavu-core python3-jsonschema
   libavcodec-dev libavformat-dev libswscale-dev libgif-dev
-  ffmpeg chromium chromium-driver python3-selenium)
+  ffmpeg chromium chromium-driver python3-selenium
+  python3-dev python3-pybind11 python3-pytest python3-numpy)
 if [ "${SWARMBOX_WITH_SLURM:-0}" = 1 ]; then packages+=(slurm-wlm munge); fi
 missing=()
 for p in "${packages[@]}"; do

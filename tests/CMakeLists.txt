@@ -17,3 +17,18 @@ add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(docs)
+
+# `cmake --install` into a temporary prefix; the installed binary, the worked example
+# (examples/custom-law) built against it, and the installed Python package.
+add_test(NAME InstallAndCustomLaw
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(InstallAndCustomLaw PROPERTIES TIMEOUT 900)
+
+if(SWARMBOX_BUILD_PYTHON)
+  # The Python module (tests/python), with Debian's python3 and python3-pytest.
+  add_test(NAME PythonModule
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(PythonModule PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWARMBOX_EXE=$<TARGET_FILE:swarmbox>;SWARMBOX_SCENARIOS=${SWARMBOX_SCENARIO_DIR}")
+endif()

@@ -23,11 +23,17 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
                          scenario.avoidance.min_dwell},
       supervisors_(static_cast<std::size_t>(scenario.robot_count())),
       avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
-      views_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())) {}
+      views_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())) {
+  if (scenario.avoidance.enabled)  // the sensor exists (simulation.cpp)
+    for (int k = 0; k < std::max(0, scenario.sensor.rays); ++k)
+      ray_angles_.push_back(ray_angle(scenario.sensor, k));
+}
 
 void ControlStage::run(std::span<const RobotState> states,
-                       std::span<const ObstacleReading> readings, std::span<const int> nearest,
-                       double time, std::span<UnicycleCommand> commands) {
+                       std::span<const ObstacleReading> readings, std::span<const double> ranges,
+                       std::span<const int> nearest, double time,
+                       std::span<UnicycleCommand> commands,
+                       std::span<const UnicycleCommand> external) {
   const double dt = scenario_.dt;
   const int n = static_cast<int>(states.size());
   // Section V's supervisor: a robot in avoidance holds law (14)'s command for the period.
@@ -48,7 +54,13 @@ void ControlStage::run(std::span<const RobotState> states,
   }
   time_ = time;
   nearest_ = nearest;
+  ranges_ = ranges;
   held_ = commands;
+  if (!external.empty()) {  // a controller outside swarmbox: no law, no branch to hold
+    for (int i = 0; i < n; ++i)
+      if (!avoiding_[i]) commands[i] = external[i];
+    return;
+  }
   rebranch(states);                // the branches at the period's start
   law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
 }
@@ -71,6 +83,8 @@ class Observer {
     const double* branches;  // kHold: per sensed edge (graph edge, or robot for nearest)
     NeighbourView* views;    // scratch, the fields the frame does not observe NaN
     double time, dt;
+    std::span<const double> ranges;      // robots x beams, or empty (no sensor)
+    std::span<const double> ray_angles;  // beams
   };
   explicit Observer(const Inputs& in) : in_(in) {}
 
@@ -121,6 +135,11 @@ class Observer {
       view.id = ids[e];
     }
     o.neighbours = {in_.views, count};
+    if (!in_.ranges.empty()) {
+      o.ranges = in_.ranges.subspan(static_cast<std::size_t>(i) * in_.ray_angles.size(),
+                                    in_.ray_angles.size());
+      o.ray_angles = in_.ray_angles;
+    }
     return o;
   }
 
@@ -136,7 +155,7 @@ void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& vi
     using Builder = Observer<kInertial, kNearest, kHold>;
     const Builder observe(typename Builder::Inputs{states, &graph_, nearest_.data(), &c_, &spacing_,
                                                    branch_.data(), views_.data(), time_,
-                                                   scenario_.dt});
+                                                   scenario_.dt, ranges_, ray_angles_});
     for (int i = 0; i < static_cast<int>(states.size()); ++i)
       if (!visit(i, observe)) return;
   };
@@ -193,6 +212,25 @@ void ControlStage::rebranch(std::span<const RobotState> states) {
       branch[e] = controller_->branch_angle(o, o.neighbours[e]);
     return true;
   });
+}
+
+Observation ControlStage::observe(std::span<const RobotState> states,
+                                  std::span<const double> ranges, std::span<const int> nearest,
+                                  double time, int i, std::span<NeighbourView> neighbours) const {
+  std::fill(neighbours.begin(), neighbours.end(), NeighbourView{});  // unobserved fields NaN
+  const auto one = [&]<bool kInertial, bool kNearest>() {
+    using Builder = Observer<kInertial, kNearest, false>;
+    const Builder observe(typename Builder::Inputs{states, &graph_, nearest.data(), &c_, &spacing_,
+                                                   nullptr, neighbours.data(), time, scenario_.dt,
+                                                   ranges, ray_angles_});
+    return observe(i);
+  };
+  const bool inertial = law_.frame == ObservationFrame::inertial;
+  if (inertial)
+    return nearest_sensing_ ? one.template operator()<true, true>()
+                            : one.template operator()<true, false>();
+  return nearest_sensing_ ? one.template operator()<false, true>()
+                          : one.template operator()<false, false>();
 }
 
 }  // namespace swarmbox

@@ -30,9 +30,24 @@ class ControlStage final : public ClosedLoop {
   /// avoidance), then every robot's command for the period starting at `time`, s, into
   /// `commands` (kept as the held commands of robots in avoidance for the period). `nearest` is
   /// each robot's nearest robot (for `sensing: nearest`); graph_ is this period's graph. Both
-  /// spans must stay valid for the period.
+  /// spans must stay valid for the period. `ranges` is the latest scan's beam ranges (robots x
+  /// sensor.rays; empty = no sensor) that the law observes (Observation::ranges). `external`, when
+  /// not empty, replaces the law for this period: robots not in avoidance get these commands (a
+  /// controller outside swarmbox, e.g. in Python).
   void run(std::span<const RobotState> states, std::span<const ObstacleReading> readings,
-           std::span<const int> nearest, double time, std::span<UnicycleCommand> commands);
+           std::span<const double> ranges, std::span<const int> nearest, double time,
+           std::span<UnicycleCommand> commands, std::span<const UnicycleCommand> external = {});
+
+  /// Robot i's Observation as the law would see it at these states for the period starting at
+  /// `time`, with these inputs (as for run); no branch held (NeighbourView::branch NaN). Its
+  /// neighbours are written to `neighbours`, which must hold most_neighbours() views.
+  Observation observe(std::span<const RobotState> states, std::span<const double> ranges,
+                      std::span<const int> nearest, double time, int i,
+                      std::span<NeighbourView> neighbours) const;
+  /// The most neighbours one robot can observe.
+  std::size_t most_neighbours() const { return views_.size(); }
+  /// Beam angles of the sensor, rad from the heading (Observation::ray_angles).
+  std::span<const double> ray_angles() const { return ray_angles_; }
 
   bool avoiding(int robot) const { return avoiding_[robot] != 0; }
   std::int64_t avoidance_switches() const { return avoidance_switches_; }
@@ -65,6 +80,7 @@ class ControlStage final : public ClosedLoop {
   double time_ = 0.0;
   std::span<const int> nearest_;
   std::span<const UnicycleCommand> held_;
+  std::span<const double> ranges_;
   std::vector<double> branch_;  // per sensed edge (graph edge, or robot for nearest), rad
 
   // Per-robot state of the supervisor.
@@ -77,6 +93,7 @@ class ControlStage final : public ClosedLoop {
   // the law's frame does not observe are NaN from the start and never written. The stage runs
   // on one thread; evaluating robots on several would need one scratch per thread.
   mutable std::vector<NeighbourView> views_;
+  std::vector<double> ray_angles_;  // of the sensor's beams; empty without a sensor
 };
 
 }  // namespace swarmbox

@@ -29,9 +29,25 @@ namespace swarmbox {
 
 namespace {
 
-class Simulation {
+/// A closed loop that holds given commands for the whole period: a controller outside swarmbox
+/// (Simulation::step(commands)) is evaluated once per period, whatever the backend.
+class HeldCommands final : public ClosedLoop {
  public:
-  explicit Simulation(const Scenario& scenario)
+  explicit HeldCommands(std::span<const UnicycleCommand> held) : held_(held) {}
+  void commands(std::span<const RobotState> /*states*/,
+                std::span<UnicycleCommand> out) const override {
+    std::copy(held_.begin(), held_.end(), out.begin());
+  }
+
+ private:
+  std::span<const UnicycleCommand> held_;
+};
+
+}  // namespace
+
+class Simulation::Loop {
+ public:
+  explicit Loop(const Scenario& scenario)
       : scenario_(scenario),
         n_(scenario.robot_count()),
         backend_(make_backend(scenario)),
@@ -48,6 +64,8 @@ class Simulation {
     if (scenario.avoidance.enabled) {
       sensor_ = std::make_unique<RaySensor>(scenario);
       sensor_->set_thread_count(scenario.sensor.threads);
+      ranges_.assign(static_cast<std::size_t>(n_) * control_.ray_angles().size(),
+                     std::numeric_limits<double>::infinity());
     }
     const std::int64_t samples = scenario.step_count() / scenario.record_stride() + 1;
     recording_.robot_count = n_;
@@ -59,29 +77,57 @@ class Simulation {
     record(0.0);
   }
 
-  void step() {
+  /// One step; `external` (when not empty) replaces the law for it (ControlStage::run).
+  void step(std::span<const UnicycleCommand> external = {}) {
     // 1. sense: neighbours over the graph, the nearest robot, the obstacle scan.
-    sense();
+    if (!sensed_) sense();
+    sensed_ = false;
 
     // 2. control: the supervisor of Section V chooses law or avoidance, then each command.
-    control_.run(backend_->states(), readings(), nearest_, now(), commands_);
+    control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
 
     // 3. act and 4. physics: the backend holds the commands for dt (one that integrates inside
-    // the period evaluates the closed loop through control_).
-    backend_->advance(scenario_.dt, commands_, control_);
+    // the period evaluates the closed loop through control_; external commands are held).
+    if (external.empty()) {
+      backend_->advance(scenario_.dt, commands_, control_);
+    } else {
+      HeldCommands held(commands_);
+      backend_->advance(scenario_.dt, commands_, held);
+    }
     ++step_;
 
     // 5. record: the new state; a trajectory sample every record stride and at the end.
     record_stage();
   }
 
+  /// Robot i's observation for the coming step (its sense stage, run now if not yet run).
+  Observation observe(int i, std::span<NeighbourView> neighbours) {
+    if (!sensed_) sense();
+    sensed_ = true;
+    return control_.observe(backend_->states(), ranges(), nearest_, now(), i, neighbours);
+  }
+
+  std::span<const RobotState> states() const { return backend_->states(); }
+  std::int64_t steps_done() const { return step_; }
+  const ControlStage& control() const { return control_; }
+  const Recording& recording() const { return recording_; }
+
   RunResult finish(double wall_seconds) {
-    find_nearest(/*graph_current=*/false);
-    track_separation();  // the final state, which no sense stage saw
     RunResult result;
     result.steps = step_;
     result.wall_seconds = wall_seconds;
-    Metrics& m = result.metrics;
+    result.metrics = metrics();
+    result.recording = std::move(recording_);
+    return result;
+  }
+
+  /// The metrics of the run so far (formation_error at the latest trajectory sample).
+  Metrics metrics() {
+    if (!sensed_) {  // (a sense stage already done for the coming step has seen this state)
+      find_nearest(/*graph_current=*/false);
+      track_separation();  // the final state, which no sense stage saw
+    }
+    Metrics m;
     m.formation_error = recording_.formation_error.back();
     m.heading_error = heading_error(scenario_, headings_);
     m.tolerance = tolerance_;
@@ -96,8 +142,7 @@ class Simulation {
     m.avoidance_switches = control_.avoidance_switches();
     m.time_in_avoidance = control_.time_in_avoidance();
     m.centroid_speed = centroid_speed();
-    result.recording = std::move(recording_);
-    return result;
+    return m;
   }
 
  private:
@@ -107,7 +152,8 @@ class Simulation {
     find_nearest(/*graph_current=*/true);
     track_separation();  // of the state every robot senses
     // A sensor slower than the control rate (sensor.period) keeps its last scan in between.
-    if (sensor_ && step_ % sensor_stride_ == 0) sensor_->scan(backend_->states(), step_, readings_);
+    if (sensor_ && step_ % sensor_stride_ == 0)
+      sensor_->scan(backend_->states(), step_, readings_, ranges_);
   }
 
   /// Stage 5: the new state read (and checked), recorded every stride and at the end.
@@ -121,6 +167,7 @@ class Simulation {
     if (!sensor_) return {};
     return readings_;
   }
+  std::span<const double> ranges() const { return ranges_; }
 
   /// Simulated time at the current step, s.
   double now() const { return static_cast<double>(step_) * scenario_.dt; }
@@ -211,18 +258,84 @@ class Simulation {
   std::vector<double> headings_;
   std::vector<int> nearest_;
   std::vector<ObstacleReading> readings_;
+  std::vector<double> ranges_;  // the latest scan's beam ranges, robots x beams (no sensor: empty)
+  bool sensed_ = false;         // the coming step's sense stage ran already (observe())
   std::vector<UnicycleCommand> commands_;
   SpatialGrid grid_;
   double min_separation_ = std::numeric_limits<double>::infinity();
   Recording recording_;
 };
 
-}  // namespace
+Simulation::Simulation(const Scenario& scenario) {
+  if (scenario.robot_count() == 0) throw InputError("robots: the scenario has no robots");
+  loop_ = std::make_unique<Loop>(scenario);
+  scenario_ = &scenario;
+}
+Simulation::~Simulation() = default;
+
+int Simulation::robot_count() const {
+  return scenario_->robot_count();
+}
+double Simulation::time() const {
+  return static_cast<double>(steps_done()) * scenario_->dt;
+}
+std::int64_t Simulation::steps_done() const {
+  return loop_->steps_done();
+}
+std::int64_t Simulation::step_count() const {
+  return scenario_->step_count();
+}
+bool Simulation::done() const {
+  return steps_done() >= step_count();
+}
+std::span<const RobotState> Simulation::states() const {
+  return loop_->states();
+}
+
+void Simulation::step() {
+  if (done()) throw RuntimeFailure("step: the run has ended (duration reached)");
+  loop_->step();
+}
+
+void Simulation::step(std::span<const UnicycleCommand> commands) {
+  if (done()) throw RuntimeFailure("step: the run has ended (duration reached)");
+  if (commands.size() != static_cast<std::size_t>(robot_count()))
+    throw InputError("step: " + std::to_string(commands.size()) + " commands for " +
+                     std::to_string(robot_count()) + " robots");
+  for (std::size_t i = 0; i < commands.size(); ++i)
+    if (!std::isfinite(commands[i].u) || !std::isfinite(commands[i].omega))
+      throw InputError("step: the command of robot " + std::to_string(i) + " is not finite");
+  loop_->step(commands);
+}
+
+Observation Simulation::observe(int robot, std::span<NeighbourView> neighbours) {
+  if (robot < 0 || robot >= robot_count())
+    throw InputError("observe: no robot " + std::to_string(robot));
+  if (neighbours.size() < most_neighbours())
+    throw InputError("observe: room for fewer neighbours than most_neighbours()");
+  return loop_->observe(robot, neighbours);
+}
+
+std::size_t Simulation::most_neighbours() const {
+  return loop_->control().most_neighbours();
+}
+std::span<const double> Simulation::ray_angles() const {
+  return loop_->control().ray_angles();
+}
+Metrics Simulation::metrics() {
+  return loop_->metrics();
+}
+const Recording& Simulation::recording() const {
+  return loop_->recording();
+}
+RunResult Simulation::finish() {
+  return loop_->finish(0.0);
+}
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (scenario.robot_count() == 0) throw InputError("robots: the scenario has no robots");
-  Simulation simulation(scenario);
+  Simulation::Loop simulation(scenario);
   const std::int64_t steps = scenario.step_count();
   const std::int64_t report_every = std::max<std::int64_t>(1, steps / 200);
   for (std::int64_t k = 0; k < steps; ++k) {

@@ -5,8 +5,12 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <span>
 #include <string>
 
+#include "controllers/controller.hpp"
+#include "sim/physics/backend.hpp"
 #include "sim/recording/recording.hpp"
 #include "sim/run/metrics.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -25,6 +29,51 @@ struct RunResult {
   Metrics metrics;
   std::int64_t steps = 0;
   double wall_seconds = 0.0;
+};
+
+/// A run one control period at a time, for programs that drive it (the Python module): the same
+/// five-stage step as run_scenario, whose result it gives at the same step for the same scenario.
+/// step(commands) replaces the scenario's law for one period by commands from outside (held for
+/// the whole period on every backend; robots in avoidance still follow law (14)).
+class Simulation {
+ public:
+  /// `scenario` must outlive the Simulation. Throws as run_scenario does.
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  int robot_count() const;
+  double time() const;  ///< s: steps_done() * dt
+  std::int64_t steps_done() const;
+  std::int64_t step_count() const;  ///< steps of the whole run (duration / dt)
+  bool done() const;                ///< steps_done() == step_count()
+  std::span<const RobotState> states() const;
+
+  /// One control period with the scenario's law. Throws RuntimeFailure after the last step.
+  void step();
+  /// One control period in which `commands` (one per robot, finite) replace the law. Throws
+  /// InputError for a wrong count or a non-finite command.
+  void step(std::span<const UnicycleCommand> commands);
+
+  /// What robot `robot`'s law sees for the coming step (runs its sense stage now, which the step
+  /// then uses: observing changes nothing). The neighbours go to `neighbours`, which must hold
+  /// most_neighbours() views; the result is valid until the next call.
+  Observation observe(int robot, std::span<NeighbourView> neighbours);
+  std::size_t most_neighbours() const;
+  std::span<const double> ray_angles() const;  ///< of the sensor's beams; empty without one
+
+  /// The metrics so far (formation_error as of the latest trajectory sample).
+  Metrics metrics();
+  const Recording& recording() const;
+  /// The result as run_scenario gives it (wall_seconds 0); the Simulation is spent.
+  RunResult finish();
+
+  class Loop;  // simulation.cpp
+
+ private:
+  std::unique_ptr<Loop> loop_;
+  const Scenario* scenario_ = nullptr;
 };
 
 /// Runs the scenario to its end. Throws InputError for a scenario the backend cannot build

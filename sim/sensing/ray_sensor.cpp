@@ -101,7 +101,8 @@ struct RaySensor::Impl {
 
   /// Scans robots [first, last) with its own scratch space.
   void scan_range(std::span<const RobotState> robots, std::int64_t step, std::size_t first,
-                  std::size_t last, std::span<ObstacleReading> out) const {
+                  std::size_t last, std::span<ObstacleReading> out,
+                  std::span<double> ranges) const {
     std::vector<int> candidates;
     std::vector<const ConvexPiece*> shapes;  // obstacle pieces within range
     std::vector<Vector2d> others;            // other robots' centres within range
@@ -132,6 +133,9 @@ struct RaySensor::Impl {
         });
       }
       ObstacleReading reading;
+      double* beam_ranges = ranges.empty() ? nullptr : ranges.data() + i * directions.size();
+      if (beam_ranges)
+        std::fill_n(beam_ranges, directions.size(), std::numeric_limits<double>::infinity());
       if (!shapes.empty() || !others.empty()) {
         const double c = std::cos(robot.theta), s = std::sin(robot.theta);
         const std::size_t rays = directions.size();
@@ -169,6 +173,7 @@ struct RaySensor::Impl {
                 spec.noise_std * random_gaussian(seed, i, RandomPurpose::sensor_noise, counter);
             measured = std::clamp(measured, 0.0, range);
           }
+          if (beam_ranges) beam_ranges[k] = measured;
           if (!reading.detected || measured < reading.distance) {
             reading.detected = true;
             reading.distance = measured;
@@ -209,15 +214,16 @@ void RaySensor::set_thread_count(int threads) {
 }
 
 void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
-                     std::span<ObstacleReading> out) {
+                     std::span<ObstacleReading> out, std::span<double> ranges) {
   assert(robots.size() == out.size());
+  assert(ranges.empty() || ranges.size() == robots.size() * impl_->directions.size());
   Impl& impl = *impl_;
   if (impl.spec.detect_robots) impl.index_robots(robots);
   const std::size_t n = robots.size();
   const std::size_t threads = std::min<std::size_t>(
       static_cast<std::size_t>(impl.threads), std::max<std::size_t>(1, n / kMinRobotsPerThread));
   if (threads <= 1) {
-    impl.scan_range(robots, step, 0, n, out);
+    impl.scan_range(robots, step, 0, n, out, ranges);
     return;
   }
   // Contiguous blocks; each robot's reading depends only on the pre-step states and its own
@@ -225,9 +231,10 @@ void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
   std::vector<std::thread> workers;
   const std::size_t block = (n + threads - 1) / threads;
   for (std::size_t t = 1; t < threads; ++t)
-    workers.emplace_back(
-        [&, t] { impl.scan_range(robots, step, t * block, std::min(n, (t + 1) * block), out); });
-  impl.scan_range(robots, step, 0, std::min(n, block), out);
+    workers.emplace_back([&, t] {
+      impl.scan_range(robots, step, t * block, std::min(n, (t + 1) * block), out, ranges);
+    });
+  impl.scan_range(robots, step, 0, std::min(n, block), out, ranges);
   for (std::thread& worker : workers) worker.join();
 }
 

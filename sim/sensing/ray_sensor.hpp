@@ -33,7 +33,10 @@ class RaySensor {
 
   /// Scans from every robot's pose, all from the same pre-step states. `step` selects the noise
   /// draw, so results depend only on (seed, robot, step), never on thread count or order.
-  void scan(std::span<const RobotState> robots, std::int64_t step, std::span<ObstacleReading> out);
+  /// `ranges`, when not empty (robots x sensor.rays, robot-major), gets every beam's measured
+  /// range, m, +infinity for a beam that hits nothing (Observation::ranges).
+  void scan(std::span<const RobotState> robots, std::int64_t step, std::span<ObstacleReading> out,
+            std::span<double> ranges = {});
 
   /// Worker threads for scan (default 2; results never depend on it).
   void set_thread_count(int threads);

@@ -235,7 +235,8 @@ bool in_shard(const PlannedRun& run, const Shard& shard) {
 }
 
 std::string replay_command(const SweepPlan& plan, const PlannedRun& run) {
-  std::string command = "swarmbox run " + shell_quote(plan.request.scenario);
+  std::string command =
+      shell_quote(plan.request.program) + " run " + shell_quote(plan.request.scenario);
   for (const auto& override_ : run.overrides)
     command += " --set " + shell_quote(override_text(override_));
   return command;

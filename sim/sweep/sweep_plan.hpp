@@ -44,6 +44,9 @@ struct SweepRequest {
   std::vector<ParamSpec> params;  ///< swept keys, in order
   int seeds = 1;                  ///< seeds per grid point
   std::uint64_t base_seed = 1;    ///< the scenario's seed after `sets`
+  /// The program replay commands name: `swarmbox`, or a user's own executable built on the
+  /// library with its own laws (docs/cpp-law.md). Not part of the plan's hash.
+  std::string program = "swarmbox";
 };
 
 /// One run of the plan.

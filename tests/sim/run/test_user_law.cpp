@@ -57,6 +57,16 @@ class Probe final : public Controller {
   }
 };
 
+/// user_scan: u = the range of beam 0 (straight ahead), or -1 without a scan; omega = the
+/// angle of beam 1. A window on Observation::ranges and ray_angles.
+class Scan final : public Controller {
+ public:
+  UnicycleCommand command(const Observation& o) const override {
+    if (o.ranges.empty()) return {-1.0, 0.0};
+    return {std::min(o.ranges[0], 100.0), o.ray_angles[1] + (std::isinf(o.ranges[1]) ? 0.0 : 10.0)};
+  }
+};
+
 void register_user_laws() {
   static const bool registered = [] {
     using Kind = ParameterSpec::Kind;
@@ -75,6 +85,7 @@ void register_user_laws() {
         {"reverse", Kind::boolean, 0, 0, 1, false, false, {}, "", "drive backwards"},
         {"cap", Kind::optional_number, kNotObserved, 0, 100, true, false, {}, "m/s", "u limit"}};
     drive.make = [](const ParameterValues& values) { return std::make_unique<Drive>(values); };
+    LawDefinition scan = drive;  // same rules, its own evaluator and no parameters
     register_law(std::move(drive));
 
     LawDefinition probe;
@@ -88,6 +99,12 @@ void register_user_laws() {
     probe.default_tolerance = [](const ToleranceInputs& in) { return 0.1 * in.smallest_spacing; };
     probe.make = [](const ParameterValues&) { return std::make_unique<Probe>(); };
     register_law(std::move(probe));
+
+    scan.name = "user_scan";
+    scan.description = "drives at the range of its first beam, turns at the second beam's angle";
+    scan.parameters.clear();
+    scan.make = [](const ParameterValues&) { return std::make_unique<Scan>(); };
+    register_law(std::move(scan));
     return true;
   }();
   EXPECT_TRUE(registered);
@@ -240,6 +257,30 @@ TEST(UserLaw, ALocalLawWithNearestSensingSeesOnlyItsNearestRobotInItsOwnFrame) {
   EXPECT_NEAR(result.metrics.tolerance, 0.2, 1e-12);
   const double d01 = 5.0, d12 = std::hypot(0.5, 3.0);
   EXPECT_NEAR(result.metrics.formation_error, std::max(std::abs(d01 - 2), std::abs(d12 - 2)), 1e-9);
+}
+
+TEST(UserLaw, ObservesItsRayScan) {
+  register_user_laws();
+  // One robot at the origin heading +x, a wall whose near face is 2 m ahead; 4 beams (0, 90,
+  // 180, 270 degrees), 3 m range: beam 0 reads 2 m, beam 1 nothing (+infinity).
+  const std::string robot = R"(duration: 0.01
+dt: 0.01
+physics: kinematic
+robots:
+  poses:
+    - [0, 0, 0]
+controller: {law: user_scan}
+obstacles:
+  - {box: {center: [2.5, 0], size: [1, 4]}}
+)";
+  const Scenario with_sensor = load_scenario_text(
+      robot + "avoidance: {r_detection: 0.1}\nsensor: {rays: 4, range: 3.0}\n", "user.yaml");
+  const RobotSample first = run_scenario(with_sensor).recording.at(1, 0);
+  EXPECT_NEAR(first.u_cmd, 2.0, 1e-12);
+  EXPECT_NEAR(first.omega_cmd, pi / 2, 1e-12);  // beam 1's angle; it hit nothing
+  // No avoidance, no sensor: no scan.
+  const Scenario without = load_scenario_text(robot, "user.yaml");
+  EXPECT_EQ(run_scenario(without).recording.at(1, 0).u_cmd, -1.0);
 }
 
 }  // namespace
