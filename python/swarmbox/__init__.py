@@ -15,7 +15,7 @@ from ._swarmbox import (InputError, RunResult, RuntimeFailure, Simulation, run, 
                         scenario_dir)
 from . import _swarmbox
 
-# Installed as PREFIX/lib/python3/dist-packages/swarmbox/: the shipped scenarios are in
+# Installed as PREFIX/lib/python3.X/dist-packages/swarmbox/: the shipped scenarios are in
 # PREFIX/share/swarmbox/scenarios (used unless SWARMBOX_SCENARIOS is set; skipped if absent).
 _prefix = _os.path.normpath(_os.path.join(_os.path.dirname(__file__), *[_os.pardir] * 4))
 _swarmbox._set_installed_scenario_dir(_os.path.join(_prefix, "share", "swarmbox", "scenarios"))

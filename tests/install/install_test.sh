@@ -4,7 +4,7 @@
 # installed scenarios from its own location, SWARMBOX_SCENARIOS overrides them, the worked
 # example (examples/custom-law/run.sh) builds against the install and its law works with run,
 # check (typo -> file:line:col and the closest name), render and sweep --param, and the
-# installed Python package imports from PREFIX/lib/python3/dist-packages.
+# installed Python package imports from PREFIX/lib/python3.X/dist-packages.
 #   tests/install/install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(realpath "${1:?usage: install_test.sh BUILD_DIR SOURCE_DIR}")
@@ -13,6 +13,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "install test: FAIL: $*" >&2; exit 1; }
 unset SWARMBOX_SCENARIOS
+# Where the Python package goes under a prefix; for /usr/local, python3 must look there.
+pydir=$(/usr/bin/python3 -c 'import sys; print("lib/python%d.%d/dist-packages" % sys.version_info[:2])')
+/usr/bin/python3 -c "import sys; assert '/usr/local/$pydir' in sys.path, sys.path" ||
+  fail "/usr/bin/python3 does not look in /usr/local/$pydir"
 
 cmake --install "$build" --prefix "$work/installed" >/dev/null
 mv "$work/installed" "$work/prefix"
@@ -22,10 +26,10 @@ for f in bin/swarmbox lib/libswarmbox.so lib/cmake/swarmbox/swarmbox-config.cmak
   include/swarmbox/controllers/controller.hpp include/swarmbox/app/swarmbox.hpp \
   include/swarmbox/sim/run/simulation.hpp share/swarmbox/scenarios/paper/fig3_formation_travel.yaml \
   share/doc/swarmbox/README.md share/doc/swarmbox/cli.md share/doc/swarmbox/cpp-law.md \
-  share/doc/swarmbox/python.md lib/python3/dist-packages/swarmbox/__init__.py; do
+  share/doc/swarmbox/python.md $pydir/swarmbox/__init__.py; do
   [ -e "$P/$f" ] || fail "$f was not installed"
 done
-ls "$P"/lib/python3/dist-packages/swarmbox/_swarmbox*.so >/dev/null || fail "no Python extension"
+ls "$P/$pydir"/swarmbox/_swarmbox*.so >/dev/null || fail "no Python extension"
 
 # A scenario only the installed folder has shows which folder the binary reads.
 cp "$P/share/swarmbox/scenarios/paper/fig2_rendezvous.yaml" \
@@ -73,7 +77,7 @@ assert all(r["replay"].startswith("my-swarmbox run ") for r in runs), runs[0]["r
 PY
 
 # The installed Python package, its scenarios found from its own location.
-PYTHONPATH=$P/lib/python3/dist-packages /usr/bin/python3 - "$P" <<'PY' || fail "installed Python"
+PYTHONPATH=$P/$pydir /usr/bin/python3 - "$P" <<'PY' || fail "installed Python"
 import os, sys
 import swarmbox
 assert swarmbox.__file__.startswith(sys.argv[1]), swarmbox.__file__
