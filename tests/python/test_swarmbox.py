@@ -67,8 +67,14 @@ def test_bad_input_raises_with_the_cli_message(tmp_path):
     assert isinstance(python_error.value, ValueError)
     with pytest.raises(swarmbox.InputError, match="no such file"):
         swarmbox.run("paper/no_such_figure")
+    sim = swarmbox.Simulation(FORMATION)
     with pytest.raises(swarmbox.InputError, match="commands"):
-        swarmbox.Simulation(FORMATION).step(np.zeros((3, 2)))
+        sim.step(np.zeros((3, 2)))
+    with pytest.raises(swarmbox.InputError, match="robot 2 is not finite"):
+        sim.step(np.array([[0, 0], [0, 0], [np.nan, 0], [0, 0]]))
+    assert sim.steps == 0  # refused commands do not step
+    with pytest.raises(swarmbox.InputError, match="--set controller.c=-1"):
+        swarmbox.run(FORMATION, set={"controller.c": -1})
 
 
 def test_stepping_the_law_is_the_run():
