@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -232,10 +233,26 @@ class PySimulation {
 RunOutput run(const std::string& scenario_name, const std::optional<std::string>& physics,
               const std::optional<py::dict>& set) {
   const Scenario scenario = load(scenario_name, physics, set);
+  // Ctrl-C: the run checks Python's signals now and then (with the GIL) and stops at the next
+  // step; the KeyboardInterrupt is then raised as for any Python code.
+  std::atomic<bool> cancel{false};
+  bool interrupted = false;
+  RunOptions options;
+  options.cancel = &cancel;
+  options.progress = [&](double) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      cancel = true;
+    }
+  };
   RunResult result;
-  {
+  try {
     py::gil_scoped_release release;
-    result = run_scenario(scenario);
+    result = run_scenario(scenario, options);
+  } catch (const RuntimeFailure&) {
+    if (interrupted) throw py::error_already_set();
+    throw;
   }
   RunOutput out;
   out.scenario = scenario.name;

@@ -2,7 +2,10 @@
 import json
 import math
 import os
+import signal
 import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
@@ -162,3 +165,18 @@ def test_commands_replace_the_law():
     travelled = np.hypot(end[:, 0] - start[:, 0], end[:, 1] - start[:, 1])
     np.testing.assert_allclose(travelled, 0.5 * 100 * sim.dt, rtol=1e-9)
     assert sim.trajectory()["u_cmd"][-1] == 0.5
+
+
+def test_ctrl_c_stops_a_long_run():
+    code = ("import swarmbox; print('start', flush=True); "
+            "swarmbox.run('paper/fig3', physics='kinematic', set={'duration': 100000})")
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, env=os.environ.copy())
+    try:
+        assert child.stdout.readline().strip() == "start"
+        time.sleep(1.0)
+        child.send_signal(signal.SIGINT)
+        _, stderr = child.communicate(timeout=60)
+    finally:
+        child.kill()  # (if it did not stop) never leave it running
+    assert child.returncode != 0 and "KeyboardInterrupt" in stderr, stderr
