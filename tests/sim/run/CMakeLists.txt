@@ -5,3 +5,5 @@ swarmbox_add_test(test_paper_box2d SOURCES test_paper_box2d.cpp LIBS swarmbox_ru
 swarmbox_add_test(test_user_law SOURCES test_user_law.cpp LIBS swarmbox_run)
 # noise and comm: statistics of each draw, zero = none, seeds, hand-computed delayed/lossy steps.
 swarmbox_add_test(test_noise SOURCES test_noise.cpp LIBS swarmbox_run)
+# The run one period at a time (what the Python module drives).
+swarmbox_add_test(test_stepped_simulation SOURCES test_stepped_simulation.cpp LIBS swarmbox_run)

@@ -113,7 +113,7 @@ std::vector<double> observe(const Scenario& s, int periods, F&& f) {
   std::vector<UnicycleCommand> commands(states.size());
   std::vector<double> out;
   for (int k = 0; k < periods; ++k) {
-    stage.run(states, {}, nearest, k * s.dt, commands);  // robot 2 is evaluated last
+    stage.run(states, {}, {}, nearest, k * s.dt, commands);  // robot 2 is evaluated last
     out.push_back(f(states, seen.observation, seen.neighbours));
   }
   return out;
@@ -162,7 +162,7 @@ TEST(Noise, WheelNoiseMultipliesEachWheelSpeed) {
   std::vector<double> left, right;
   const double b = s.model.wheel_base;
   for (int k = 0; k < kPeriods; ++k) {
-    stage.run(states, {}, nearest, k * s.dt, commands);
+    stage.run(states, {}, {}, nearest, k * s.dt, commands);
     ASSERT_EQ(commands[1].u, 0.5);  // the law's command itself is untouched (recorded as u_cmd)
     const UnicycleCommand a = stage.actuated(commands)[1];
     std::vector<UnicycleCommand> loop(3);  // the closed loop a backend integrates: the same
@@ -291,7 +291,7 @@ void expect_commands(const std::string& extra, int steps, Expected&& expected) {
   std::vector<UnicycleCommand> commands(3);
   for (int k = 0; k < steps; ++k) {
     const std::vector<RobotState> states = moving(k);
-    stage.run(states, {}, nearest, k * s.dt, commands);
+    stage.run(states, {}, {}, nearest, k * s.dt, commands);
     for (int i = 0; i < 3; ++i) {
       std::vector<NeighbourView> views;
       Observation o;
@@ -348,7 +348,7 @@ TEST(Noise, ADelayedLocalLawSeesTheRelativePositionMeasuredThen) {
   std::vector<int> nearest(3, -1);
   std::vector<UnicycleCommand> commands(3);
   for (int k = 0; k < 8; ++k) {
-    stage.run(moving(k), {}, nearest, k * s.dt, commands);
+    stage.run(moving(k), {}, {}, nearest, k * s.dt, commands);
     const std::vector<RobotState> then = moving(std::max(0, k - 2));
     const RobotState &me = then[2], &other = then[0];  // robot 2 (last evaluated) of robot 0
     const double c = std::cos(me.theta), si = std::sin(me.theta);
