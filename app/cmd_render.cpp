@@ -46,9 +46,11 @@ void render_command(const RenderCommandOptions& options) {
                      std::to_string(scenario.robot_count()));
   recording.formation_error = formation_error_series(scenario, recording);
   Metrics metrics;
-  metrics.tolerance = default_tolerance(scenario);
-  metrics.convergence_time =
-      convergence_time(recording.time, recording.formation_error, metrics.tolerance);
+  const ConvergenceCriteria criteria = convergence_criteria(scenario);
+  metrics.tolerance = criteria.tolerance;
+  metrics.heading_tolerance = criteria.heading_tolerance;
+  metrics.speed_tolerance = criteria.speed_tolerance;
+  metrics.convergence_time = convergence_time(scenario, recording, criteria);
 
   render::RenderOptions render_options;
   render_options.width = options.width;

@@ -93,6 +93,11 @@ class Controller {
                               const NeighbourView& /*neighbour*/) const {
     return 0.0;
   }
+
+  /// The representative, among theta + 2 pi k, of a robot's initial heading that the run
+  /// integrates from (laws that read the unwrapped theta tell apart headings a whole turn apart).
+  /// The run starts every robot at start_heading(its pose's theta). Default: theta itself.
+  virtual double start_heading(double theta) const { return theta; }
 };
 
 /// `angle` moved by whole `period`s to lie within half a period of `branch`; `angle` itself
@@ -211,6 +216,12 @@ struct LawDefinition {
   std::optional<HeadingReference> heading_reference;
   /// formation_error tolerance when metrics.tolerance is not given, m.
   std::function<double(const ToleranceInputs&)> default_tolerance;
+  /// A law that moves the group names here its number parameter giving the speed it asks for
+  /// (m/s; "u_d" for formation_travel). `converged` then also asks, at every sample from
+  /// convergence_time on, heading_error <= metrics.heading_tolerance and a centroid speed within
+  /// metrics.speed_tolerance of |speed| (docs/metrics.md). "" = the law does not travel:
+  /// `converged` asks formation_error only. Needs a heading reference.
+  std::string travel_speed_parameter;
   std::vector<ParameterSpec> parameters;
   /// Makes the evaluator for these parameter values (already validated).
   std::function<std::unique_ptr<Controller>(const ParameterValues&)> make;
@@ -222,12 +233,17 @@ std::string law_label(const LawDefinition& law);
 /// The angle heading_error measures against, rad; absent for HeadingReference::Kind::none.
 std::optional<double> heading_reference(const ParameterValues& values);
 
+/// The speed a travelling law asks for (|travel_speed_parameter|), m/s; absent if it does not
+/// travel.
+std::optional<double> travel_speed(const ParameterValues& values);
+
 /// Adds a law to the table. Throws std::invalid_argument when the name is taken or not a plain
 /// identifier ([a-z][a-z0-9_]*), or when the row is incomplete or inconsistent: an unset frame,
 /// error kind or heading reference, no factory, no tolerance rule, no description, a parameter
 /// without a description or named like a common key (kCommonControllerKeys) or like another of its
 /// parameters, a default outside its limits, a choice without choices, a heading parameter that is
-/// not an angle parameter, an edge_spacing error without uses_spacing. Call it before loading
+/// not an angle parameter, an edge_spacing error without uses_spacing, a travel speed parameter
+/// that is not a number parameter or without a heading reference. Call it before loading
 /// scenarios (e.g. first thing in main); the table is not locked for concurrent registration.
 void register_law(LawDefinition law);
 

@@ -15,8 +15,22 @@ Eigen::Vector2d heading_vector(double theta) {
 /// phi_ij of eq. (4) on the branch the caller holds (see NeighbourView::branch).
 double phi_of(const Observation& robot, const NeighbourView& neighbour,
               const LawParameters& params) {
-  return bearing_on_branch(bearing_eq4(robot.position, neighbour.position, params.bearing),
+  return bearing_on_branch(law_bearing(robot.position, neighbour.position, params),
                            neighbour.branch, params.bearing);
+}
+
+/// The angles of the omega sums: theta_i and phi_ij as they are (printed), or both relative to
+/// theta_d (invariant), so that a turned scene presents the same numbers.
+struct Angles {
+  double theta;  ///< theta_i, or theta_i - theta_d
+  double phi;    ///< phi_ij, or phi_ij - theta_d
+};
+
+Angles angles_of(const Observation& robot, const NeighbourView& neighbour,
+                 const LawParameters& params) {
+  const double phi = phi_of(robot, neighbour, params);
+  if (params.form == AngleForm::printed) return {robot.theta, phi};
+  return {robot.theta - params.theta_d, phi - params.theta_d};
 }
 
 }  // namespace
@@ -31,6 +45,18 @@ double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Beari
     return dy > 0.0 ? std::numbers::pi / 2 : -std::numbers::pi / 2;
   }
   return std::atan(dy / dx);
+}
+
+double law_bearing(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j,
+                   const LawParameters& params) {
+  const double phi = bearing_eq4(r_i, r_j, params.bearing);
+  if (params.form == AngleForm::printed) return phi;
+  return bearing_on_branch(phi, params.theta_d, params.bearing);
+}
+
+double start_heading(double theta, const LawParameters& params) {
+  if (params.form == AngleForm::printed) return theta;
+  return params.theta_d + wrap_angle(theta - params.theta_d);
 }
 
 double bearing_on_branch(double phi, double branch, Bearing bearing) {
@@ -58,7 +84,8 @@ UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& pa
   for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     command.u -= d_i.dot(t_i);  // -grad(g_a)^T t_i
-    command.omega -= robot.theta - phi_of(robot, neighbour, params);
+    const Angles a = angles_of(robot, neighbour, params);
+    command.omega -= a.theta - a.phi;
   }
   return command;
 }
@@ -69,9 +96,9 @@ UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& par
   for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
-    const double phi_ij = phi_of(robot, neighbour, params);
+    const Angles a = angles_of(robot, neighbour, params);
     command.u -= d_i.dot(t_i) * k_d;
-    command.omega -= robot.theta - k_d * phi_ij;
+    command.omega -= a.theta - k_d * a.phi;
   }
   return command;
 }
@@ -81,12 +108,20 @@ UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParamet
   const double sign = params.theta_d_sign == ThetaDSign::corrected ? 1.0 : -1.0;
   UnicycleCommand command;
   command.u = params.u_d;
+  const bool printed = params.form == AngleForm::printed;
   for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     const double k_d = k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit);
-    const double phi_ij = phi_of(robot, neighbour, params);
     command.u -= d_i.dot(t_i) * k_d;
-    command.omega += -(robot.theta - k_d * phi_ij) + sign * (1.0 - k_d) * params.theta_d;
+    if (printed) {
+      const double phi_ij = phi_of(robot, neighbour, params);
+      command.omega += -(robot.theta - k_d * phi_ij) + sign * (1.0 - k_d) * params.theta_d;
+    } else {
+      // -(theta_i - k_d phi_ij) + (1 - k_d) theta_d = -((theta_i - theta_d) - k_d (phi_ij -
+      // theta_d)); the printed sign adds -2 (1 - k_d) theta_d.
+      const Angles a = angles_of(robot, neighbour, params);
+      command.omega += -(a.theta - k_d * a.phi) + (sign - 1.0) * (1.0 - k_d) * params.theta_d;
+    }
   }
   return command;
 }

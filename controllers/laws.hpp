@@ -30,8 +30,22 @@ enum class ThetaDSign {
   printed,    ///< +(k_d - 1) theta_d as printed: pulls headings towards -theta_d
 };
 
+/// How the inertial laws (6), (9), (11) put their angles together. docs/reproduction.md #9.
+enum class AngleForm {
+  /// As printed: the unwrapped theta_i as integrated from the scenario's pose, the bearing
+  /// phi_ij on atan2's branch (-pi, pi] (or arctan's [-pi/2, pi/2]). The equilibria move with the
+  /// branch cut, i.e. with the world frame.
+  printed,
+  /// Every angle relative to the law's reference heading (theta_d for (11), 0 for (6) and (9)):
+  /// phi_ij on the branch within half a bearing period of the reference, theta_i started within
+  /// pi of it (Controller::start_heading). Turning the scene and the reference together turns
+  /// the run: nothing depends on where the world's x axis points.
+  invariant,
+};
+
 /// The parameters of the paper's laws; each law's row lists those it reads (paper_laws.cpp).
 struct LawParameters {
+  AngleForm form = AngleForm::invariant;
   Bearing bearing = Bearing::atan2;
   ThetaDSign theta_d_sign = ThetaDSign::corrected;
   double u_d = 0.0;      ///< eq. (11) offset speed, m/s
@@ -53,6 +67,20 @@ inline double bearing_period(Bearing bearing) {
 /// to lie within half a period of `branch`; phi itself when branch is NaN.
 double bearing_on_branch(double phi, double branch, Bearing bearing);
 
+/// The reference heading of AngleForm::invariant is params.theta_d: the desired heading of
+/// law (11), and 0 for (6) and (9), whose rows have no theta_d (their headings converge to the
+/// world's x axis, so for them "turning the scene" means law (11) with u_d = 0, theta_d turned).
+
+/// phi_ij as the law uses it before any held branch: eq. (4)'s bearing, moved (invariant form)
+/// by whole bearing periods to lie within half a period of theta_d. What the laws'
+/// Controller::branch_angle returns.
+double law_bearing(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j,
+                   const LawParameters& params);
+
+/// The representative of an initial heading the law integrates from: theta itself (printed),
+/// or theta moved by whole turns to lie in (theta_d - pi, theta_d + pi] (invariant).
+double start_heading(double theta, const LawParameters& params);
+
 /// Eq. (5): attractive potential g_a = 1/2 ||d||^2.
 double attractive_potential_eq5(const Eigen::Vector2d& d);
 
@@ -64,6 +92,8 @@ double repulsive_potential_eq8(const Eigen::Vector2d& d, double c);
 double k_d_eq10(double squared_distance, double c, std::optional<double> gain_limit = {});
 
 /// Eq. (6), rendezvous: u_i = -sum_j d_i . t_i,  omega_i = -sum_j (theta_i - phi_ij).
+/// In AngleForm::invariant (6), (9) and (11) compute omega from theta_i - theta_d and
+/// phi_ij - theta_d (phi_ij from law_bearing): the same algebra, on relative angles.
 /// The inertial laws (6), (9), (11) read robot.position, robot.theta and each neighbour's position,
 /// c and branch (phi_ij is taken on NeighbourView::branch when it is not NaN).
 UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& params);

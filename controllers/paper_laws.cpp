@@ -3,6 +3,9 @@
 // project looks exactly like one of these: a row, an evaluator, register_law().
 #include "controllers/paper_laws.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "controllers/controller.hpp"
 #include "controllers/laws.hpp"
 
@@ -23,6 +26,18 @@ ParameterSpec bearing_parameter() {
   p.kind = Kind::choice;
   p.choices = {"atan2", "arctan"};  // the order of enum Bearing
   p.description = "bearing of eq. (4): two-argument, or as printed (docs/reproduction.md #1)";
+  return p;
+}
+
+ParameterSpec form_parameter() {
+  ParameterSpec p;
+  p.name = "form";
+  p.kind = Kind::choice;
+  p.choices = {"invariant", "printed"};  // the default first
+  p.description =
+      "invariant: every angle relative to theta_d (0 without it), so a turned scene runs turned; "
+      "printed: theta_i and the bearing as printed, whose outcome depends on the world frame "
+      "(docs/reproduction.md #9)";
   return p;
 }
 
@@ -73,6 +88,7 @@ ParameterSpec theta_d_sign_parameter() {
 /// The values of a paper law's parameters; those its row does not list keep their defaults.
 LawParameters paper_parameters(const ParameterValues& values) {
   LawParameters p;
+  if (values.has("form") && values.choice_name("form") == "printed") p.form = AngleForm::printed;
   if (values.has("bearing") && values.choice_name("bearing") == "arctan")
     p.bearing = Bearing::arctan;
   if (values.has("theta_d_sign") && values.choice_name("theta_d_sign") == "printed")
@@ -84,7 +100,8 @@ LawParameters paper_parameters(const ParameterValues& values) {
 }
 
 /// Laws (6), (9), (11): inertial, with eq. (4)'s bearing on every edge, whose jump the
-/// kinematic backend locates in time (branch_period / branch_angle).
+/// kinematic backend locates in time (branch_period / branch_angle), and, in the invariant form,
+/// initial headings within pi of theta_d (start_heading).
 template <UnicycleCommand (*Equation)(const Observation&, const LawParameters&)>
 class BearingLaw final : public Controller {
  public:
@@ -95,7 +112,10 @@ class BearingLaw final : public Controller {
   double branch_period() const override { return bearing_period(params_.bearing); }
   double branch_angle(const Observation& observation,
                       const NeighbourView& neighbour) const override {
-    return bearing_eq4(observation.position, neighbour.position, params_.bearing);
+    return law_bearing(observation.position, neighbour.position, params_);
+  }
+  double start_heading(double theta) const override {
+    return swarmbox::start_heading(theta, params_);
   }
 
  private:
@@ -135,11 +155,16 @@ void register_paper_laws() {
   rendezvous.uses_spacing = false;
   rendezvous.error_kind = FormationErrorKind::group_diameter;
   rendezvous.heading_reference = HeadingReference{HeadingReference::Kind::fixed, 0.0, {}};
-  // Rigid bodies cannot meet at a point: a jam of discs stays about two diameters wide.
+  // Rigid bodies cannot meet at a point. N discs of radius r that have met fill at least 30 % of
+  // their enclosing circle (measured: docs/reproduction.md #11), whose radius is then at most
+  // r sqrt(N / 0.3): the centre diameter is at most 2 r (sqrt(N / 0.3) - 1), and never more than
+  // a chain's, 2 r (N - 1). Plus 0.1 m of slack.
   rendezvous.default_tolerance = [](const ToleranceInputs& in) {
-    return in.rigid_bodies ? 0.1 + 4.0 * in.robot_radius : 0.01;
+    if (!in.rigid_bodies) return 0.01;
+    const double n = std::max(1, in.robots);
+    return 0.1 + 2.0 * in.robot_radius * std::min(n - 1.0, std::sqrt(n / 0.3) - 1.0);
   };
-  rendezvous.parameters = {bearing_parameter()};
+  rendezvous.parameters = {form_parameter(), bearing_parameter()};
   rendezvous.make = make<BearingLaw<rendezvous_eq6>>;
   register_law(std::move(rendezvous));
 
@@ -152,7 +177,7 @@ void register_paper_laws() {
   formation.error_kind = FormationErrorKind::edge_spacing;
   formation.heading_reference = HeadingReference{HeadingReference::Kind::fixed, 0.0, {}};
   formation.default_tolerance = spacing_tolerance;
-  formation.parameters = {bearing_parameter(), gain_limit_parameter()};
+  formation.parameters = {form_parameter(), bearing_parameter(), gain_limit_parameter()};
   formation.make = make<BearingLaw<formation_eq9>>;
   register_law(std::move(formation));
 
@@ -165,8 +190,9 @@ void register_paper_laws() {
   travel.error_kind = FormationErrorKind::edge_spacing;
   travel.heading_reference = HeadingReference{HeadingReference::Kind::parameter, 0.0, "theta_d"};
   travel.default_tolerance = spacing_tolerance;
-  travel.parameters = {u_d_parameter(), theta_d_parameter(), bearing_parameter(),
-                       theta_d_sign_parameter(), gain_limit_parameter()};
+  travel.travel_speed_parameter = "u_d";  // converged: shape, heading and speed
+  travel.parameters = {u_d_parameter(),     theta_d_parameter(),      form_parameter(),
+                       bearing_parameter(), theta_d_sign_parameter(), gain_limit_parameter()};
   travel.make = make<BearingLaw<formation_travel_eq11>>;
   register_law(std::move(travel));
 

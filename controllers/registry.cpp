@@ -112,6 +112,16 @@ std::string row_problem(const LawDefinition& law, const Table& table) {
     if (p == law.parameters.end() || p->kind != ParameterSpec::Kind::angle)
       return "the heading reference `" + h.parameter + "` is not one of its angle parameters";
   }
+  if (!law.travel_speed_parameter.empty()) {
+    const auto p =
+        std::find_if(law.parameters.begin(), law.parameters.end(),
+                     [&](const ParameterSpec& s) { return s.name == law.travel_speed_parameter; });
+    if (p == law.parameters.end() || p->kind != ParameterSpec::Kind::number)
+      return "the travel speed `" + law.travel_speed_parameter +
+             "` is not one of its number parameters";
+    if (h.kind == HeadingReference::Kind::none)
+      return "a travel speed without a heading reference (travel is judged on heading too)";
+  }
   return {};
 }
 
@@ -198,6 +208,12 @@ std::optional<double> heading_reference(const ParameterValues& values) {
       return values.number(h.parameter);
   }
   return std::nullopt;
+}
+
+std::optional<double> travel_speed(const ParameterValues& values) {
+  const std::string& name = values.law().travel_speed_parameter;
+  if (name.empty()) return std::nullopt;
+  return std::abs(values.number(name));
 }
 
 void register_law(LawDefinition law) {

@@ -10,7 +10,7 @@ physics: kinematic
 robots:
   # 3 m/s wheels: with 2 m/s the box2d run of this group settles in another equilibrium
   # of the law (see README, "Choices made, and why").
-  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0}
+  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0, saturation: curvature}
   poses:
     - [-10, 12, 45deg]
     - [12, -12, -90deg]
@@ -19,6 +19,7 @@ robots:
 graph: ring               # robot i hears robot (i + 1) mod 4
 controller:
   law: formation_travel
+  form: printed           # the paper's angles, frame-dependent (docs/reproduction.md #9)
   c: 8.0
   u_d: 0.5
   theta_d: 45deg

@@ -12,7 +12,7 @@ dt: 0.01
 seed: 1
 physics: box2d
 robots:
-  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0}
+  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0, saturation: curvature}
   poses:
     - [-10, 12, 45deg]
     - [12, -12, -90deg]
@@ -21,6 +21,7 @@ robots:
 graph: ring
 controller:
   law: formation_travel
+  form: printed           # the paper's angles, frame-dependent (docs/reproduction.md #9)
   c: 8.0
   u_d: 0.5
   theta_d: 45deg

@@ -1,9 +1,20 @@
 #include "sim/physics/backend.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "sim/physics/box2d/box2d_backend.hpp"
 #include "sim/physics/kinematic/kinematic_backend.hpp"
 
 namespace swarmbox {
+
+UnicycleCommand turn_first_limited(const UnicycleCommand& command, double max_wheel_speed,
+                                   double half_wheel_base) {
+  const double max_omega = max_wheel_speed / half_wheel_base;
+  const double omega = std::clamp(command.omega, -max_omega, max_omega);
+  const double room = std::max(0.0, max_wheel_speed - std::abs(omega) * half_wheel_base);
+  return {std::clamp(command.u, -room, room), omega};
+}
 
 std::unique_ptr<Backend> make_backend(const Scenario& scenario) {
   switch (scenario.physics) {

@@ -65,6 +65,12 @@ class Backend {
   virtual BackendCounters counters() const = 0;
 };
 
+/// WheelSaturation::turn_first: omega clipped to +-max_wheel_speed / half_wheel_base, then u
+/// clipped to the wheel speed left, max_wheel_speed - |omega| half_wheel_base (its sign kept).
+/// Within the limit the command is returned unchanged.
+UnicycleCommand turn_first_limited(const UnicycleCommand& command, double max_wheel_speed,
+                                   double half_wheel_base);
+
 /// The backend the scenario asks for (`physics`): kinematic/kinematic_backend.hpp or
 /// box2d/box2d_backend.hpp. The scenario must be valid (the loader's validate_scenario: e.g. no
 /// robots overlapping at the start for box2d).

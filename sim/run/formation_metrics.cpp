@@ -103,6 +103,65 @@ std::optional<double> convergence_time(std::span<const double> times,
   return since;
 }
 
+ConvergenceCriteria convergence_criteria(const Scenario& scenario) {
+  ConvergenceCriteria criteria;
+  criteria.tolerance = default_tolerance(scenario);
+  const std::optional<double> speed = travel_speed(scenario.controller.parameters);
+  if (!speed) return criteria;
+  criteria.heading_tolerance = scenario.metrics.heading_tolerance;
+  criteria.speed = *speed;
+  criteria.speed_tolerance =
+      scenario.metrics.speed_tolerance.value_or(std::max(0.05 * *speed, 1e-3));
+  return criteria;
+}
+
+std::vector<double> heading_error_series(const Scenario& scenario, const Recording& recording) {
+  const int n = recording.robot_count;
+  std::vector<double> headings(n);
+  std::vector<double> series;
+  series.reserve(recording.time.size());
+  for (int k = 0; k < recording.sample_count(); ++k) {
+    for (int i = 0; i < n; ++i) headings[i] = recording.at(k, i).theta;
+    series.push_back(heading_error(scenario, headings).value_or(kNotObserved));
+  }
+  return series;
+}
+
+std::vector<double> centroid_speed_series(const Recording& recording) {
+  const int n = recording.robot_count;
+  std::vector<double> series;
+  series.reserve(recording.time.size());
+  Eigen::Vector2d previous(0.0, 0.0);
+  for (int k = 0; k < recording.sample_count(); ++k) {
+    Eigen::Vector2d centroid(0.0, 0.0);
+    for (int i = 0; i < n; ++i)
+      centroid += Eigen::Vector2d(recording.at(k, i).x, recording.at(k, i).y);
+    if (n > 0) centroid /= n;
+    const double dt = k > 0 ? recording.time[k] - recording.time[k - 1] : 0.0;
+    series.push_back(dt > 0.0 ? (centroid - previous).norm() / dt : kNotObserved);
+    previous = centroid;
+  }
+  return series;
+}
+
+std::optional<double> convergence_time(const Scenario& scenario, const Recording& recording,
+                                       const ConvergenceCriteria& criteria) {
+  const std::span<const double> times = recording.time;
+  if (!criteria.speed)
+    return convergence_time(times, recording.formation_error, criteria.tolerance);
+  const std::vector<double> headings = heading_error_series(scenario, recording);
+  const std::vector<double> speeds = centroid_speed_series(recording);
+  std::optional<double> since;
+  for (std::size_t k = times.size(); k-- > 0;) {
+    const bool holds = recording.formation_error[k] <= criteria.tolerance &&
+                       headings[k] <= *criteria.heading_tolerance &&
+                       std::abs(speeds[k] - *criteria.speed) <= *criteria.speed_tolerance;
+    if (!holds) break;  // (NaN compares false: the first sample never holds the speed)
+    since = times[k];
+  }
+  return since;
+}
+
 std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording) {
   CommunicationGraph graph(scenario);
   const int n = recording.robot_count;

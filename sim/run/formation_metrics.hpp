@@ -40,6 +40,32 @@ double default_tolerance(const Scenario& scenario);
 std::optional<double> convergence_time(std::span<const double> times,
                                        std::span<const double> errors, double tolerance);
 
+/// What `converged` asks of a run (docs/metrics.md), at every sample from convergence_time to
+/// the end: formation_error <= tolerance; for a law that travels (LawDefinition::
+/// travel_speed_parameter) also heading_error <= heading_tolerance and | centroid speed - speed |
+/// <= speed_tolerance.
+struct ConvergenceCriteria {
+  double tolerance = 0.0;                   ///< m (default_tolerance)
+  std::optional<double> heading_tolerance;  ///< rad; travelling laws only
+  std::optional<double> speed;              ///< m/s, |u_d|; travelling laws only
+  std::optional<double> speed_tolerance;    ///< m/s; travelling laws only
+};
+
+/// The criteria of this scenario: its law's row and the `metrics` keys.
+ConvergenceCriteria convergence_criteria(const Scenario& scenario);
+
+/// heading_error at every sample of a recording (NaN entries for a law without a reference).
+std::vector<double> heading_error_series(const Scenario& scenario, const Recording& recording);
+
+/// The centroid's speed at every sample, m/s: its displacement since the previous sample over
+/// the time between them; NaN at the first sample (no motion seen yet).
+std::vector<double> centroid_speed_series(const Recording& recording);
+
+/// Earliest sample time from which every criterion holds at every sample up to the end; absent
+/// if never. Reads recording.formation_error (filled) and the samples' poses.
+std::optional<double> convergence_time(const Scenario& scenario, const Recording& recording,
+                                       const ConvergenceCriteria& criteria);
+
 /// formation_error at every sample of a finished run (as the run's record stage computed it),
 /// for redrawing a run from its trajectory.csv.
 std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording);

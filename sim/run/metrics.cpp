@@ -10,6 +10,8 @@ std::vector<MetricField> metric_fields(const Metrics& m) {
       {"converged", m.converged ? 1.0 : 0.0, false, true},
       {"convergence_time", m.convergence_time},
       {"tolerance", m.tolerance},
+      {"heading_tolerance", m.heading_tolerance},
+      {"speed_tolerance", m.speed_tolerance},
       {"min_separation", m.min_separation},
       {"robot_contacts", count(m.robot_contacts), true},
       {"obstacle_contacts", count(m.obstacle_contacts), true},

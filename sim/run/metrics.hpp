@@ -15,6 +15,10 @@ struct Metrics {
   bool converged = false;
   std::optional<double> convergence_time;  ///< s; null if never converged
   double tolerance = 0.0;                  ///< m, the formation_error tolerance used
+  /// rad and m/s: the heading_error and centroid speed tolerances of `converged`; null for a
+  /// law that does not travel (its `converged` asks formation_error only)
+  std::optional<double> heading_tolerance;
+  std::optional<double> speed_tolerance;
   std::optional<double>
       min_separation;               ///< m, closest centre distance over the run; null for one robot
   std::int64_t robot_contacts = 0;  ///< robot-robot begin-contact events

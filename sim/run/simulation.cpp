@@ -29,15 +29,27 @@ namespace swarmbox {
 
 namespace {
 
+/// The scenario the backend starts from: every pose's heading at the representative the law
+/// integrates from (Controller::start_heading: within pi of theta_d in the invariant form of
+/// (6), (9), (11); as given otherwise). Positions and everything else as in `scenario`.
+Scenario starting_scenario(const Scenario& scenario) {
+  Scenario start = scenario;
+  const std::unique_ptr<Controller> controller =
+      scenario.controller.law().make(scenario.controller.parameters);
+  for (Pose& pose : start.poses) pose.theta = controller->start_heading(pose.theta);
+  return start;
+}
+
 class Simulation {
  public:
   explicit Simulation(const Scenario& scenario)
       : scenario_(scenario),
         n_(scenario.robot_count()),
-        backend_(make_backend(scenario)),
+        start_(starting_scenario(scenario)),
+        backend_(make_backend(start_)),
         graph_(scenario),
         control_(scenario, graph_, backend_->evaluates_loop_within_period()),
-        tolerance_(default_tolerance(scenario)),
+        criteria_(convergence_criteria(scenario)),
         sensor_stride_(
             std::max<std::int64_t>(1, std::llround(scenario.sensor.period / scenario.dt))),
         positions_(n_),
@@ -84,8 +96,10 @@ class Simulation {
     Metrics& m = result.metrics;
     m.formation_error = recording_.formation_error.back();
     m.heading_error = heading_error(scenario_, headings_);
-    m.tolerance = tolerance_;
-    m.convergence_time = convergence_time(recording_.time, recording_.formation_error, tolerance_);
+    m.tolerance = criteria_.tolerance;
+    m.heading_tolerance = criteria_.heading_tolerance;
+    m.speed_tolerance = criteria_.speed_tolerance;
+    m.convergence_time = convergence_time(scenario_, recording_, criteria_);
     m.converged = m.convergence_time.has_value();
     if (std::isfinite(min_separation_)) m.min_separation = min_separation_;
     const BackendCounters counters = backend_->counters();
@@ -198,11 +212,12 @@ class Simulation {
 
   const Scenario& scenario_;
   const int n_;
+  const Scenario start_;  // the backend's start (starting_scenario); it may refer to it
   std::unique_ptr<Backend> backend_;
   CommunicationGraph graph_;
   ControlStage control_;
   std::unique_ptr<RaySensor> sensor_;
-  const double tolerance_;
+  const ConvergenceCriteria criteria_;
   const std::int64_t sensor_stride_;  // control steps between two scans
 
   // The run's mutable state.

@@ -84,6 +84,10 @@ const char* to_string(ObstacleShape value) {
   return "?";
 }
 
+const char* to_string(WheelSaturation value) {
+  return value == WheelSaturation::curvature ? "curvature" : "turn_first";
+}
+
 const char* to_string(AlphaConvention value) {
   return value == AlphaConvention::heading_to_obstacle ? "heading_to_obstacle"
                                                        : "obstacle_to_heading";

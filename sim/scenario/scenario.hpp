@@ -44,6 +44,16 @@ struct Edge {
   double spacing = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// How a command (u, omega) whose wheel speeds u -+ omega b/2 exceed max_wheel_speed is brought
+/// within the limit (box2d; kinematic with `kinematic.saturate`).
+enum class WheelSaturation {
+  /// Scale u and omega by one factor (the curvature omega/u is kept): the paper's figures' choice.
+  curvature,
+  /// Keep omega (clipped to +-2 max_wheel_speed / b), give u what the wheels have left: the
+  /// law's turn-rate loop, which steers the headings, is kept whole (docs/reproduction.md #10).
+  turn_first,
+};
+
 struct RobotModel {
   double radius = 0.2;            ///< circular footprint radius, m
   double wheel_base = 0.3;        ///< distance between the two drive wheels, m
@@ -51,6 +61,7 @@ struct RobotModel {
   double max_wheel_speed = 2.0;   ///< wheel rim speed limit, m/s (box2d; kinematic if saturate)
   double max_wheel_force = 20.0;  ///< traction force limit per wheel, N (box2d)
   double lateral_friction = 0.8;  ///< sideways grip coefficient (x weight share), 1 (box2d)
+  WheelSaturation saturation = WheelSaturation::turn_first;
   /// Optional convex footprint polygon in the body frame (x forward), m; empty = circle.
   std::vector<Eigen::Vector2d> footprint;
 };
@@ -155,6 +166,11 @@ struct RecordSpec {
 struct MetricsSpec {
   /// formation_error tolerance for `converged`, m; absent = the documented default.
   std::optional<double> tolerance;
+  /// heading_error tolerance for `converged` of a law that travels (formation_travel), rad.
+  double heading_tolerance = 0.05;
+  /// Centroid speed tolerance for `converged` of a law that travels, m/s; absent = 5 % of
+  /// |u_d| (at least 0.001 m/s).
+  std::optional<double> speed_tolerance;
 };
 
 struct KinematicSpec {
@@ -206,5 +222,6 @@ const char* to_string(GraphKind);
 const char* to_string(Layout);
 const char* to_string(ObstacleShape);
 const char* to_string(AlphaConvention);
+const char* to_string(WheelSaturation);
 
 }  // namespace swarmbox

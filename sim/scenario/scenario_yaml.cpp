@@ -57,6 +57,8 @@ constexpr std::size_t kMaxFileBytes = 256u * 1024 * 1024;
 constexpr Physics kPhysics[] = {Physics::box2d, Physics::kinematic};
 constexpr Sensing kSensings[] = {Sensing::graph, Sensing::nearest};
 constexpr Layout kLayouts[] = {Layout::random_disk, Layout::grid, Layout::circle};
+constexpr WheelSaturation kSaturations[] = {WheelSaturation::turn_first,
+                                            WheelSaturation::curvature};
 constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
                                        AlphaConvention::obstacle_to_heading};
 
@@ -67,7 +69,7 @@ constexpr std::string_view kTopKeys[] = {
 constexpr std::string_view kRobotsKeys[] = {"model", "poses", "generate"};
 constexpr std::string_view kModelKeys[] = {"radius",          "wheel_base",      "mass",
                                            "max_wheel_speed", "max_wheel_force", "lateral_friction",
-                                           "footprint"};
+                                           "footprint",       "saturation"};
 constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
                                               "min_spacing", "center", "heading"};
 constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
@@ -81,7 +83,7 @@ constexpr std::string_view kCircleKeys[] = {"center", "radius"};
 constexpr std::string_view kBoxKeys[] = {"center", "size", "angle"};
 constexpr std::string_view kArenaKeys[] = {"enabled", "min", "max", "wall_thickness"};
 constexpr std::string_view kRecordKeys[] = {"every"};
-constexpr std::string_view kMetricsKeys[] = {"tolerance"};
+constexpr std::string_view kMetricsKeys[] = {"tolerance", "heading_tolerance", "speed_tolerance"};
 constexpr std::string_view kKinematicKeys[] = {"tolerance", "min_step", "locate_jumps_up_to",
                                                "saturate"};
 /// Where a misplaced top-level key belongs (`--set c=4` -> `controller.c`); `controller_keys`
@@ -175,6 +177,7 @@ void read_model(const MapReader& m, RobotModel& model) {
   m.number("max_wheel_speed", model.max_wheel_speed, Limits::positive(kMaxSpeed));
   m.number("max_wheel_force", model.max_wheel_force, Limits::positive(1e7));
   m.number("lateral_friction", model.lateral_friction, Limits::non_negative(100.0));
+  m.choice("saturation", model.saturation, all(kSaturations));
   if (const auto footprint = m.get("footprint")) {
     model.footprint.clear();
     const bool empty =
@@ -688,6 +691,8 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   if (const auto metrics = top.get("metrics")) {
     const MapReader m(problems, *metrics, kMetricsKeys);
     m.optional_number("tolerance", s.metrics.tolerance, Limits::positive(kMaxLength));
+    m.number("heading_tolerance", s.metrics.heading_tolerance, Limits::positive(std::numbers::pi));
+    m.optional_number("speed_tolerance", s.metrics.speed_tolerance, Limits::positive(kMaxSpeed));
   }
   if (const auto kinematic = top.get("kinematic")) {
     const MapReader m(problems, *kinematic, kKinematicKeys);

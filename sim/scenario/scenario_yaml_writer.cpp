@@ -93,6 +93,7 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "    max_wheel_speed: " << number_text(m.max_wheel_speed) << "  # m/s\n";
   out << "    max_wheel_force: " << number_text(m.max_wheel_force) << "  # N\n";
   out << "    lateral_friction: " << number_text(m.lateral_friction) << "\n";
+  out << "    saturation: " << to_string(m.saturation) << "\n";
   out << "    footprint: " << vertices_text(m.footprint) << "  # m, [] = circle\n";
   if (s.generate) {
     const GenerateSpec& g = *s.generate;
@@ -184,6 +185,9 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "  every: " << number_text(s.record.every) << "  # s\n";
   out << "metrics:\n";
   out << "  tolerance: " << optional_text(s.metrics.tolerance) << "  # m, null = default\n";
+  out << "  heading_tolerance: " << number_text(s.metrics.heading_tolerance) << "  # rad\n";
+  out << "  speed_tolerance: " << optional_text(s.metrics.speed_tolerance)
+      << "  # m/s, null = 5 % of |u_d|\n";
   out << "kinematic:\n";
   out << "  tolerance: " << number_text(s.kinematic.tolerance) << "\n";
   out << "  min_step: " << number_text(s.kinematic.min_step) << "\n";

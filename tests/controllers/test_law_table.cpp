@@ -80,9 +80,15 @@ TEST(LawTable, ThePapersRowsSayWhatThePaperSays) {
   const LawDefinition& formation = *find_law("formation");
   const LawDefinition& travel = *find_law("formation_travel");
   const LawDefinition& invariant = *find_law("invariant");
-  EXPECT_EQ(names_of(rendezvous), (Names{"bearing"}));
-  EXPECT_EQ(names_of(formation), (Names{"bearing", "gain_limit"}));
-  EXPECT_EQ(names_of(travel), (Names{"u_d", "theta_d", "bearing", "theta_d_sign", "gain_limit"}));
+  EXPECT_EQ(names_of(rendezvous), (Names{"form", "bearing"}));
+  EXPECT_EQ(names_of(formation), (Names{"form", "bearing", "gain_limit"}));
+  EXPECT_EQ(names_of(travel),
+            (Names{"u_d", "theta_d", "form", "bearing", "theta_d_sign", "gain_limit"}));
+  // Only the travel law is judged on heading and speed (docs/metrics.md).
+  EXPECT_EQ(travel.travel_speed_parameter, "u_d");
+  EXPECT_EQ(rendezvous.travel_speed_parameter, "");
+  EXPECT_EQ(formation.travel_speed_parameter, "");
+  EXPECT_EQ(invariant.travel_speed_parameter, "");
   EXPECT_EQ(names_of(invariant), (Names{"gain_limit"}));
   EXPECT_EQ(invariant.frame, ObservationFrame::local);
   for (const LawDefinition* law : {&rendezvous, &formation, &travel})
@@ -100,13 +106,28 @@ TEST(LawTable, ThePapersRowsSayWhatThePaperSays) {
   EXPECT_EQ(heading_reference(ParameterValues(formation)), 0.0);
   EXPECT_EQ(heading_reference(travel_values), 0.7);
   EXPECT_FALSE(heading_reference(ParameterValues(invariant)));
-  // Default tolerances: 5 % of the spacing; rendezvous 0.01 m, or 0.1 m + 4 radius on bodies.
+  // Default tolerances: 5 % of the spacing; rendezvous 0.01 m, or on bodies 0.1 m + the centre
+  // diameter of N discs that have met (docs/reproduction.md #11).
   ToleranceInputs in{4, 2.0, 0.2, false};
   EXPECT_DOUBLE_EQ(formation.default_tolerance(in), 0.1);
   EXPECT_DOUBLE_EQ(invariant.default_tolerance(in), 0.1);
   EXPECT_DOUBLE_EQ(rendezvous.default_tolerance(in), 0.01);
   in.rigid_bodies = true;
-  EXPECT_DOUBLE_EQ(rendezvous.default_tolerance(in), 0.9);
+  EXPECT_NEAR(rendezvous.default_tolerance(in), 0.1 + 0.4 * (std::sqrt(4 / 0.3) - 1), 1e-12);
+  in.robots = 2;  // two touching discs: a chain of two, 2 r apart
+  EXPECT_NEAR(rendezvous.default_tolerance(in), 0.1 + 0.4, 1e-12);
+  // It grows with the team and the bodies: 6 bodies that met in a box2d rendezvous were 1.09 m
+  // across (docs/reproduction.md #11).
+  double previous = 0.0;
+  for (int n = 2; n <= 1000; n *= 2) {
+    in.robots = n;
+    EXPECT_GT(rendezvous.default_tolerance(in), previous);
+    previous = rendezvous.default_tolerance(in);
+  }
+  in.robots = 6;
+  EXPECT_GT(rendezvous.default_tolerance(in), 1.09);
+  in.robot_radius = 0.4;
+  EXPECT_GT(rendezvous.default_tolerance(in), 2.0);
 }
 
 // The check every row must pass, a user's as much as the paper's.
@@ -277,17 +298,24 @@ TEST(RegisterLaw, RefusesIncompleteOrInconsistentRows) {
   law.parameters[0].default_value = -1.0;
   refused(law, "a default below its minimum");
   law = complete_row("refused_law");
+  law.travel_speed_parameter = "speed";  // not one of its parameters
+  refused(law, "a travel speed that is not a parameter");
+  law = complete_row("refused_law");
+  law.travel_speed_parameter = "gain";  // a number parameter, but no heading reference
+  refused(law, "a travel speed without a heading reference");
+  law = complete_row("refused_law");
   law.parameters[0].description.clear();
   refused(law, "a parameter without a description");
   law = complete_row("refused_law");
   law.parameters[0].kind = ParameterSpec::Kind::choice;
   refused(law, "a choice without choices");
   law = complete_row("refused_law");
-  law.heading_reference = HeadingReference{HeadingReference::Kind::parameter, 0.0, "gain"};  // not an angle
+  law.heading_reference =
+      HeadingReference{HeadingReference::Kind::parameter, 0.0, "gain"};  // not an angle
   refused(law, "a heading reference that is no angle parameter");
   law = complete_row("refused_law");
-  law.heading_reference = HeadingReference{
-      HeadingReference::Kind::fixed, std::numeric_limits<double>::infinity(), {}};
+  law.heading_reference =
+      HeadingReference{HeadingReference::Kind::fixed, std::numeric_limits<double>::infinity(), {}};
   refused(law, "an infinite heading reference");
   EXPECT_EQ(find_law("refused_law"), nullptr);
 }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "controllers/laws.hpp"
 
@@ -124,6 +125,88 @@ TEST(FormationTravelEq11, CorrectedSignSteersToThetaDAndPrintedToMinusThetaD) {
   // At theta = theta_d the corrected law is at rest in heading.
   params.theta_d_sign = ThetaDSign::corrected;
   EXPECT_NEAR(formation_travel_eq11(observe({0, 0}, pi / 4, at_spacing), params).omega, 0.0, 1e-12);
+}
+
+/// `o` and its neighbours' positions turned by alpha about the origin (theta + alpha).
+Observation turned(const Observation& o, std::vector<NeighbourView>& views, double alpha) {
+  const Eigen::Rotation2Dd rotation(alpha);
+  Observation t = o;
+  t.position = rotation * o.position;
+  t.theta = o.theta + alpha;
+  for (NeighbourView& v : views) v.position = rotation * v.position;
+  t.neighbours = views;
+  return t;
+}
+
+TEST(FormationTravelEq11, PrintedFormChangesWhenTheSceneTurnsInvariantFormDoesNot) {
+  // docs/reproduction.md #9. The neighbour lies just short of the bearing's cut at +-pi; turning
+  // the scene by 0.2 rad carries its bearing across the cut: the printed form's phi_ij drops by
+  // 2 pi and omega by 2 pi k_d. In the invariant form every angle is taken from theta_d, which
+  // turns too, so omega is the same.
+  const double c = 4.0;
+  std::vector<NeighbourView> views{at({-3.0, 0.1}, c)};
+  const Observation o = observe({0, 0}, 2.0, views);
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = 1.0;
+  const double k_d = k_d_eq10(9.01, c);
+  for (AngleForm form : {AngleForm::printed, AngleForm::invariant}) {
+    params.form = form;
+    params.theta_d = 1.0;
+    const UnicycleCommand before = formation_travel_eq11(o, params);
+    std::vector<NeighbourView> turned_views = views;
+    const Observation t = turned(o, turned_views, 0.2);
+    params.theta_d = 1.2;
+    const UnicycleCommand after = formation_travel_eq11(t, params);
+    EXPECT_NEAR(after.u, before.u, 1e-12);  // u sees no angle
+    if (form == AngleForm::printed)
+      EXPECT_NEAR(after.omega - before.omega, -2 * pi * k_d, 1e-9);
+    else
+      EXPECT_NEAR(after.omega, before.omega, 1e-12);
+  }
+}
+
+TEST(FormationTravelEq11, InvariantFormIsThePrintedAlgebraOnRelativeAngles) {
+  // Away from the cut (bearing within pi of theta_d) both forms give the same command.
+  const double c = 8.0;
+  const std::vector<NeighbourView> views{at({1.0, 2.0}, c)};
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = pi / 4;
+  params.form = AngleForm::printed;
+  const UnicycleCommand printed = formation_travel_eq11(observe({0, 0}, 0.3, views), params);
+  params.form = AngleForm::invariant;
+  const UnicycleCommand invariant = formation_travel_eq11(observe({0, 0}, 0.3, views), params);
+  EXPECT_NEAR(invariant.u, printed.u, 1e-12);
+  EXPECT_NEAR(invariant.omega, printed.omega, 1e-12);
+}
+
+TEST(LawBearing, InvariantFormTakesTheBearingWithinHalfAPeriodOfThetaD) {
+  LawParameters params;
+  params.theta_d = 3.0;
+  const Eigen::Vector2d behind_left(-1.0, -0.1);  // atan2 = -pi + 0.0997
+  params.form = AngleForm::printed;
+  EXPECT_NEAR(law_bearing({0, 0}, behind_left, params), -pi + std::atan(0.1), 1e-12);
+  params.form = AngleForm::invariant;
+  EXPECT_NEAR(law_bearing({0, 0}, behind_left, params), pi + std::atan(0.1), 1e-12);
+  params.bearing = Bearing::arctan;  // period pi: within pi/2 of theta_d
+  EXPECT_NEAR(law_bearing({0, 0}, behind_left, params), pi + std::atan(0.1), 1e-12);
+}
+
+TEST(StartHeading, InvariantFormStartsWithinPiOfThetaDPrintedAsGiven) {
+  LawParameters params;
+  params.theta_d = pi / 4;
+  params.form = AngleForm::printed;
+  EXPECT_DOUBLE_EQ(start_heading(pi / 4 + 2 * pi, params), pi / 4 + 2 * pi);
+  params.form = AngleForm::invariant;
+  EXPECT_NEAR(start_heading(pi / 4 + 2 * pi, params), pi / 4, 1e-12);
+  EXPECT_NEAR(start_heading(-pi, params), pi, 1e-12);  // -pi - pi/4 is beyond -pi: one turn up
+  for (double theta = -10.0; theta < 10.0; theta += 0.37) {
+    const double start = start_heading(theta, params);
+    EXPECT_GT(start - params.theta_d, -pi - 1e-12);
+    EXPECT_LE(start - params.theta_d, pi + 1e-12);
+    EXPECT_NEAR(std::remainder(start - theta, 2 * pi), 0.0, 1e-12);  // the same direction
+  }
 }
 
 TEST(InvariantEq13, ApproachesWhenFarRetreatsWhenCloseTurnsTowardsTheNeighbour) {

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """summary.json against docs/summary.schema.json, on real outputs of the swarmbox binary.
 
-Runs every shipped scenario (scenarios/paper/*.yaml) on both backends, shortened to 10 s, plus a
+Runs every shipped scenario (scenarios/paper/*.yaml) on both backends, shortened to 20 s, plus a
 one-robot run (min_separation is null there), and validates each summary.json against the
 schema. Then checks that the runs covered both sides of every nullable key (so the schema's null
 branches are exercised by real outputs, not only by hand) and that the schema rejects broken
@@ -24,7 +24,8 @@ import tempfile
 
 ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 SCHEMA = os.path.join(ROOT, "docs", "summary.schema.json")
-NULLABLE = ("heading_error", "convergence_time", "min_separation")
+NULLABLE = ("heading_error", "convergence_time", "min_separation", "heading_tolerance",
+            "speed_tolerance")
 
 try:
     import jsonschema
@@ -61,7 +62,7 @@ def run_cases(exe, work):
     for path in scenarios:
         for physics in ("kinematic", "box2d"):
             name = f"{os.path.basename(path)[:-5]}.{physics}"
-            cases.append((name, path, ["--physics", physics, "--set", "duration=10"]))
+            cases.append((name, path, ["--physics", physics, "--set", "duration=20"]))
     fig3 = os.path.join(ROOT, "scenarios", "paper", "fig3_formation_travel.yaml")
     cases.append(("one_robot.kinematic", fig3,
                   ["--set", "duration=1", "--set", "robots.poses=[[0, 0, 0]]"]))
@@ -102,6 +103,10 @@ def broken_copies(summary):
              lambda d: d[m].update(converged=False, convergence_time=1.0)),
         edit("heading_error null for a law with a heading reference",
              lambda d: d[m].update(heading_error=None)),
+        edit("heading_tolerance removed", lambda d: d[m].pop("heading_tolerance")),
+        edit("speed_tolerance null beside a heading_tolerance",
+             lambda d: d[m].update(speed_tolerance=None)),
+        edit("heading_tolerance above pi", lambda d: d[m].update(heading_tolerance=4.0)),
     ]
 
 

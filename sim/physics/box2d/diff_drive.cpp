@@ -11,6 +11,10 @@ namespace swarmbox {
 
 WheelSpeeds wheel_speeds(const UnicycleCommand& command, const RobotModel& model) {
   const double half = 0.5 * model.wheel_base;
+  if (model.saturation == WheelSaturation::turn_first) {
+    const UnicycleCommand c = turn_first_limited(command, model.max_wheel_speed, half);
+    return {c.u - c.omega * half, c.u + c.omega * half};
+  }
   WheelSpeeds wheels{command.u - command.omega * half, command.u + command.omega * half};
   const double fastest = std::max(std::abs(wheels.left), std::abs(wheels.right));
   if (fastest > model.max_wheel_speed) {

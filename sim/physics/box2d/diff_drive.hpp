@@ -29,8 +29,9 @@ struct WheelSpeeds {
   double right = 0.0;
 };
 
-/// v_L = u - omega b/2, v_R = u + omega b/2, both scaled down together when either exceeds
-/// max_wheel_speed, so the curvature omega/u of the command is kept.
+/// v_L = u - omega b/2, v_R = u + omega b/2 within max_wheel_speed as model.saturation says:
+/// curvature: both scaled down together when either exceeds the limit, so the curvature
+/// omega/u of the command is kept; turn_first: turn_first_limited (backend.hpp).
 WheelSpeeds wheel_speeds(const UnicycleCommand& command, const RobotModel& model);
 
 /// The body velocity (u, omega) the wheel speeds give.

@@ -88,6 +88,7 @@ class KinematicBackend final : public Backend {
         min_step_(scenario.kinematic.min_step),
         locate_jumps_(scenario.robot_count() <= scenario.kinematic.locate_jumps_up_to),
         saturate_(scenario.kinematic.saturate),
+        turn_first_(scenario.model.saturation == WheelSaturation::turn_first),
         half_wheel_base_(0.5 * scenario.model.wheel_base),
         max_wheel_speed_(scenario.model.max_wheel_speed),
         h_(scenario.dt),
@@ -175,6 +176,7 @@ class KinematicBackend final : public Backend {
  private:
   UnicycleCommand limited(UnicycleCommand c) const {
     if (!saturate_) return c;
+    if (turn_first_) return turn_first_limited(c, max_wheel_speed_, half_wheel_base_);
     // Wheel speeds v = u -+ omega b/2, scaled together to keep the curvature.
     const double largest = std::abs(c.u) + std::abs(c.omega) * half_wheel_base_;
     if (largest > max_wheel_speed_) {
@@ -247,6 +249,7 @@ class KinematicBackend final : public Backend {
   double min_step_;
   bool locate_jumps_;
   bool saturate_;
+  bool turn_first_;  // model.saturation (with saturate_)
   double half_wheel_base_;
   double max_wheel_speed_;
   double h_;  // internal step carried from period to period, s

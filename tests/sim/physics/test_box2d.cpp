@@ -43,13 +43,34 @@ TEST(WheelSpeeds, SplitTheCommandOverTheWheelBase) {
   EXPECT_DOUBLE_EQ(wheels.right, 1.0 + 0.3);
 }
 
-TEST(WheelSpeeds, SaturationScalesBothWheelsAndKeepsTheCurvature) {
+TEST(WheelSpeeds, CurvatureSaturationScalesBothWheelsAndKeepsTheCurvature) {
   RobotModel model;
   model.max_wheel_speed = 2.0;
+  model.saturation = WheelSaturation::curvature;
   const WheelSpeeds wheels = wheel_speeds({3.0, 2.0}, model);
   EXPECT_DOUBLE_EQ(std::max(std::abs(wheels.left), std::abs(wheels.right)), 2.0);
   const UnicycleCommand achieved = body_velocity(wheels, model);
   EXPECT_NEAR(achieved.omega / achieved.u, 2.0 / 3.0, 1e-12);
+}
+
+TEST(WheelSpeeds, TurnFirstSaturationKeepsTheTurnRateAndGivesUTheRest) {
+  RobotModel model;  // b = 0.3 m: omega 2 rad/s takes 0.3 m/s of each wheel
+  model.max_wheel_speed = 2.0;
+  EXPECT_EQ(model.saturation, WheelSaturation::turn_first);  // the default
+  UnicycleCommand achieved = body_velocity(wheel_speeds({3.0, 2.0}, model), model);
+  EXPECT_NEAR(achieved.omega, 2.0, 1e-12);  // kept whole
+  EXPECT_NEAR(achieved.u, 1.7, 1e-12);      // 2 - 0.3: the fast wheel at its limit
+  achieved = body_velocity(wheel_speeds({-3.0, -2.0}, model), model);
+  EXPECT_NEAR(achieved.omega, -2.0, 1e-12);
+  EXPECT_NEAR(achieved.u, -1.7, 1e-12);
+  // A turn rate beyond what the wheels can give (2 / 0.15 = 13.3 rad/s): turn in place.
+  achieved = body_velocity(wheel_speeds({1.0, 100.0}, model), model);
+  EXPECT_NEAR(achieved.omega, 2.0 / 0.15, 1e-9);
+  EXPECT_NEAR(achieved.u, 0.0, 1e-12);
+  // Within the limit: unchanged, in either mode.
+  achieved = body_velocity(wheel_speeds({1.0, 2.0}, model), model);
+  EXPECT_NEAR(achieved.u, 1.0, 1e-12);
+  EXPECT_NEAR(achieved.omega, 2.0, 1e-12);
 }
 
 TEST(Box2dDrive, ReachesAndHoldsTheCommandedSpeed) {
@@ -131,12 +152,22 @@ TEST(Box2dDrive, StallsAgainstAWallWithoutPassingThrough) {
   EXPECT_EQ(backend.counters().robot_contacts, 0);
 }
 
-TEST(Box2dDrive, WheelSaturationKeepsTheCommandedCurvature) {
-  Box2dBackend backend(scenario_with({{0.0, 0.0, 0.0}}));
+TEST(Box2dDrive, CurvatureWheelSaturationKeepsTheCommandedCurvature) {
+  Scenario scenario = scenario_with({{0.0, 0.0, 0.0}});
+  scenario.model.saturation = WheelSaturation::curvature;
+  Box2dBackend backend(scenario);
   drive(backend, {3.0, 2.0}, 100);  // v_R = 3.3 m/s > 2 m/s
   const RobotState& state = backend.states()[0];
   EXPECT_NEAR(state.omega / state.u, 2.0 / 3.0, 0.01 * 2.0 / 3.0);
   EXPECT_NEAR(state.u + 0.15 * state.omega, 2.0, 0.02);  // the fast wheel at its limit
+}
+
+TEST(Box2dDrive, TurnFirstWheelSaturationKeepsTheCommandedTurnRate) {
+  Box2dBackend backend(scenario_with({{0.0, 0.0, 0.0}}));
+  drive(backend, {3.0, 2.0}, 100);  // v_R = 3.3 m/s > 2 m/s
+  const RobotState& state = backend.states()[0];
+  EXPECT_NEAR(state.omega, 2.0, 0.02);
+  EXPECT_NEAR(state.u, 2.0 - 0.15 * 2.0, 0.02);  // the fast wheel at its limit
 }
 
 TEST(Box2dContacts, TwoRobotsDrivenIntoEachOtherMakeOneContact) {

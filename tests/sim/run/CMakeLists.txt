@@ -3,3 +3,5 @@ swarmbox_add_test(test_sim_core SOURCES test_kinematic_paper.cpp test_formation_
 swarmbox_add_test(test_paper_box2d SOURCES test_paper_box2d.cpp LIBS swarmbox_run)
 # A law registered by the test itself, as a user's own project would: loaded, run, written back.
 swarmbox_add_test(test_user_law SOURCES test_user_law.cpp LIBS swarmbox_run)
+# docs/reproduction.md #9 and #10: turned scenes, wheel limits, what `converged` asks.
+swarmbox_add_test(test_frame_rotation SOURCES test_frame_rotation.cpp LIBS swarmbox_run)

@@ -1,0 +1,107 @@
+// docs/reproduction.md #9: turning a whole scene (every pose and theta_d) changes nothing
+// physical, so it must not change the outcome. Law (11) as printed fails that; the invariant
+// form (`controller.form: invariant`, the default) turns with the scene.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/run/simulation.hpp"
+#include "tests/sim/paper_scenarios.hpp"
+
+namespace swarmbox {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+/// Fig. 3 in the given form, turned by psi about the origin: poses (x, y turned, theta + psi)
+/// and theta_d + psi.
+Scenario turned_fig3(const char* form, double psi, Physics physics = Physics::kinematic) {
+  Scenario s = testing::fig3();
+  s.physics = physics;
+  s.controller.parameters.set_choice("form", form);
+  const double c = std::cos(psi), sn = std::sin(psi);
+  for (Pose& p : s.poses) p = {c * p.x - sn * p.y, sn * p.x + c * p.y, p.theta + psi};
+  s.controller.parameters.set("theta_d", s.controller.parameters.number("theta_d") + psi);
+  return s;
+}
+
+/// The run's final positions turned back by -psi.
+std::vector<Eigen::Vector2d> final_positions_turned_back(const RunResult& result, double psi) {
+  const Recording& r = result.recording;
+  const double c = std::cos(psi), sn = std::sin(psi);
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < r.robot_count; ++i) {
+    const RobotSample& p = r.at(r.sample_count() - 1, i);
+    out.emplace_back(c * p.x + sn * p.y, -sn * p.x + c * p.y);
+  }
+  return out;
+}
+
+bool on_heading(const Metrics& m) {
+  return m.formation_error <= m.tolerance && m.heading_error && *m.heading_error < 0.05;
+}
+
+// Angles at which the printed form misses (scripts/frame-rotation.py, docs/reproduction.md #9).
+constexpr double kPrintedMisses[] = {20.0, 200.0, 305.0};  // deg
+
+TEST(FrameRotation, PrintedFormOfLaw11DependsOnTheFrame) {
+  ASSERT_TRUE(on_heading(run_scenario(turned_fig3("printed", 0.0)).metrics));
+  for (double degrees : kPrintedMisses) {
+    const Metrics m = run_scenario(turned_fig3("printed", degrees * pi / 180)).metrics;
+    EXPECT_FALSE(on_heading(m)) << "psi = " << degrees << " deg";
+    EXPECT_FALSE(m.converged) << "psi = " << degrees << " deg";
+  }
+}
+
+TEST(FrameRotation, InvariantFormTurnsWithTheSceneOnKinematic) {
+  const RunResult reference = run_scenario(turned_fig3("invariant", 0.0));
+  ASSERT_TRUE(on_heading(reference.metrics));
+  ASSERT_TRUE(reference.metrics.converged);
+  const std::vector<Eigen::Vector2d> expected = final_positions_turned_back(reference, 0.0);
+  std::vector<double> angles(std::begin(kPrintedMisses), std::end(kPrintedMisses));
+  for (int k = 0; k < 8; ++k) angles.push_back(45.0 * k + 7.0);
+  for (double degrees : angles) {
+    const double psi = degrees * pi / 180;
+    const RunResult turned = run_scenario(turned_fig3("invariant", psi));
+    EXPECT_TRUE(on_heading(turned.metrics)) << "psi = " << degrees << " deg";
+    EXPECT_TRUE(turned.metrics.converged) << "psi = " << degrees << " deg";
+    const std::vector<Eigen::Vector2d> back = final_positions_turned_back(turned, psi);
+    for (std::size_t i = 0; i < back.size(); ++i)
+      EXPECT_LT((back[i] - expected[i]).norm(), 1e-4) << "psi = " << degrees << " deg, robot " << i;
+  }
+}
+
+TEST(FrameRotation, InvariantFormIsTheDefault) {
+  Scenario s = testing::fig3();
+  s.controller.set_law("formation_travel");
+  EXPECT_EQ(s.controller.parameters.choice_name("form"), "invariant");
+}
+
+TEST(FrameRotation, InvariantFormStartsHeadingsWithinPiOfThetaD) {
+  // Robot 0 a whole turn ahead: the same pose. The printed form integrates from 45 deg + 360 deg
+  // and ends elsewhere (docs/reproduction.md #8); the invariant form starts it within pi of
+  // theta_d, so the run is the one from 45 deg.
+  Scenario plain = turned_fig3("invariant", 0.0);
+  Scenario turn = plain;
+  turn.poses[0].theta += 2 * pi;
+  const RunResult a = run_scenario(plain), b = run_scenario(turn);
+  const Recording &ra = a.recording, &rb = b.recording;
+  for (int i = 0; i < ra.robot_count; ++i) {
+    EXPECT_NEAR(ra.at(ra.sample_count() - 1, i).x, rb.at(rb.sample_count() - 1, i).x, 1e-6);
+    EXPECT_NEAR(ra.at(ra.sample_count() - 1, i).y, rb.at(rb.sample_count() - 1, i).y, 1e-6);
+  }
+  EXPECT_NEAR(rb.at(0, 0).theta, pi / 4, 1e-12);
+}
+
+TEST(FrameRotation, InvariantFormReachesTheFormationOnBox2dFromTurnedScenes) {
+  for (double degrees : {0.0, 20.0, 130.0, 200.0, 305.0}) {
+    const Metrics m =
+        run_scenario(turned_fig3("invariant", degrees * pi / 180, Physics::box2d)).metrics;
+    EXPECT_TRUE(on_heading(m)) << "psi = " << degrees << " deg";
+  }
+}
+
+}  // namespace
+}  // namespace swarmbox
