@@ -16,6 +16,14 @@ UnicycleCommand turn_first_limited(const UnicycleCommand& command, double max_wh
   return {std::clamp(command.u, -room, room), omega};
 }
 
+double group_scale(std::span<const UnicycleCommand> commands, double max_wheel_speed,
+                   double half_wheel_base) {
+  double largest = 0.0;
+  for (const UnicycleCommand& c : commands)
+    largest = std::max(largest, std::abs(c.u) + std::abs(c.omega) * half_wheel_base);
+  return largest > max_wheel_speed ? max_wheel_speed / largest : 1.0;
+}
+
 std::unique_ptr<Backend> make_backend(const Scenario& scenario) {
   switch (scenario.physics) {
     case Physics::box2d:

@@ -71,6 +71,11 @@ class Backend {
 UnicycleCommand turn_first_limited(const UnicycleCommand& command, double max_wheel_speed,
                                    double half_wheel_base);
 
+/// WheelSaturation::group: the largest factor s <= 1 with |s u_i| + |s omega_i| half_wheel_base
+/// <= max_wheel_speed for every command i (1 when all are within the limit).
+double group_scale(std::span<const UnicycleCommand> commands, double max_wheel_speed,
+                   double half_wheel_base);
+
 /// The backend the scenario asks for (`physics`): kinematic/kinematic_backend.hpp or
 /// box2d/box2d_backend.hpp. The scenario must be valid (the loader's validate_scenario: e.g. no
 /// robots overlapping at the start for box2d).

@@ -85,7 +85,15 @@ const char* to_string(ObstacleShape value) {
 }
 
 const char* to_string(WheelSaturation value) {
-  return value == WheelSaturation::curvature ? "curvature" : "turn_first";
+  switch (value) {
+    case WheelSaturation::curvature:
+      return "curvature";
+    case WheelSaturation::turn_first:
+      return "turn_first";
+    case WheelSaturation::group:
+      return "group";
+  }
+  return "?";
 }
 
 const char* to_string(AlphaConvention value) {

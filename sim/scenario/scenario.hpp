@@ -47,11 +47,17 @@ struct Edge {
 /// How a command (u, omega) whose wheel speeds u -+ omega b/2 exceed max_wheel_speed is brought
 /// within the limit (box2d; kinematic with `kinematic.saturate`).
 enum class WheelSaturation {
-  /// Scale u and omega by one factor (the curvature omega/u is kept): the paper's figures' choice.
+  /// Scale u and omega by one factor (the curvature omega/u is kept); the default: measured
+  /// best of the per-robot mappings on box2d fig3 (docs/reproduction.md #10).
   curvature,
   /// Keep omega (clipped to +-2 max_wheel_speed / b), give u what the wheels have left: the
   /// law's turn-rate loop, which steers the headings, is kept whole (docs/reproduction.md #10).
   turn_first,
+  /// Scale every robot's (u, omega) by one factor, the smallest that brings every robot's
+  /// wheels within the limit: the closed loop's own paths at a slower pace (a change of time
+  /// scale, which an autonomous law cannot tell), so box2d follows the kinematic run. Needs one
+  /// number shared by the team each period (docs/reproduction.md #10).
+  group,
 };
 
 struct RobotModel {
@@ -61,7 +67,7 @@ struct RobotModel {
   double max_wheel_speed = 2.0;   ///< wheel rim speed limit, m/s (box2d; kinematic if saturate)
   double max_wheel_force = 20.0;  ///< traction force limit per wheel, N (box2d)
   double lateral_friction = 0.8;  ///< sideways grip coefficient (x weight share), 1 (box2d)
-  WheelSaturation saturation = WheelSaturation::turn_first;
+  WheelSaturation saturation = WheelSaturation::curvature;
   /// Optional convex footprint polygon in the body frame (x forward), m; empty = circle.
   std::vector<Eigen::Vector2d> footprint;
 };

@@ -57,8 +57,8 @@ constexpr std::size_t kMaxFileBytes = 256u * 1024 * 1024;
 constexpr Physics kPhysics[] = {Physics::box2d, Physics::kinematic};
 constexpr Sensing kSensings[] = {Sensing::graph, Sensing::nearest};
 constexpr Layout kLayouts[] = {Layout::random_disk, Layout::grid, Layout::circle};
-constexpr WheelSaturation kSaturations[] = {WheelSaturation::turn_first,
-                                            WheelSaturation::curvature};
+constexpr WheelSaturation kSaturations[] = {WheelSaturation::curvature, WheelSaturation::turn_first,
+                                            WheelSaturation::group};
 constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
                                        AlphaConvention::obstacle_to_heading};
 

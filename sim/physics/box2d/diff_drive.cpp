@@ -11,6 +11,10 @@ namespace swarmbox {
 
 WheelSpeeds wheel_speeds(const UnicycleCommand& command, const RobotModel& model) {
   const double half = 0.5 * model.wheel_base;
+  if (model.saturation == WheelSaturation::group) {  // a team of one
+    const double scale = group_scale({&command, 1}, model.max_wheel_speed, half);
+    return {scale * (command.u - command.omega * half), scale * (command.u + command.omega * half)};
+  }
   if (model.saturation == WheelSaturation::turn_first) {
     const UnicycleCommand c = turn_first_limited(command, model.max_wheel_speed, half);
     return {c.u - c.omega * half, c.u + c.omega * half};
@@ -64,9 +68,14 @@ void DiffDrive::apply_traction(std::span<b2Body* const> bodies,
   assert(bodies.size() == commands.size());
   const double half = 0.5 * model_.wheel_base;
   const double cap = model_.max_wheel_force;
+  const bool group = model_.saturation == WheelSaturation::group;
+  const double scale = group ? group_scale(commands, model_.max_wheel_speed, half) : 1.0;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     b2Body& body = *bodies[i];
-    const WheelSpeeds target = wheel_speeds(commands[i], model_);
+    const WheelSpeeds target = group
+                                   ? WheelSpeeds{scale * (commands[i].u - commands[i].omega * half),
+                                                 scale * (commands[i].u + commands[i].omega * half)}
+                                   : wheel_speeds(commands[i], model_);
     // A resting robot told to rest stays asleep (Box2D skips sleeping bodies).
     if (!body.IsAwake() && target.left == 0.0 && target.right == 0.0) continue;
     const Frame f = frame_of(body);

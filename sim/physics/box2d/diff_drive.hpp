@@ -31,7 +31,8 @@ struct WheelSpeeds {
 
 /// v_L = u - omega b/2, v_R = u + omega b/2 within max_wheel_speed as model.saturation says:
 /// curvature: both scaled down together when either exceeds the limit, so the curvature
-/// omega/u of the command is kept; turn_first: turn_first_limited (backend.hpp).
+/// omega/u of the command is kept; turn_first: turn_first_limited (backend.hpp); group: as
+/// curvature for this one command (DiffDrive scales the whole team by group_scale).
 WheelSpeeds wheel_speeds(const UnicycleCommand& command, const RobotModel& model);
 
 /// The body velocity (u, omega) the wheel speeds give.

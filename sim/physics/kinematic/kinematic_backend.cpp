@@ -89,6 +89,7 @@ class KinematicBackend final : public Backend {
         locate_jumps_(scenario.robot_count() <= scenario.kinematic.locate_jumps_up_to),
         saturate_(scenario.kinematic.saturate),
         turn_first_(scenario.model.saturation == WheelSaturation::turn_first),
+        group_(scenario.model.saturation == WheelSaturation::group),
         half_wheel_base_(0.5 * scenario.model.wheel_base),
         max_wheel_speed_(scenario.model.max_wheel_speed),
         h_(scenario.dt),
@@ -121,6 +122,7 @@ class KinematicBackend final : public Backend {
 
   void advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop& loop) override {
     // k1 at the period's start is the command the step loop already computed.
+    set_group_scale(commands);
     for (int i = 0; i < n_; ++i) derivative(i, commands[i], y_, k1_);
     double t = 0.0;
     int steps = 0;
@@ -176,6 +178,7 @@ class KinematicBackend final : public Backend {
  private:
   UnicycleCommand limited(UnicycleCommand c) const {
     if (!saturate_) return c;
+    if (group_) return {group_scale_ * c.u, group_scale_ * c.omega};
     if (turn_first_) return turn_first_limited(c, max_wheel_speed_, half_wheel_base_);
     // Wheel speeds v = u -+ omega b/2, scaled together to keep the curvature.
     const double largest = std::abs(c.u) + std::abs(c.omega) * half_wheel_base_;
@@ -185,6 +188,11 @@ class KinematicBackend final : public Backend {
       c.omega *= scale;
     }
     return c;
+  }
+
+  void set_group_scale(std::span<const UnicycleCommand> commands) {
+    if (saturate_ && group_)
+      group_scale_ = group_scale(commands, max_wheel_speed_, half_wheel_base_);
   }
 
   void derivative(int i, UnicycleCommand c, const std::vector<double>& y,
@@ -204,6 +212,7 @@ class KinematicBackend final : public Backend {
 
   void evaluate(const std::vector<double>& y, const ClosedLoop& loop, std::vector<double>& out) {
     loop.commands(publish(y, scratch_states_), commands_);
+    set_group_scale(commands_);
     for (int i = 0; i < n_; ++i) derivative(i, commands_[i], y, out);
   }
 
@@ -250,6 +259,8 @@ class KinematicBackend final : public Backend {
   bool locate_jumps_;
   bool saturate_;
   bool turn_first_;  // model.saturation (with saturate_)
+  bool group_;
+  double group_scale_ = 1.0;  // of the commands being differentiated (group_)
   double half_wheel_base_;
   double max_wheel_speed_;
   double h_;  // internal step carried from period to period, s

@@ -46,7 +46,7 @@ TEST(WheelSpeeds, SplitTheCommandOverTheWheelBase) {
 TEST(WheelSpeeds, CurvatureSaturationScalesBothWheelsAndKeepsTheCurvature) {
   RobotModel model;
   model.max_wheel_speed = 2.0;
-  model.saturation = WheelSaturation::curvature;
+  EXPECT_EQ(model.saturation, WheelSaturation::curvature);  // the default
   const WheelSpeeds wheels = wheel_speeds({3.0, 2.0}, model);
   EXPECT_DOUBLE_EQ(std::max(std::abs(wheels.left), std::abs(wheels.right)), 2.0);
   const UnicycleCommand achieved = body_velocity(wheels, model);
@@ -56,7 +56,7 @@ TEST(WheelSpeeds, CurvatureSaturationScalesBothWheelsAndKeepsTheCurvature) {
 TEST(WheelSpeeds, TurnFirstSaturationKeepsTheTurnRateAndGivesUTheRest) {
   RobotModel model;  // b = 0.3 m: omega 2 rad/s takes 0.3 m/s of each wheel
   model.max_wheel_speed = 2.0;
-  EXPECT_EQ(model.saturation, WheelSaturation::turn_first);  // the default
+  model.saturation = WheelSaturation::turn_first;
   UnicycleCommand achieved = body_velocity(wheel_speeds({3.0, 2.0}, model), model);
   EXPECT_NEAR(achieved.omega, 2.0, 1e-12);  // kept whole
   EXPECT_NEAR(achieved.u, 1.7, 1e-12);      // 2 - 0.3: the fast wheel at its limit
@@ -163,11 +163,28 @@ TEST(Box2dDrive, CurvatureWheelSaturationKeepsTheCommandedCurvature) {
 }
 
 TEST(Box2dDrive, TurnFirstWheelSaturationKeepsTheCommandedTurnRate) {
-  Box2dBackend backend(scenario_with({{0.0, 0.0, 0.0}}));
+  Scenario scenario = scenario_with({{0.0, 0.0, 0.0}});
+  scenario.model.saturation = WheelSaturation::turn_first;
+  Box2dBackend backend(scenario);
   drive(backend, {3.0, 2.0}, 100);  // v_R = 3.3 m/s > 2 m/s
   const RobotState& state = backend.states()[0];
   EXPECT_NEAR(state.omega, 2.0, 0.02);
   EXPECT_NEAR(state.u, 2.0 - 0.15 * 2.0, 0.02);  // the fast wheel at its limit
+}
+
+TEST(Box2dDrive, GroupWheelSaturationScalesTheWholeTeamByOneFactor) {
+  // Robot 0 asks for 4 m/s on a 2 m/s wheel: every robot runs at half its command, so the team
+  // follows the commanded paths at half the pace.
+  Scenario scenario = scenario_with({{0.0, 0.0, 0.0}, {0.0, 5.0, 0.0}});
+  scenario.model.saturation = WheelSaturation::group;
+  Box2dBackend backend(scenario);
+  const std::vector<UnicycleCommand> commands{{4.0, 0.0}, {1.0, 2.0}};
+  for (int s = 0; s < 100; ++s) backend.advance(0.01, commands, no_loop);
+  EXPECT_NEAR(backend.states()[0].u, 2.0, 0.02);
+  EXPECT_NEAR(backend.states()[1].u, 0.5, 0.02);
+  EXPECT_NEAR(backend.states()[1].omega, 1.0, 0.02);
+  EXPECT_DOUBLE_EQ(group_scale(commands, 2.0, 0.15), 0.5);
+  EXPECT_DOUBLE_EQ(group_scale(std::vector<UnicycleCommand>{{1.0, 2.0}}, 2.0, 0.15), 1.0);
 }
 
 TEST(Box2dContacts, TwoRobotsDrivenIntoEachOtherMakeOneContact) {
