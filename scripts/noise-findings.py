@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Fig. 3's formation against range noise, message loss and delay (docs/noise.md, findings in
-docs/reproduction.md #10): three `swarmbox sweep`s of paper/fig3 over seeds, their plots copied to
+docs/reproduction.md #12): three `swarmbox sweep`s of paper/fig3 over seeds, their plots copied to
 docs/noise_*.png, and per grid point the mean final formation error with its 95 % confidence
 interval over seeds (Student t), the fraction of seeds that converged with its 95 % Wilson
 interval, the fraction whose formation is held (final formation error below HELD m; fig3's

@@ -93,6 +93,18 @@ const char* to_string(ObstacleShape value) {
   return "?";
 }
 
+const char* to_string(WheelSaturation value) {
+  switch (value) {
+    case WheelSaturation::curvature:
+      return "curvature";
+    case WheelSaturation::turn_first:
+      return "turn_first";
+    case WheelSaturation::group:
+      return "group";
+  }
+  return "?";
+}
+
 const char* to_string(AlphaConvention value) {
   return value == AlphaConvention::heading_to_obstacle ? "heading_to_obstacle"
                                                        : "obstacle_to_heading";

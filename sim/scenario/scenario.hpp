@@ -44,6 +44,22 @@ struct Edge {
   double spacing = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// How a command (u, omega) whose wheel speeds u -+ omega b/2 exceed max_wheel_speed is brought
+/// within the limit (box2d; kinematic with `kinematic.saturate`).
+enum class WheelSaturation {
+  /// Scale u and omega by one factor (the curvature omega/u is kept); the default: measured
+  /// best of the per-robot mappings on box2d fig3 (docs/reproduction.md #10).
+  curvature,
+  /// Keep omega (clipped to +-2 max_wheel_speed / b), give u what the wheels have left: the
+  /// law's turn-rate loop, which steers the headings, is kept whole (docs/reproduction.md #10).
+  turn_first,
+  /// Scale every robot's (u, omega) by one factor, the smallest that brings every robot's
+  /// wheels within the limit: the closed loop's own paths at a slower pace (a change of time
+  /// scale, which an autonomous law cannot tell), so box2d follows the kinematic run. Needs one
+  /// number shared by the team each period (docs/reproduction.md #10).
+  group,
+};
+
 struct RobotModel {
   double radius = 0.2;            ///< circular footprint radius, m
   double wheel_base = 0.3;        ///< distance between the two drive wheels, m
@@ -51,6 +67,7 @@ struct RobotModel {
   double max_wheel_speed = 2.0;   ///< wheel rim speed limit, m/s (box2d; kinematic if saturate)
   double max_wheel_force = 20.0;  ///< traction force limit per wheel, N (box2d)
   double lateral_friction = 0.8;  ///< sideways grip coefficient (x weight share), 1 (box2d)
+  WheelSaturation saturation = WheelSaturation::curvature;
   /// Optional convex footprint polygon in the body frame (x forward), m; empty = circle.
   std::vector<Eigen::Vector2d> footprint;
 };
@@ -178,6 +195,11 @@ struct RecordSpec {
 struct MetricsSpec {
   /// formation_error tolerance for `converged`, m; absent = the documented default.
   std::optional<double> tolerance;
+  /// heading_error tolerance for `converged` of a law that travels (formation_travel), rad.
+  double heading_tolerance = 0.05;
+  /// Centroid speed tolerance for `converged` of a law that travels, m/s; absent = 5 % of
+  /// |u_d| (at least 0.001 m/s).
+  std::optional<double> speed_tolerance;
 };
 
 struct KinematicSpec {
@@ -238,5 +260,6 @@ const char* to_string(GraphKind);
 const char* to_string(Layout);
 const char* to_string(ObstacleShape);
 const char* to_string(AlphaConvention);
+const char* to_string(WheelSaturation);
 
 }  // namespace swarmbox

@@ -7,3 +7,5 @@ swarmbox_add_test(test_user_law SOURCES test_user_law.cpp LIBS swarmbox_run)
 swarmbox_add_test(test_noise SOURCES test_noise.cpp LIBS swarmbox_run)
 # The run one period at a time (what the Python module drives).
 swarmbox_add_test(test_stepped_simulation SOURCES test_stepped_simulation.cpp LIBS swarmbox_run)
+# docs/reproduction.md #9 and #10: turned scenes, wheel limits, what `converged` asks.
+swarmbox_add_test(test_frame_rotation SOURCES test_frame_rotation.cpp LIBS swarmbox_run)
