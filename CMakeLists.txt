@@ -12,6 +12,7 @@ endif()
 option(SWARMBOX_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(SWARMBOX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWARMBOX_BUILD_BENCH "Build the benchmarks" ON)
+option(SWARMBOX_FUZZ "Also build the libFuzzer driver tests/fuzz (clang; scripts/sanitize.sh fuzz)" OFF)
 
 # Every dependency is a Debian 12 package (scripts/install-deps.sh); nothing is downloaded.
 find_package(box2d CONFIG REQUIRED)

@@ -5,8 +5,10 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/run_budget.hpp"
 #include "app/scenario_lookup.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
 #include "sim/sensing/graph.hpp"
 
@@ -16,6 +18,7 @@ struct CheckCommandOptions {
   std::vector<std::string> scenarios;
   std::vector<std::string> sets;
   std::string physics;  ///< empty = as in each file
+  bool allow_large = false;
 };
 
 namespace {
@@ -33,6 +36,12 @@ void check_command(const CheckCommandOptions& options) {
       path = resolve_scenario(name);
       // The loader checks everything a run would refuse, the start overlaps of box2d included.
       const Scenario scenario = load_scenario_file(path, overrides);
+      // Over the budget is refused like any other problem (a run would be).
+      std::vector<std::string> over = budget_messages(scenario, path, options.allow_large);
+      if (!over.empty()) {
+        problems.insert(problems.end(), over.begin(), over.end());
+        continue;
+      }
       const GraphReport report = analyse_graph(scenario);
       std::printf("%s: ok: \"%s\", %d robots, law %s, physics %s, %.6g s at dt %.6g s\n",
                   path.c_str(), scenario.name.c_str(), scenario.robot_count(),
@@ -42,6 +51,16 @@ void check_command(const CheckCommandOptions& options) {
                   to_string(scenario.graph.kind),
                   report.time_varying ? " (time-varying; at the initial poses)" : "", report.edges,
                   yes_no(report.balanced), yes_no(report.strongly_connected));
+      const RunEstimate estimate = estimate_run(scenario);
+      std::printf(
+          "  budget: %s robot-steps, %s samples, recording %s in memory, "
+          "trajectory.csv about %s%s\n",
+          significant_number(estimate.robot_steps, 3).c_str(),
+          significant_number(estimate.samples, 3).c_str(), byte_text(estimate.memory_bytes).c_str(),
+          byte_text(estimate.trajectory_bytes).c_str(),
+          options.allow_large ? " (--allow-large: not limited)" : "");
+      for (const std::string& warning : scenario.warnings)
+        std::fprintf(stderr, "%s\n", warning.c_str());
       for (const std::string& warning : feasibility_warnings(scenario, report))
         std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), warning.c_str());
     } catch (const InputError& e) {
@@ -75,6 +94,7 @@ void setup_check(CLI::App& app) {
       ->allow_extra_args(false);
   check->add_option("--physics", options->physics, "Backend to check for, overriding the files")
       ->check(CLI::IsMember({"box2d", "kinematic"}));
+  check->add_flag("--allow-large", options->allow_large, kAllowLargeHelp);
   check->callback([options] { check_command(*options); });
 }
 

@@ -1,5 +1,4 @@
 // swarmbox run: one scenario -> trajectory.csv, summary.json, scenario.yaml, trajectory.png.
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,8 +8,11 @@
 #include "app/commands.hpp"
 #include "app/figures.hpp"
 #include "app/progress.hpp"
+#include "app/run_budget.hpp"
 #include "app/scenario_lookup.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/folder_lock.hpp"
+#include "sim/base/folder_name.hpp"
 #include "sim/run/output.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
@@ -27,18 +29,13 @@ struct RunCommandOptions {
   bool no_png = false;
   bool plots = false;
   bool quiet = false;
+  bool allow_large = false;
 };
 
 namespace {
 
 std::string default_output_dir(const std::string& scenario_name) {
-  std::string safe;
-  for (char ch : scenario_name)
-    safe += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.')
-                ? ch
-                : '_';
-  if (safe.empty() || safe == "." || safe == "..") safe = "run";
-  return "out/" + safe;
+  return "out/" + folder_name(scenario_name);
 }
 
 /// Fails fast, before a possibly long run, when `dir` or one of its parents is an existing
@@ -61,9 +58,14 @@ void run_command(const RunCommandOptions& options) {
   const std::vector<Override> overrides = scenario_overrides(options.sets, options.physics);
   const std::string path = resolve_scenario(options.scenario);
   const Scenario scenario = load_scenario_file(path, overrides);
+  require_budget(scenario, path, options.allow_large);
+  for (const std::string& warning : scenario.warnings) std::cerr << warning << '\n';
   const std::string dir =
       options.output_dir.empty() ? default_output_dir(scenario.name) : options.output_dir;
   require_creatable_folder(dir);
+
+  // One writer per folder, from before the run to the last figure.
+  const FolderLock lock(dir);
 
   ProgressBar bar(scenario.name, options.quiet);
   RunOptions run_options;
@@ -121,6 +123,7 @@ void setup_run(CLI::App& app) {
                 "Also render formation_error.png and headings.png (time series)")
       ->excludes(no_png);
   run->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stdout");
+  run->add_flag("--allow-large", options->allow_large, kAllowLargeHelp);
   run->footer("Exit codes: 0 success, 1 the run failed, 2 bad input (nothing is written then).");
   run->callback([options] { run_command(*options); });
 }

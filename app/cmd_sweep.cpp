@@ -7,15 +7,21 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "app/commands.hpp"
 #include "app/progress.hpp"
+#include "app/run_budget.hpp"
 #include "app/scenario_lookup.hpp"
 #include "app/sweep_figures.hpp"
 #include "sim/base/atomic_file.hpp"
+#include "sim/base/closest_name.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/folder_lock.hpp"
+#include "sim/base/folder_name.hpp"
+#include "sim/base/message_text.hpp"
 #include "sim/base/shell_quote.hpp"
 #include "sim/sweep/sweep.hpp"
 #include "sim/sweep/sweep_runner.hpp"
@@ -38,6 +44,7 @@ struct SweepOptions {
   std::string shard;  ///< "I/N"; empty = the whole plan
   bool save_runs = false;
   bool quiet = false;
+  bool allow_large = false;
   std::vector<std::string> plots{"formation_error", "convergence_time"};
   std::vector<std::string> merge;  ///< shard folders to join into -o
 };
@@ -66,7 +73,10 @@ void check_options(const SweepOptions& options) {
     if (!metric_index(metric)) {
       std::string known;
       for (const auto& name : metric_names()) known += (known.empty() ? "" : ", ") + name;
-      problems.push_back("--plot " + metric + ": not a metric (one of " + known + ")");
+      const auto guess = closest_name(metric, metric_names());
+      problems.push_back("--plot " + shown_text(metric) + ": not a metric" +
+                         (guess ? ", did you mean " + *guess + "?" : std::string()) + " (one of " +
+                         known + ")");
     }
   if (!problems.empty()) throw InputError(problems);
 }
@@ -77,6 +87,7 @@ std::string resume_command(const SweepOptions& options, const std::string& dir) 
   for (const auto& set : options.sets) command += " --set " + shell_quote(set);
   command += " --seeds " + std::to_string(options.seeds);
   if (!options.shard.empty()) command += " --shard " + options.shard;
+  if (options.allow_large) command += " --allow-large";
   return command + " -o " + shell_quote(dir) + " --resume";
 }
 
@@ -120,6 +131,7 @@ std::string plot_list(const std::vector<std::string>& paths) {
 }
 
 void run_merge(const SweepOptions& options) {
+  const FolderLock lock(options.output);
   const auto outcome = merge_sweeps(options.merge, options.output);
   std::vector<std::string> plot_files;
   {
@@ -161,19 +173,56 @@ void run_sweep_command(const SweepOptions& options) {
   }
   if (!problems.empty()) throw InputError(problems);
   const Scenario base = load_scenario_file(scenario_file, request.sets);  // the plan's base seed
+  for (const std::string& warning : base.warnings) std::cerr << warning << '\n';
+  // A misspelt --param key would make every run an error row: refuse it before the first run.
+  // (A bad value is one run's problem, which the sweep records and goes on.)
+  for (std::size_t k = 0; k < request.params.size(); ++k) {
+    const ParamSpec& param = request.params[k];
+    std::vector<Override> with_param = request.sets;
+    with_param.push_back({param.path, param.values.front()});
+    try {
+      load_scenario_file(scenario_file, with_param);
+    } catch (const InputError& error) {
+      const std::string label = "--set " + param.path + "=" + param.values.front() + ": ";
+      for (const auto& message : error.messages())
+        if (message.rfind(label, 0) == 0 && message.find(": unknown key") != std::string::npos)
+          problems.push_back("--param " + shown_text(options.params[k]) + ": " +
+                             message.substr(label.size()));
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
   request.seeds = options.seeds;
   request.base_seed = base.seed;
   const SweepPlan plan = make_sweep_plan(request);
+  // The resource budget of every grid point (seeds do not change a run's size), before any run.
+  if (!options.allow_large) {
+    std::set<std::vector<std::string>> checked;
+    for (const PlannedRun& run : plan.runs) {
+      if (!checked.insert(run.values).second) continue;
+      std::optional<Scenario> point;
+      try {
+        point = load_scenario_file(scenario_file, run.overrides);
+      } catch (const InputError&) {
+        continue;  // a bad value: that run's error row
+      }
+      for (std::string& message : budget_messages(*point, scenario_file, false))
+        problems.push_back("run " + run.id + ": " + std::move(message));
+      if (problems.size() >= 5) break;  // enough to show what to change
+    }
+    if (!problems.empty()) throw InputError(problems);
+  }
   std::optional<Shard> shard;
   if (!options.shard.empty()) shard = parse_shard(options.shard);
 
   SweepSettings settings;
   settings.dir = options.output;
   if (settings.dir.empty()) {
-    settings.dir = "out/sweep-" + base.name;
+    settings.dir = "out/sweep-" + folder_name(base.name);
     if (shard)
       settings.dir += "-shard" + std::to_string(shard->index) + "of" + std::to_string(shard->count);
   }
+  // One writer per folder: a second sweep (or --resume) into DIR while this one runs is refused.
+  const FolderLock lock(settings.dir);
   settings.jobs = options.jobs;
   settings.resume = options.resume;
   settings.shard = shard;
@@ -256,6 +305,7 @@ void setup_sweep(CLI::App& app) {
   command->add_flag("--save-runs", options->save_runs,
                     "Keep each run's outputs in DIR/runs/<run id>/");
   command->add_flag("-q,--quiet", options->quiet, "No progress bar or summary line");
+  command->add_flag("--allow-large", options->allow_large, kAllowLargeHelp);
   command
       ->add_option("--plot", options->plots,
                    "Metric to plot over the grid (default formation_error, convergence_time)")

@@ -2,29 +2,61 @@
 // exit code: 0 success, 1 runtime failure, 2 bad input, 128 + N stopped by signal N.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/commands.hpp"
+#include "sim/base/closest_name.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/message_text.hpp"
 
 namespace {
+
+/// ", did you mean --plots?" for the first unknown option among `extras` that is close to an
+/// option of `command`, or "".
+std::string option_hint(const CLI::App& command, const std::vector<std::string>& extras) {
+  std::vector<std::string> options;
+  for (const CLI::Option* option : command.get_options()) {
+    for (const auto& name : option->get_lnames()) options.push_back("--" + name);
+    for (const auto& name : option->get_snames()) options.push_back("-" + name);
+  }
+  for (const std::string& extra : extras) {
+    if (extra.size() < 2 || extra[0] != '-') continue;
+    const std::string name = extra.substr(0, extra.find('='));
+    if (const auto guess = swarmbox::closest_name(name, options))
+      return "unknown option " + swarmbox::shown_text(name) + ", did you mean " + *guess + "?";
+  }
+  return "";
+}
 
 /// One line for a command-line mistake, pointing at the help of the command it concerns.
 std::string usage_problem(CLI::App& app, const CLI::ParseError& error, int argc, char** argv) {
   std::string commands;
-  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+  std::vector<std::string> command_names;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
     commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    command_names.push_back(sub->get_name());
+  }
+  // CLI11 echoes the offending arguments whole: bound them and escape what is not plain text.
+  const std::string what = swarmbox::shown_text(error.what(), 300);
   const std::vector<CLI::App*> parsed = app.get_subcommands();
   if (parsed.empty()) {
     if (argc < 2) return "expected a command (" + commands + "); see swarmbox --help";
     const std::string first = argv[1];
-    if (!first.empty() && first[0] != '-')
-      return "unknown command `" + first + "` (commands: " + commands + "); see swarmbox --help";
-    return std::string(error.what()) + " (see swarmbox --help)";
+    if (!first.empty() && first[0] != '-') {
+      const auto guess = swarmbox::closest_name(first, command_names);
+      return "unknown command `" + swarmbox::shown_text(first) + "`" +
+             (guess ? ", did you mean `" + *guess + "`?" : std::string()) +
+             " (commands: " + commands + "); see swarmbox --help";
+    }
+    return what + " (see swarmbox --help)";
   }
-  return std::string(error.what()) + " (see swarmbox " + parsed.front()->get_name() + " --help)";
+  const std::string see = " (see swarmbox " + parsed.front()->get_name() + " --help)";
+  const std::string hint = option_hint(*parsed.front(), parsed.front()->remaining());
+  if (!hint.empty()) return parsed.front()->get_name() + ": " + hint + see;
+  return what + see;
 }
 
 }  // namespace
@@ -70,6 +102,14 @@ int main(int argc, char** argv) {
   } catch (const swarmbox::Interrupted& e) {
     std::cerr << e.what() << '\n';
     return e.exit_code();
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A folder or file the command could not look at or change (no permission, a full or
+    // read-only disk): a runtime failure that names the path and the OS reason.
+    const std::vector<CLI::App*> parsed = app.get_subcommands();
+    std::cerr << "swarmbox: " << (parsed.empty() ? "run" : parsed.front()->get_name())
+              << " failed: cannot use " << swarmbox::shown_text(e.path1().string(), 300) << ": "
+              << e.code().message() << '\n';
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "swarmbox: internal error: " << e.what() << '\n';
     return 1;

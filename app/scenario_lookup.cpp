@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/base/closest_name.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/message_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -58,14 +60,26 @@ std::string resolve_scenario(const std::string& name_or_path) {
   if (fs::is_directory(name_or_path, error))
     throw InputError(name_or_path + ": is a folder, expected a scenario file (.yaml)");
   std::string names;
-  for (const ShippedScenario& s : shipped_scenarios()) {
+  std::vector<std::string> all_names;
+  std::vector<const ShippedScenario*> by_last_part;  // `fig3` for paper/fig3
+  const std::vector<ShippedScenario> shipped = shipped_scenarios();
+  for (const ShippedScenario& s : shipped) {
     const std::string stem =
         fs::relative(s.path, scenario_dir()).replace_extension().generic_string();
     if (s.name == name_or_path || stem == name_or_path) return s.path;
     names += (names.empty() ? "" : ", ") + s.name;
+    all_names.push_back(s.name);
+    const std::string last = s.name.substr(s.name.rfind('/') + 1);
+    const std::string last_stem = stem.substr(stem.rfind('/') + 1);
+    if (!name_or_path.empty() && (last == name_or_path || last_stem == name_or_path))
+      by_last_part.push_back(&s);
   }
+  if (by_last_part.size() == 1 && name_or_path.find('/') == std::string::npos)
+    return by_last_part.front()->path;
+  const auto guess = closest_name(name_or_path, all_names);
   throw InputError(
-      name_or_path + ": no such file, and no shipped scenario of that name" +
+      shown_text(name_or_path, 200) + ": no such file, and no shipped scenario of that name" +
+      (guess ? ", did you mean " + *guess + "?" : std::string()) +
       (names.empty() ? std::string() : " (shipped: " + names + "; see `swarmbox list`)"));
 }
 

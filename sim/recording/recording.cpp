@@ -8,6 +8,7 @@
 
 #include "sim/base/csv.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/message_text.hpp"
 #include "sim/base/number_text.hpp"
 
 namespace swarmbox {
@@ -57,11 +58,9 @@ void write_trajectory_csv(const Recording& recording, std::ostream& out) {
 
 namespace {
 
-/// A field as shown in a one-line message: up to its first line end, if it has one.
+/// A field as shown in a one-line message: bounded, control and non-ASCII bytes escaped.
 std::string shown(std::string_view field) {
-  const std::size_t cut = field.find_first_of("\r\n");
-  return cut == std::string_view::npos ? std::string(field)
-                                       : std::string(field.substr(0, cut)) + "...";
+  return shown_text(field);
 }
 
 double parse_number(std::string_view field, const std::string& where) {
@@ -85,8 +84,8 @@ Recording read_trajectory_csv(const std::string& path) {
   std::istringstream header_text(std::string(kTrajectoryCsvHeader) + "\n");
   const std::vector<std::string> expected = *read_csv_record(header_text);
   if (header.size() < 8)
-    throw InputError(path + ":1: not a swarmbox trajectory.csv (header \"" + csv_record(header) +
-                     "\")");
+    throw InputError(path + ":1: not a swarmbox trajectory.csv (header \"" +
+                     shown(csv_record(header)) + "\")");
   for (std::size_t c = 0; c < 8; ++c)
     if (header[c] != expected[c])
       throw InputError(path + ":1: column " + std::to_string(c + 1) + " should be \"" +
@@ -108,11 +107,21 @@ Recording read_trajectory_csv(const std::string& path) {
       throw InputError(where + ": expected at least 8 fields, got " +
                        std::to_string(fields.size()));
     const double t = parse_number(fields[0], where);
-    const int robot = static_cast<int>(parse_number(fields[1], where));
+    const double robot_number = parse_number(fields[1], where);
+    if (robot_number != std::floor(robot_number) || robot_number < 0 || robot_number > 1e9)
+      throw InputError(where + ": robot must be a whole number from 0, got " + shown(fields[1]));
+    const int robot = static_cast<int>(robot_number);
     if (robot == 0) {
+      // Samples are written in time order from t = 0: anything else is a damaged or foreign
+      // file, which would draw a trail that jumps back in time.
+      if (t < 0.0) throw InputError(where + ": t = " + shown(fields[0]) + " is negative");
+      if (!recording.time.empty() && t <= recording.time.back())
+        throw InputError(where + ": t = " + shown(fields[0]) +
+                         " does not increase (the sample before is at t = " +
+                         number_text(recording.time.back()) + ")");
       if (current_time >= 0.0 && robot_count < 0) robot_count = robots_in_sample;
       if (robot_count >= 0 && current_time >= 0.0 && robots_in_sample != robot_count)
-        throw InputError(where + ": sample at t=" + std::to_string(current_time) + " has " +
+        throw InputError(where + ": sample at t=" + number_text(current_time) + " has " +
                          std::to_string(robots_in_sample) + " robots, expected " +
                          std::to_string(robot_count));
       recording.time.push_back(t);

@@ -175,7 +175,10 @@ struct KinematicSpec {
 
 struct Scenario {
   std::string name = "unnamed";
-  std::string source;      ///< file the scenario came from ("" when built in code)
+  std::string source;  ///< file the scenario came from ("" when built in code)
+  /// What the loader found odd but valid, one located line each ("f.yaml:7:12:
+  /// robots.poses.0.2: warning: an angle of 90 rad ... looks like degrees"); commands print them.
+  std::vector<std::string> warnings;
   double duration = 10.0;  ///< simulated time, s
   double dt = 0.01;        ///< control period, s
   std::uint64_t seed = 1;

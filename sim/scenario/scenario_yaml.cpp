@@ -24,6 +24,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sim/base/errors.hpp"
+#include "sim/base/folder_name.hpp"
 #include "sim/base/number_text.hpp"
 #include "sim/scenario/layout.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
@@ -644,7 +645,11 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
 
   if (const auto name = top.get("name")) {
     if (const auto text = yaml::read_string(problems, *name)) {
-      if (is_usable_name(*text))
+      if (text->size() > kMaxNameBytes)
+        problems.report(*name, "expected a name of at most " + std::to_string(kMaxNameBytes) +
+                                   " bytes (it names the output folder), got " +
+                                   std::to_string(text->size()) + " bytes: " + yaml::quoted(*text));
+      else if (is_usable_name(*text))
         s.name = *text;
       else
         problems.report(*name,
@@ -1029,7 +1034,7 @@ void apply_override(YAML::Node& root, const Override& override_, Problems& probl
 
 std::string stem_name(const std::string& path) {
   const std::string stem = std::filesystem::path(path).stem().string();
-  return is_usable_name(stem) ? stem : std::string("unnamed");
+  return is_usable_name(stem) && stem.size() <= kMaxNameBytes ? stem : std::string("unnamed");
 }
 
 Scenario load(const std::string& text, const std::string& display_name,
@@ -1080,6 +1085,7 @@ Scenario load(const std::string& text, const std::string& display_name,
   problems.throw_if_any();
   assert(validate_scenario(scenario).empty());  // what the world builders assert
   scenario.source = display_name;
+  scenario.warnings = problems.warnings();
   return scenario;
 }
 

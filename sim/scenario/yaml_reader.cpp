@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <numbers>
 
+#include "sim/base/closest_name.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/message_text.hpp"
 #include "sim/base/number_text.hpp"
 
 namespace swarmbox::yaml {
@@ -27,22 +29,6 @@ bool is_inf_or_nan_spelling(std::string_view text) {
   if (!lower.empty() && (lower[0] == '+' || lower[0] == '-')) lower.erase(0, 1);
   return lower == ".inf" || lower == ".nan" || lower == "inf" || lower == "nan" ||
          lower == "infinity";
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      row[j] = std::min({above + 1, row[j - 1] + 1, substitution});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string join(std::span<const std::string_view> names, std::string_view separator) {
@@ -97,13 +83,20 @@ void Problems::report(const YAML::Mark& mark, const std::string& path, const std
   add_entry(override_for(path), mark, path, what);
 }
 
+void Problems::warn(const Field& where, const std::string& what) {
+  add_entry(override_for(where.path), where.mark, where.path, "warning: " + what);
+  warnings_.push_back(entries_.back().text);
+  entries_.pop_back();
+}
+
 void Problems::report_whole(const Field& where, const std::string& what) {
   add_entry(override_touching(where.path), where.mark, where.path, what);
 }
 
 void Problems::add_entry(const OverrideSource* source, const YAML::Mark& mark,
                          const std::string& path, const std::string& what) {
-  const std::string key = path.empty() ? std::string() : path + ": ";
+  // A key path is the user's text too (an unknown key may be anything): shown bounded, escaped.
+  const std::string key = path.empty() ? std::string() : shown_text(path, 200) + ": ";
   if (source) {
     entries_.push_back(
         {1, override_index(source->label), 0, entries_.size(), source->label + ": " + key + what});
@@ -162,53 +155,8 @@ std::string Limits::describe() const {
          (hi_open ? " and < " : " and <= ") + number_text(hi);
 }
 
-std::optional<std::string_view> closest_name(std::string_view got,
-                                             std::span<const std::string_view> candidates) {
-  std::optional<std::string_view> best;
-  std::size_t best_distance = 0;
-  for (const std::string_view candidate : candidates) {
-    const std::size_t distance = edit_distance(got, candidate);
-    if (!best || distance < best_distance) {
-      best = candidate;
-      best_distance = distance;
-    }
-  }
-  // A plausible typo: a third of the name may be wrong (at least one character, and never all).
-  const std::size_t allowed = std::max<std::size_t>(1, std::max(got.size(), std::size_t{3}) / 3);
-  if (best && best_distance <= allowed && best_distance < got.size()) return best;
-  // Or a shortened name: `gain` for `gain_limit`.
-  if (got.size() >= 3)
-    for (const std::string_view candidate : candidates)
-      if (candidate.starts_with(got)) return candidate;
-  return std::nullopt;
-}
-
 std::string quoted(std::string_view text) {
-  constexpr std::size_t kMaxShown = 60;
-  std::string result = "\"";
-  std::size_t shown = 0;
-  for (const char c : text) {
-    if (shown++ == kMaxShown) {
-      result += "...";
-      break;
-    }
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      result += '\\';
-      result += c;
-    } else if (c == '\n') {
-      result += "\\n";
-    } else if (c == '\t') {
-      result += "\\t";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
-      result += hex;
-    } else {
-      result += c;
-    }
-  }
-  return result + "\"";
+  return quoted_text(text);
 }
 
 std::optional<double> parse_finite_number(std::string_view text) {
@@ -232,7 +180,7 @@ std::string describe(const YAML::Node& node) {
     case YAML::NodeType::Scalar: {
       const std::string& text = node.Scalar();
       if (text.empty()) return "an empty string";
-      if (parse_finite_number(text) && node.Tag() != "!") return text;
+      if (parse_finite_number(text) && node.Tag() != "!") return shown_text(text);
       return quoted(text);
     }
     case YAML::NodeType::Sequence: {
@@ -254,7 +202,7 @@ std::string describe(const YAML::Node& node) {
           break;
         }
         if (shown++ > 0) keys += ", ";
-        keys += entry.first.IsScalar() ? entry.first.Scalar() : describe(entry.first);
+        keys += entry.first.IsScalar() ? shown_text(entry.first.Scalar()) : describe(entry.first);
       }
       return "a map {" + keys + "}";
     }
@@ -280,14 +228,14 @@ std::optional<double> check_number(Problems& problems, const Field& field, const
   const auto value = parse_finite_number(text);
   if (!value) {
     if (is_inf_or_nan_spelling(trim(text))) {
-      problems.report(field, "expected a finite number, got " + std::string(trim(text)));
+      problems.report(field, "expected a finite number, got " + shown_text(trim(text)));
     } else {
       // A number too large for a double (1e999) is also not finite.
       double huge = 0.0;
       const std::string_view t = trim(text);
       const auto result = std::from_chars(t.data(), t.data() + t.size(), huge);
       if (result.ec == std::errc::result_out_of_range && result.ptr == t.data() + t.size())
-        problems.report(field, "expected a finite number, got " + std::string(t));
+        problems.report(field, "expected a finite number, got " + shown_text(t));
       else
         problems.report(field,
                         "expected " + std::string(expected) + ", got " + describe(field.node));
@@ -299,7 +247,7 @@ std::optional<double> check_number(Problems& problems, const Field& field, const
 std::optional<double> check_limits(Problems& problems, const Field& field, double value,
                                    const Limits& limits, std::string_view shown) {
   if (limits.contains(value)) return value;
-  problems.report(field, "expected a number " + limits.describe() + ", got " + std::string(shown));
+  problems.report(field, "expected a number " + limits.describe() + ", got " + shown_text(shown));
   return std::nullopt;
 }
 
@@ -326,9 +274,17 @@ std::optional<double> read_angle(Problems& problems, const Field& field, const L
   const auto value = check_number(problems, field, std::string(body), kExpected);
   if (!value) return std::nullopt;
   const double radians = degrees ? *value * (std::numbers::pi / 180.0) : *value;
+  // 90 without a unit is 90 rad (about 14 turns): almost surely meant as degrees.
+  if (!degrees && limits.contains(radians) && std::abs(radians) > 2.0 * std::numbers::pi &&
+      std::abs(radians) <= 360.0 && radians == std::floor(radians))
+    problems.warn(field, "an angle of " + shown_text(trim(*text)) +
+                             " rad (more than a full turn) looks like degrees; write \"" +
+                             shown_text(trim(*text)) + "deg\" for degrees, or " +
+                             number_text(std::fmod(radians, 2.0 * std::numbers::pi)) +
+                             " for the same angle within a turn");
   if (limits.contains(radians)) return radians;
   problems.report(field, "expected an angle " + limits.describe() + " rad, got " +
-                             std::string(trim(*text)) +
+                             shown_text(trim(*text)) +
                              (degrees ? " = " + number_text(radians) + " rad" : ""));
   return std::nullopt;
 }
@@ -465,15 +421,15 @@ MapReader::MapReader(Problems& problems, Field map, std::span<const std::string_
     const auto duplicate = std::find_if(entries_.begin(), entries_.end(),
                                         [&](const Entry& e) { return e.key == key; });
     if (duplicate != entries_.end()) {
-      problems_.report(key_mark, path,
-                       "duplicate key (first given on line " +
-                           std::to_string(duplicate->value.mark.line + 1) + ")");
+      problems_.report_in_text(
+          key_mark, path,
+          "duplicate key (first given on line " + std::to_string(duplicate->key_line + 1) + ")");
       continue;
     }
     const YAML::Node& value = entry.second;
     const YAML::Mark value_mark =
         value.IsNull() || value.Mark().is_null() ? key_mark : value.Mark();
-    entries_.push_back({key, Field{value, path, value_mark}});
+    entries_.push_back({key, Field{value, path, value_mark}, key_mark.line});
   }
 }
 

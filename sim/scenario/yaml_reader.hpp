@@ -17,6 +17,8 @@
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
 
+#include "sim/base/closest_name.hpp"
+
 namespace swarmbox::yaml {
 
 /// A node together with its key path ("robots.poses.2") and the best place to point at: the
@@ -39,6 +41,11 @@ class Problems {
 
   void report(const Field& where, const std::string& what) { report(where.mark, where.path, what); }
   void report(const YAML::Mark& mark, const std::string& path, const std::string& what);
+  /// A problem of the file's own text at `mark` (a duplicate key), never an override's, even
+  /// when an override sets the same key.
+  void report_in_text(const YAML::Mark& mark, const std::string& path, const std::string& what) {
+    add_entry(nullptr, mark, path, what);
+  }
   /// Like report, for a problem of the value as a whole (a pose that overlaps another robot):
   /// when an override set the value or any part of it (`--set robots.poses.3.0=1`), that
   /// override is named.
@@ -49,6 +56,11 @@ class Problems {
   void report_override(const std::string& label, const std::string& path, const std::string& what);
   /// A problem of the whole file (no key path), e.g. "expected a map, got a list".
   void report_file(const YAML::Mark& mark, const std::string& what);
+
+  /// Not a problem, but likely a mistake the file should know about (a heading of 90 rad): one
+  /// line located like a problem's, kept apart from them in warnings().
+  void warn(const Field& where, const std::string& what);
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
   std::size_t count() const { return entries_.size(); }
   /// One line per problem: file problems in file order, then override problems.
@@ -80,6 +92,7 @@ class Problems {
   std::string display_name_;
   std::vector<OverrideSource> overrides_;
   std::vector<Entry> entries_;
+  std::vector<std::string> warnings_;
 };
 
 /// Inclusive/exclusive bounds of an accepted number.
@@ -100,10 +113,8 @@ struct Limits {
   std::string describe() const;
 };
 
-/// "did you mean `radius`?" support: the candidate closest to `got` by edit distance, if it is
-/// close enough to be a plausible typo.
-std::optional<std::string_view> closest_name(std::string_view got,
-                                             std::span<const std::string_view> candidates);
+/// "did you mean `radius`?" support (sim/base/closest_name.hpp, shared with the command line).
+using ::swarmbox::closest_name;
 
 /// How a value reads in a message: 5, "eight", nothing, a list of 3 items, 2 numbers, a map.
 std::string describe(const YAML::Node& node);
@@ -177,11 +188,13 @@ class MapReader {
   struct Entry {
     std::string key;
     Field value;
+    int key_line = 0;  ///< 0-based line of the key in the file (an override may move the value)
   };
   Problems& problems_;
   Field map_;
   bool is_map_ = false;
   std::vector<Entry> entries_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace swarmbox::yaml

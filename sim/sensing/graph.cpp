@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <set>
 
 #include "sim/base/errors.hpp"
+#include "sim/base/number_text.hpp"
 
 namespace swarmbox {
 
@@ -169,6 +172,51 @@ GraphReport analyse_graph(const Scenario& scenario) {
   return report;
 }
 
+namespace {
+
+/// Per-edge spacings no formation in the plane can hold: two spacings for one pair, or three
+/// robots whose spacings break the triangle inequality (d_ij > d_ik + d_kj). Reports the first
+/// few.
+std::vector<std::string> spacing_warnings(const Scenario& scenario) {
+  std::vector<std::string> warnings;
+  const double default_spacing = std::sqrt(scenario.controller.c);
+  std::map<std::pair<int, int>, double> spacing;  // (low, high) robot -> distance
+  std::map<int, std::set<int>> neighbours;
+  for (const Edge& edge : scenario.graph.edges) {
+    if (edge.i == edge.j) continue;
+    const double d = std::isnan(edge.spacing) ? default_spacing : edge.spacing;
+    const std::pair<int, int> pair{std::min(edge.i, edge.j), std::max(edge.i, edge.j)};
+    const auto [it, fresh] = spacing.emplace(pair, d);
+    if (!fresh && std::abs(it->second - d) > 1e-9 * std::max(1.0, d) && warnings.size() < 5)
+      warnings.push_back("graph.edges: robots " + std::to_string(pair.first) + " and " +
+                         std::to_string(pair.second) + " are given two spacings, " +
+                         number_text(it->second) + " m and " + number_text(d) +
+                         " m: no formation holds both");
+    neighbours[pair.first].insert(pair.second);
+    neighbours[pair.second].insert(pair.first);
+  }
+  auto distance = [&](int a, int b) { return spacing.at({std::min(a, b), std::max(a, b)}); };
+  for (const auto& [pair, d_ab] : spacing) {
+    const auto [a, b] = pair;
+    for (const int k : neighbours[a]) {
+      if (k <= b || !neighbours[b].count(k) || warnings.size() >= 5) continue;
+      const double sides[3] = {d_ab, distance(a, k), distance(b, k)};
+      const double longest = std::max({sides[0], sides[1], sides[2]});
+      const double others = sides[0] + sides[1] + sides[2] - longest;
+      if (longest > others * (1.0 + 1e-9))
+        warnings.push_back("graph.edges: the spacings of robots " + std::to_string(a) + ", " +
+                           std::to_string(b) + " and " + std::to_string(k) + " (" +
+                           number_text(sides[0]) + ", " + number_text(sides[1]) + " and " +
+                           number_text(sides[2]) +
+                           " m) break the triangle inequality: no formation in the plane holds "
+                           "them, so the robots will settle in a compromise shape");
+    }
+  }
+  return warnings;
+}
+
+}  // namespace
+
 std::vector<std::string> feasibility_warnings(const Scenario& scenario, const GraphReport& report) {
   std::vector<std::string> warnings;
   const int n = scenario.robot_count();
@@ -195,6 +243,8 @@ std::vector<std::string> feasibility_warnings(const Scenario& scenario, const Gr
                        law.name +
                        " will settle in a frustrated shape; use a ring or explicit edges "
                        "(docs/reproduction.md #4)");
+  if (one_spacing && scenario.graph.kind == GraphKind::edges)
+    for (std::string& warning : spacing_warnings(scenario)) warnings.push_back(std::move(warning));
   return warnings;
 }
 

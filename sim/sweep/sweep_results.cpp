@@ -1,6 +1,7 @@
 #include "sim/sweep/sweep_results.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -8,11 +9,20 @@
 #include "sim/base/atomic_file.hpp"
 #include "sim/base/csv.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/message_text.hpp"
 #include "sim/base/number_text.hpp"
 
 namespace swarmbox {
 
 namespace {
+
+/// A whole field that is a finite number in from_chars' syntax (no spaces, no "nan").
+bool parse_finite(const std::string& text) {
+  double value = 0.0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  return result.ec == std::errc() && result.ptr == text.data() + text.size() &&
+         std::isfinite(value);
+}
 
 std::string format_wall(double seconds) {
   return shortest_number(std::round(seconds * 1e6) / 1e6);
@@ -75,7 +85,12 @@ std::vector<ResultRow> read_results(const std::string& path, const SweepPlan& pl
   if (!in) throw InputError(path + ": cannot open");
   const auto header = results_header(plan);
   CsvReader csv(in);
-  if (csv.next() != CsvReader::Status::record) return {};  // empty, or the header itself torn
+  // The header is written whole (atomically) before any run starts, so a file without one is
+  // damaged, not a sweep with no rows yet.
+  if (csv.next() != CsvReader::Status::record)
+    throw InputError(path + ":1: no whole header line (the file is empty or cut off; a sweep " +
+                     "writes its header before any run): the file is damaged; remove it and " +
+                     "run the sweep again");
   if (!std::equal(csv.fields().begin(), csv.fields().end(), header.begin(), header.end()))
     throw InputError(path + ":1: the header does not match this sweep's plan (expected " +
                      csv_record(header) + ")");
@@ -86,10 +101,19 @@ std::vector<ResultRow> read_results(const std::string& path, const SweepPlan& pl
   std::map<std::string, std::size_t> seen;
   std::vector<ResultRow> rows;
   std::size_t record_number = 1;
-  // A torn last record is a run cut off while its row was being written: not a row.
-  while (csv.next() == CsvReader::Status::record) {
+  // A torn last record is a run cut off while its row was being written: not a row. But rows
+  // never span lines (error texts are one line), so a record that does is a quote never closed,
+  // which swallowed the rows after it: damage, not a tear.
+  for (CsvReader::Status read; (read = csv.next()) != CsvReader::Status::end;) {
     ++record_number;
-    const std::string where = path + ": record " + std::to_string(record_number);
+    const std::string where =
+        path + ":" + std::to_string(csv.line()) + ": record " + std::to_string(record_number);
+    const bool spans_lines = std::any_of(csv.fields().begin(), csv.fields().end(),
+                                         [](std::string_view f) { return f.find('\n') != f.npos; });
+    if (spans_lines)
+      throw InputError(where + ": a quoted field that is never closed (or holds a line end) " +
+                       "runs over the following lines: the file is damaged");
+    if (read == CsvReader::Status::torn) break;
     const std::vector<std::string> fields(csv.fields().begin(), csv.fields().end());
     if (fields.size() == 1 && fields.front().empty()) continue;  // blank line
     if (fields.size() != header.size())
@@ -107,11 +131,22 @@ std::vector<ResultRow> read_results(const std::string& path, const SweepPlan& pl
     const std::string status = *field++;
     row.error = *field++;
     if (status != "ok" && status != "error")
-      throw InputError(where + ": status must be ok or error, got \"" + status + "\"");
+      throw InputError(where + ": status must be ok or error, got " + quoted_text(status));
+    // What --merge copies and the summary averages must be numbers: a "nan" or a stray byte is
+    // damage, not a metric.
+    const auto names = metric_names();
+    for (std::size_t m = 0; m < metric_count; ++m)
+      if (!row.metrics[m].empty() && !parse_finite(row.metrics[m]))
+        throw InputError(where + ": " + names[m] + ": expected a finite number or nothing, got " +
+                         quoted_text(row.metrics[m]));
+    if (!parse_finite(row.wall_seconds))
+      throw InputError(where + ": wall_seconds: expected a finite number, got " +
+                       quoted_text(row.wall_seconds));
     row.ok = status == "ok";
     const auto run = by_id.find(row.run_id);
     if (run == by_id.end())
-      throw InputError(where + ": run id \"" + row.run_id + "\" is not in this sweep's plan");
+      throw InputError(where + ": run id " + quoted_text(row.run_id) +
+                       " is not in this sweep's plan");
     if (row.values != run->second->values || row.seed != std::to_string(run->second->seed))
       throw InputError(where + ": run " + row.run_id +
                        " has other swept values or seed than this sweep's plan");

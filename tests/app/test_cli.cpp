@@ -191,6 +191,87 @@ TEST(CliRun, DefaultOutputFolderIsOutSlashScenarioNameInTheWorkingFolder) {
       fs::is_regular_file(folder.path() / "out" / "fig3-formation-travel" / "trajectory.csv"));
 }
 
+TEST(CliRun, DefaultFoldersOfDifferentNamesNeverCollide) {
+  // ' ', '~' and '*' all became out/_, and 'a b' and 'a|b' both out/a_b, so runs overwrote
+  // each other; sweep folders were not sanitised at all.
+  TempFolder folder("names");
+  const std::vector<std::pair<std::string, std::string>> names = {
+      {"a b", "a%20b"},
+      {"a|b", "a%7Cb"},
+      {"a_b", "a_b"},
+      {"~", "%7E"},
+      {"*", "%2A"},
+      {".x", "%2Ex"},
+      {"x;$(touch P)", "x%3B%24%28touch%20P%29"}};
+  for (const auto& [name, folder_name] : names) {
+    // In single quotes: a --set value is YAML, where ~ is null and * an alias.
+    run_ok(folder.path(), {"paper/fig3", "--set", "name='" + name + "'", "--set", "duration=0.2",
+                           "--no-png", "-q"});
+    EXPECT_EQ(json_token(summary_of(folder.path() / "out" / folder_name), "scenario"),
+              nlohmann::json(name).dump())
+        << name;
+  }
+  EXPECT_FALSE(fs::exists(folder.path() / "P"));
+  const CliResult sweep = run_cli({"sweep", "paper/fig3", "--set", "name=x;$(touch P)", "--set",
+                                   "duration=0.2", "--param", "controller.c=4", "-q"},
+                                  folder.path());
+  EXPECT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_TRUE(fs::exists(folder.path() / "out" / "sweep-x%3B%24%28touch%20P%29" / "results.csv"));
+  EXPECT_FALSE(fs::exists(folder.path() / "P"));
+}
+
+TEST(CliRun, AWholeNumberAngleWithoutUnitIsWarnedAsLikelyDegrees) {
+  TempFolder folder("degrees");
+  const CliResult result =
+      run_ok(folder.path(), {"paper/fig3", "--set", "robots.poses.0.2=90", "--set", "duration=0.2",
+                             "-o", "o", "--no-png", "-q"});
+  EXPECT_NE(result.err.find("--set robots.poses.0.2=90: robots.poses.0.2: warning: an angle of "
+                            "90 rad (more than a full turn) looks like degrees; write \"90deg\""),
+            std::string::npos)
+      << result.err;
+  // Radians in range and degrees with their unit say nothing.
+  for (const char* quiet : {"robots.poses.0.2=1.5", "robots.poses.0.2=90deg"})
+    EXPECT_EQ(run_ok(folder.path(), {"paper/fig3", "--set", quiet, "--set", "duration=0.2", "-o",
+                                     "o", "--no-png", "-q"})
+                  .err,
+              "")
+        << quiet;
+}
+
+TEST(CliRun, AnOverBudgetRunIsRefusedBeforeItStartsUnlessAllowed) {
+  // 2 robots, 1e6 s recorded every step: it reserved 16 GB and wrote CSV at 100 MB/s.
+  TempFolder folder("budget");
+  write_text(folder.path() / "big.yaml",
+             "name: big\nduration: 1e6\ndt: 0.01\nphysics: kinematic\nrecord: {every: 0.01}\n"
+             "robots:\n  poses: [[0, 0, 0], [3, 0, 0]]\ngraph: complete\n");
+  const CliResult refused = run_cli({"run", "big.yaml", "-o", "out"}, folder.path());
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  ASSERT_FALSE(refused.err_lines().empty());
+  for (const std::string& line : refused.err_lines())
+    EXPECT_EQ(line.rfind("big.yaml: over the resource budget: ", 0), 0u) << line;
+  EXPECT_NE(refused.err.find("needs about 16 GB of memory for its recording (1e+08 samples"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("--allow-large"), std::string::npos);
+  EXPECT_FALSE(fs::exists(folder.path() / "out"));
+  // check says the same, and with --allow-large reports the estimate as ok.
+  const CliResult check = run_cli({"check", "big.yaml"}, folder.path());
+  EXPECT_EQ(check.exit_code, 2);
+  EXPECT_EQ(check.err, refused.err);
+  const CliResult allowed = run_cli({"check", "big.yaml", "--allow-large"}, folder.path());
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
+  EXPECT_NE(allowed.out.find("  budget: 2e+08 robot-steps, 1e+08 samples, recording 16 GB in "
+                             "memory, trajectory.csv about 20 GB (--allow-large: not limited)"),
+            std::string::npos)
+      << allowed.out;
+  // A sweep is refused before its first run, naming the grid point.
+  const CliResult sweep = run_cli(
+      {"sweep", "big.yaml", "--param", "duration=1,1e6", "-o", "sweep", "-q"}, folder.path());
+  EXPECT_EQ(sweep.exit_code, 2) << sweep.err;
+  EXPECT_EQ(sweep.err.rfind("run r0001: big.yaml: over the resource budget", 0), 0u) << sweep.err;
+  EXPECT_FALSE(fs::exists(folder.path() / "sweep"));
+}
+
 TEST(CliRun, PhysicsFlagOverridesTheFile) {
   TempFolder folder("physics_flag");
   run_ok(folder.path(), {"paper/fig3", "-o", "o", "--physics", "box2d", "--set", "duration=0.5",
@@ -339,6 +420,24 @@ TEST(CliCheck, ReportsAGraphThatBreaksAssumptionOne) {
       {"check", "paper/fig3", "--set", "graph.edges=[[0, 1], [1, 2], [2, 3]]"}, folder.path());
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("balanced no, strongly connected no"), std::string::npos) << result.out;
+}
+
+TEST(CliCheck, ReportsPerEdgeSpacingsThatBreakTheTriangleInequality) {
+  TempFolder folder("check_triangle");
+  const CliResult result =
+      run_cli({"check", "paper/fig3", "--set", "controller={law: formation, c: 4}", "--set",
+               "graph.edges=[[0, 1, 1], [1, 0, 1], [1, 2, 1], [2, 1, 1], [2, 0, 5], [0, 2, 5]]"},
+              folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("warning: graph.edges: the spacings of robots 0, 1 and 2 (1, 5 and 1 "
+                            "m) break the triangle inequality"),
+            std::string::npos)
+      << result.err;
+  const CliResult fine =
+      run_cli({"check", "paper/fig3", "--set", "controller={law: formation, c: 4}", "--set",
+               "graph.edges=[[0, 1, 3], [1, 2, 4], [2, 0, 5]]"},
+              folder.path());
+  EXPECT_EQ(fine.err.find("triangle"), std::string::npos) << fine.err;
 }
 
 // ---------------------------------------------------------------- render and list

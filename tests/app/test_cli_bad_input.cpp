@@ -251,6 +251,65 @@ std::vector<BadInput> bad_inputs() {
        {"emptyrun", "trajectory.csv"},
        ""},
       {"render_bad_width", "", false, {"render", "emptyrun", "--width", "5"}, {"--width"}, ""},
+      // Typos on the command line are corrected the way the loader corrects keys.
+      {"option_typo",
+       kValid,
+       true,
+       with({"--plot"}),
+       {"unknown option --plot", "did you mean --plots?", "swarmbox run --help"},
+       "^swarmbox: run: "},
+      {"option_typo_with_value",
+       kValid,
+       true,
+       with({"--physic", "box2d"}),
+       {"unknown option --physic", "did you mean --physics?"},
+       "^swarmbox: run: "},
+      {"shipped_name_typo",
+       "",
+       false,
+       {"run", "paper/fig33"},
+       {"paper/fig33", "did you mean paper/fig3?"},
+       ""},
+      {"sweep_plot_typo",
+       kValid,
+       true,
+       {"sweep", "bad.yaml", "--plot", "formation_eror", "-o", "out"},
+       {"--plot formation_eror: not a metric, did you mean formation_error?"},
+       ""},
+      {"sweep_param_key_typo",
+       kValid,
+       true,
+       {"sweep", "bad.yaml", "--param", "controler.c=4,8", "-o", "out"},
+       {"--param controler.c=4,8: controler: unknown key", "did you mean `controller`?"},
+       "^--param "},
+      {"command_typo", "", false, {"rn"}, {"unknown command `rn`", "did you mean `run`?"}, ""},
+      // A duplicate key is the file's mistake, even when a --set gives the same key.
+      {"duplicate_key_with_set",
+       kValid + "duration: 2.0\n",
+       true,
+       with({"--set", "duration=1"}),
+       {"duration: duplicate key (first given on line 2)"},
+       R"(^bad\.yaml:14:1: duration: duplicate key)"},
+      // Names: bounded (the folder name must fit), and what they echo bounded too.
+      {"name_too_long",
+       replaced("name: t", "name: " + std::string(300, 'a')),
+       true,
+       run,
+       {"expected a name of at most 64 bytes", "got 300 bytes", "... (300 bytes)"},
+       R"(^bad\.yaml:1:7: name: )"},
+      {"check_name_too_long",
+       replaced("name: t", "name: " + std::string(300, 'a')),
+       true,
+       {"check", "bad.yaml"},
+       {"at most 64 bytes"},
+       R"(^bad\.yaml:1:7: name: )"},
+      // Input echoed in a message is escaped: a NEL (U+0085) inside a number is not a number.
+      {"next_line_inside_a_number",
+       replaced("  c: 4.0", "  c: \"4\xc2\x85.0\""),
+       true,
+       run,
+       {"got \"4\\xc2\\x85.0\""},
+       R"(^bad\.yaml:13:)"},
       {"no_command", "", false, {}, {"command", "swarmbox --help"}, ""},
       {"unknown_command", "", false, {"bogus"}, {"bogus", "run, check"}, ""},
   };
@@ -348,7 +407,8 @@ TEST(CliBadInput, AFullDiskIsARuntimeFailureNamingTheFileAndLeavesNoTemporaryFil
   ASSERT_EQ(result.err_lines().size(), 1u) << result.err;
   EXPECT_EQ(result.err_lines()[0],
             "swarmbox: run failed: cannot write out/trajectory.csv: File too large");
-  EXPECT_EQ(names_in(folder.path() / "out"), std::vector<std::string>{});
+  // No file, and not even the folder the run made for them (nor its lock file).
+  EXPECT_FALSE(fs::exists(folder.path() / "out"));
 }
 
 TEST(CliBadInput, AnOutputFileThatCannotBeReplacedIsARuntimeFailure) {

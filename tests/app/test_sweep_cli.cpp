@@ -1,5 +1,6 @@
 // `swarmbox sweep` end to end: the real binary on paper/fig3 with the kinematic backend.
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -274,6 +275,40 @@ TEST_F(SweepCli, SigintMidSweepLeavesValidFinishedRowsAndResumes) {
   const auto resumed = run_swarmbox(with(sweep, {"--resume"}));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_EQ(by_run(read_results(dir("sigint"))).size(), runs);
+}
+
+TEST_F(SweepCli, ASecondSweepIntoARunningSweepsFolderIsRefusedNamingItsPid) {
+  // Before the lock, a second --resume rewrote results.csv under the running sweep, which went on
+  // appending to the unlinked file and reported every run while a few rows were left on disk.
+  const Strings sweep = long_sweep(dir("locked"));
+  const fs::path err = dir("locked_stderr");
+  const pid_t pid = start_and_wait_for_rows(sweep, dir("locked"), err);
+  struct stat before {};
+  ASSERT_EQ(::stat((dir("locked") / "results.csv").c_str(), &before), 0);
+  const auto second = run_swarmbox(with(sweep, {"--resume"}));
+  EXPECT_EQ(second.exit_code, 2) << second.err;
+  EXPECT_EQ(second.err, dir("locked").string() + ": in use by another swarmbox (pid " +
+                            std::to_string(pid) +
+                            "); wait for it to finish, or choose another output folder\n");
+  const auto merge =
+      run_swarmbox({"sweep", "--merge", dir("s1").string(), "-o", dir("locked").string(), "-q"});
+  EXPECT_EQ(merge.exit_code, 2) << merge.err;
+  struct stat after {};
+  ASSERT_EQ(::stat((dir("locked") / "results.csv").c_str(), &after), 0);
+  EXPECT_EQ(before.st_ino, after.st_ino) << "results.csv was replaced under the running sweep";
+  ::kill(pid, SIGINT);
+  const int code = wait_for(pid, std::chrono::seconds(120));
+  if (code == 0) GTEST_SKIP() << "the sweep finished first (a faster machine)";
+  EXPECT_EQ(code, 130) << read_file(err);
+  // What the first sweep counted is what is on disk, and its lock went with it.
+  const std::string said = read_file(err);
+  const auto at = said.find("interrupted after ");
+  ASSERT_NE(at, std::string::npos) << said;
+  EXPECT_EQ(std::stoul(said.substr(at + 18)), read_results(dir("locked")).rows.size()) << said;
+  EXPECT_FALSE(fs::exists(dir("locked") / ".swarmbox.lock"));
+  const auto merged = run_swarmbox(
+      {"sweep", "--merge", dir("locked").string(), "-o", dir("locked_merged").string(), "-q"});
+  EXPECT_EQ(merged.exit_code, 0) << merged.err;
 }
 
 TEST_F(SweepCli, AFullDiskIsARuntimeFailureNamingResultsCsv) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -17,7 +18,10 @@
 #include "sim/base/atomic_file.hpp"
 #include "sim/base/csv.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/base/folder_lock.hpp"
+#include "sim/base/folder_name.hpp"
 #include "sim/base/json.hpp"
+#include "sim/base/message_text.hpp"
 #include "sim/base/number_text.hpp"
 #include "sim/base/shell_quote.hpp"
 #include "tests/file_size_limit.hpp"
@@ -142,6 +146,95 @@ TEST(AppendFile, AppendsAndReportsAFullDisk) {
 }
 
 // ---------------------------------------------------------------- CSV
+
+// ---------------------------------------------------------------- folder lock
+
+TEST(FolderLock, ASecondWriterIsRefusedNamingTheHoldersPid) {
+  const Folder folder;
+  const std::string dir = folder / "out";
+  std::string refusal;
+  {
+    const FolderLock lock(dir);
+    EXPECT_TRUE(fs::is_directory(dir));
+    EXPECT_EQ(read(dir + "/" + FolderLock::kFileName), std::to_string(::getpid()) + "\n");
+    // flock belongs to the open file, so a second lock in this process is refused like one in
+    // another process.
+    try {
+      const FolderLock second(dir);
+    } catch (const InputError& error) {
+      refusal = error.what();
+    }
+    EXPECT_TRUE(fs::exists(dir + "/" + FolderLock::kFileName)) << "the refusal took it away";
+  }
+  EXPECT_EQ(refusal, dir + ": in use by another swarmbox (pid " + std::to_string(::getpid()) +
+                         "); wait for it to finish, or choose another output folder");
+  // Released: the lock file is gone, and so is the folder the lock made and nothing filled.
+  EXPECT_FALSE(fs::exists(dir));
+  {
+    const FolderLock again(dir);
+    write_file_atomically(dir + "/kept.txt", "x");
+  }
+  EXPECT_EQ(Strings{"kept.txt"}, [&] {
+    Strings names;
+    for (const auto& entry : fs::directory_iterator(dir))
+      names.push_back(entry.path().filename().string());
+    return names;
+  }());
+}
+
+TEST(FolderLock, AStaleLockFileOfADeadProcessBlocksNobody) {
+  const Folder folder;
+  fs::create_directories(folder / "old");
+  write_file_atomically(folder / "old/.swarmbox.lock", "999999\n");  // kill -9 left it
+  EXPECT_NO_THROW(FolderLock{folder / "old"});
+  EXPECT_TRUE(fs::is_directory(folder / "old"));  // it existed before: not the lock's to remove
+  EXPECT_EQ(failure_of([&] { FolderLock{"/proc/swarmbox-no-such/out"}; }).rfind("cannot", 0), 0u);
+}
+
+// ---------------------------------------------------------------- folder names, message text
+
+TEST(FolderName, DifferentNamesNeverShareAFolderAndNoneIsSpecial) {
+  EXPECT_EQ(folder_name("fig3-formation-travel"), "fig3-formation-travel");
+  EXPECT_EQ(folder_name("a b"), "a%20b");
+  EXPECT_EQ(folder_name("a|b"), "a%7Cb");
+  EXPECT_EQ(folder_name("a%20b"), "a%2520b");
+  EXPECT_EQ(folder_name(".."), "%2E.");
+  EXPECT_EQ(folder_name(""), "%");
+  // Injective over every short name of a few awkward bytes.
+  const std::string alphabet = std::string("ab _.%|~*/\0\xff", 12);
+  std::set<std::string> folders;
+  std::size_t names = 0;
+  for (std::size_t n = 0; n <= 3; ++n) {
+    std::vector<std::size_t> digits(n, 0);
+    while (true) {
+      std::string name;
+      for (const std::size_t d : digits) name += alphabet[d];
+      const std::string folder = folder_name(name);
+      EXPECT_TRUE(folders.insert(folder).second) << "two names give " << folder;
+      ++names;
+      EXPECT_EQ(folder.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789-_.%"),
+                std::string::npos)
+          << folder;
+      EXPECT_NE(folder[0], '.');
+      std::size_t k = 0;
+      while (k < n && ++digits[k] == alphabet.size()) digits[k++] = 0;
+      if (k == n) break;
+    }
+  }
+  EXPECT_EQ(folders.size(), names);
+  EXPECT_LE(folder_name(std::string(kMaxNameBytes, '\xff')).size() + 30, 255u);
+}
+
+TEST(MessageText, BoundsAndEscapesWhatItEchoes) {
+  EXPECT_EQ(quoted_text("abc"), "\"abc\"");
+  EXPECT_EQ(quoted_text(std::string("a\0b", 3)), "\"a\\x00b\"");
+  EXPECT_EQ(quoted_text("0.5\xc2\x85"), "\"0.5\\xc2\\x85\"");  // NEL is not a number
+  EXPECT_EQ(quoted_text("say \"hi\"\r\n"), "\"say \\\"hi\\\"\\r\\n\"");
+  const std::string huge(100'000'000, 'x');
+  const std::string shown = shown_text(huge);
+  EXPECT_EQ(shown, std::string(kMaxShownBytes, 'x') + "... (100000000 bytes)");
+}
 
 TEST(Csv, QuotesOnlyFieldsThatNeedIt) {
   EXPECT_EQ(csv_field("plain"), "plain");

@@ -449,6 +449,59 @@ TEST(SweepShard, MergeRejectsDuplicatesAndDifferentPlans) {
   EXPECT_FALSE(fs::exists(temp / "m1"));
 }
 
+/// The message of the InputError `action` throws ("" if none).
+template <class Action>
+std::string input_error_of(Action&& action) {
+  try {
+    action();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(SweepShard, MergeRefusesADamagedShardInsteadOfReadingItAsMissingRows) {
+  TempDir temp;
+  const auto plan = make_sweep_plan(fig3_request());
+  FakeRunner fake;
+  auto shard1 = settings_for(temp / "s1");
+  shard1.shard = Shard{1, 2};
+  run_sweep(plan, shard1, fake.runner());
+  const std::string results = temp / "s1/results.csv";
+  const std::string good = read_file(results);
+  auto damaged = [&](const std::string& text, const std::string& out) {
+    std::ofstream(results, std::ios::binary | std::ios::trunc) << text;
+    return input_error_of([&] { merge_sweeps({temp / "s1"}, temp / out); });
+  };
+  // One unbalanced quote swallowed every row after it: "5 runs have no row yet", exit 0.
+  std::string quote = good;
+  quote.insert(quote.find('\n', quote.find('\n') + 1) + 1 + 3, "\"");
+  EXPECT_NE(damaged(quote, "m_quote").find("never closed"), std::string::npos);
+  // A 0-byte results.csv read as a shard with no rows.
+  EXPECT_NE(damaged("", "m_empty").find(":1: no whole header line"), std::string::npos);
+  // A nan metric copied into the merged results.
+  std::string nan = good;
+  const auto second_line = nan.find('\n') + 1;
+  const auto row_end = nan.find('\n', second_line);
+  std::string row = nan.substr(second_line, row_end - second_line);
+  const auto fourth_comma = [&] {
+    std::size_t at = 0;
+    for (int k = 0; k < 4; ++k) at = row.find(',', at) + 1;
+    return at;
+  }();
+  row.replace(fourth_comma, row.find(',', fourth_comma) - fourth_comma, "nan");
+  nan.replace(second_line, row_end - second_line, row);
+  EXPECT_NE(damaged(nan, "m_nan")
+                .find(": formation_error: expected a finite number or nothing, "
+                      "got \"nan\""),
+            std::string::npos)
+      << row;
+  for (const char* out : {"m_quote", "m_empty", "m_nan"}) EXPECT_FALSE(fs::exists(temp / out));
+  // The undamaged file still merges, and a torn last row (a run cut off) is still no row.
+  std::ofstream(results, std::ios::binary | std::ios::trunc) << good << "r00";
+  EXPECT_EQ(merge_sweeps({temp / "s1"}, temp / "m_good").rows, 6u);
+}
+
 TEST(SweepSummary, AveragesEachGridPointOverSeeds) {
   TempDir temp;
   const auto plan = make_sweep_plan(fig3_request());
