@@ -3,8 +3,9 @@
 #
 # Starts a private one-node Slurm cluster on this machine (no systemd: munged as user munge,
 # slurmctld and slurmd in the foreground, every state file in a temporary folder), submits a
-# 3-shard job array with `sbatch --wait`, merges the shards with `swarmbox sweep --merge`, and
-# compares the merged results.csv run by run with an unsharded sweep. Stops the daemons it
+# 3-shard job array, kills shard 2 mid-run (scancel -s KILL) and resubmits it (every task passes
+# --resume), merges the shards with `swarmbox sweep --merge`, and compares the merged results.csv
+# run by run with an unsharded sweep. Stops the daemons it
 # started, by pid, on every exit. Every wait is bounded.
 #
 #   tests/slurm/run_slurm_test.sh [path/to/swarmbox]
@@ -29,8 +30,11 @@ done
 [ "$(id -u)" -eq 0 ] || skip "needs root (SlurmUser=root, munged started as user munge)"
 [ -x "$exe" ] || fail "no swarmbox binary at $exe"
 
-sweep_args=(paper/fig3 --set physics=kinematic --param controller.c=4,8
-  --param controller.u_d=0.25:0.75:0.25 --seeds 2 -q)
+# 24 runs of 1000 s, 8 per shard: a shard runs for seconds, long enough to be killed mid-run.
+sweep_args=(paper/fig3 --set physics=kinematic --set duration=1000 --param controller.c=4,8
+  --param controller.u_d=0.25:0.75:0.25 --seeds 4 -q)
+total=24
+per_shard=8
 
 work=$(mktemp -d /tmp/swarmbox-slurm.XXXXXX)
 chmod 0711 "$work"  # munged (user munge) must reach its own folder inside
@@ -134,21 +138,40 @@ done
 [ "$state" = idle ] || fail "node $host not idle within 60 s (sinfo says '${state:-nothing}')"
 log "one-node cluster up on $host"
 
-# 3. The same sweep as a 3-task job array, one shard per task.
+# 3. The same sweep as a 3-task job array, one shard per task. Every task passes --resume (as the
+#    README's script does), so a resubmitted task keeps the rows its killed predecessor finished.
 cat >"$work/shard.sbatch" <<EOF
 #!/usr/bin/env bash
 #SBATCH --job-name=swarmbox-sweep
 #SBATCH --cpus-per-task=1
 #SBATCH --time=10
-#SBATCH --output=$work/shard-%a.out
+#SBATCH --output=$work/shard-%a-%j.out
 set -euo pipefail
-exec "$exe" sweep $(printf '%q ' "${sweep_args[@]}") -j 1 \\
+exec "$exe" sweep $(printf '%q ' "${sweep_args[@]}") -j 1 --resume \\
   --shard "\$SLURM_ARRAY_TASK_ID/3" -o "$work/shards/\$SLURM_ARRAY_TASK_ID"
 EOF
-timeout 600 sbatch --wait --array=1-3 --chdir="$work" "$work/shard.sbatch" \
-  || fail "the job array failed or timed out (sbatch --wait)"
-log "job array done"
-
+job=$(timeout 30 sbatch --parsable --array=1-3 --chdir="$work" "$work/shard.sbatch") \
+  || fail "sbatch of the job array failed"
+job=${job%%;*}
+log "job array $job submitted"
+# 3a. Shard 2 is killed mid-run (scancel -s KILL: as abrupt as a lost node) once it has a row.
+rows_of() { if [ -f "$1/results.csv" ]; then echo $(($(wc -l <"$1/results.csv") - 1)); else echo 0; fi; }
+for _ in $(seq 600); do [ "$(rows_of "$work/shards/2")" -ge 1 ] && break; sleep 0.1; done
+[ "$(rows_of "$work/shards/2")" -ge 1 ] || fail "shard 2 wrote no row within 60 s"
+timeout 10 scancel -s KILL "${job}_2" || fail "scancel of shard 2 failed"
+array_running() { [ -n "$(timeout 5 squeue -h -j "$job" -o %i 2>/dev/null)" ]; }
+for _ in $(seq 600); do array_running || break; sleep 0.1; done
+! array_running || fail "job array $job did not end within 60 s"
+killed_rows=$(rows_of "$work/shards/2")
+[ "$killed_rows" -lt "$per_shard" ] \
+  || fail "shard 2 finished ($killed_rows rows) before it was killed: the test proves nothing"
+log "shard 2 killed after $killed_rows of $per_shard runs"
+# 3b. Resubmitted, it runs only its missing runs.
+timeout 300 sbatch --wait --array=2 --chdir="$work" "$work/shard.sbatch" \
+  || fail "the resubmitted shard 2 failed or timed out (sbatch --wait)"
+[ "$(rows_of "$work/shards/2")" -eq "$per_shard" ] \
+  || fail "resubmitted shard 2 has $(rows_of "$work/shards/2") rows, expected $per_shard"
+log "job array done (shard 2 killed and resubmitted with --resume)"
 # 4. Merge, and compare with the unsharded sweep run by run (wall_seconds aside).
 "$exe" sweep --merge "$work/shards/1" "$work/shards/2" "$work/shards/3" -o "$work/merged" -q
 "$exe" sweep "${sweep_args[@]}" -j 2 -o "$work/whole"
@@ -161,8 +184,8 @@ comparable() {  # results.csv without its wall_seconds column, sorted by run id
 comparable "$work/merged" >"$work/merged.rows"
 comparable "$work/whole" >"$work/whole.rows"
 rows=$(wc -l <"$work/merged.rows")
-[ "$rows" -eq 12 ] || fail "merged results.csv has $rows rows, expected 12"
+[ "$rows" -eq "$total" ] || fail "merged results.csv has $rows rows, expected $total"
 ok=$(grep -c ',ok,$' "$work/merged.rows" || true)
-[ "$ok" -eq 12 ] || fail "only $ok of 12 merged rows are ok"
+[ "$ok" -eq "$total" ] || fail "only $ok of $total merged rows are ok"
 diff -u "$work/whole.rows" "$work/merged.rows" || fail "merged shards differ from the unsharded sweep"
-log "PASS: 3 Slurm shards merged = unsharded sweep (12 runs)"
+log "PASS: 3 Slurm shards, one killed mid-run and resubmitted, merged = unsharded sweep ($total runs)"
