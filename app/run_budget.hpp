@@ -13,7 +13,7 @@ namespace swarmbox::app {
 /// The help text of --allow-large, the same for every command.
 inline constexpr const char* kAllowLargeHelp =
     "Run even beyond the resource budget (2e8 robot-steps, 4.29 GB of recording in memory, "
-    "4.29 GB of trajectory.csv); see docs/scenarios.md";
+    "4.29 GB of trajectory.csv); see scenarios/README.md";
 
 /// "<path>: budget: ..." for each limit `scenario` exceeds; empty if within it or `allow_large`.
 inline std::vector<std::string> budget_messages(const Scenario& scenario, const std::string& path,

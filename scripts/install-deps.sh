@@ -4,7 +4,7 @@
 # libswscale-dev and libgif-dev for `render --video`; ffmpeg (ffprobe), chromium, chromium-driver
 # and python3-selenium for the ctests VideoOutputs and ReplayPageInBrowser). Idempotent; needs
 # root (or sudo). Set SWARMBOX_WITH_SLURM=1 to also install the one-node Slurm cluster the sweep-shard
-# test uses.
+# test uses, and SWARMBOX_WITH_FUZZ=1 the clang-14 that scripts/sanitize.sh fuzz builds with.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
   libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev
@@ -12,6 +12,8 @@ packages=(build-essential cmake ninja-build pkg-config
   libavcodec-dev libavformat-dev libswscale-dev libgif-dev
   ffmpeg chromium chromium-driver python3-selenium)
 if [ "${SWARMBOX_WITH_SLURM:-0}" = 1 ]; then packages+=(slurm-wlm munge); fi
+# scripts/sanitize.sh fuzz: clang with libFuzzer and the sanitizer runtimes.
+if [ "${SWARMBOX_WITH_FUZZ:-0}" = 1 ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
