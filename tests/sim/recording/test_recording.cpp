@@ -58,5 +58,52 @@ TEST(TrajectoryCsv, BadFilesNameTheLine) {
   EXPECT_THROW(read_trajectory_csv(write_temp("swarmbox_empty.csv", "").string()), InputError);
 }
 
+/// The message of the InputError reading `text` as a trajectory.csv throws ("" if none).
+std::string refusal_of(const std::string& text) {
+  try {
+    read_trajectory_csv(write_temp("swarmbox_refused.csv", text).string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrajectoryCsv, TimeMustStartNonNegativeAndIncrease) {
+  const std::string header = "t,robot,x,y,theta,u,omega,mode\n";
+  const std::string row = ",0,1,2,3,0,0,formation\n";
+  const std::string at = (std::filesystem::temp_directory_path() / "swarmbox_refused.csv").string();
+  EXPECT_EQ(refusal_of(header + "-0.5" + row), at + ":2: t = -0.5 is negative");
+  EXPECT_EQ(refusal_of(header + "0" + row + "0.1" + row + "0.05" + row),
+            at + ":4: t = 0.05 does not increase (the sample before is at t = "
+                 "0.1)");
+  EXPECT_EQ(refusal_of(header + "0" + row + "0" + row),
+            at + ":3: t = 0 does not increase (the sample before is at t = 0)");
+  EXPECT_EQ(refusal_of(header + "0,0.5,1,2,3,0,0,formation\n"),
+            at + ":2: robot must be a whole number from 0, got 0.5");
+  EXPECT_EQ(refusal_of(header + "0" + row + "0.1" + row), "");
+}
+
+TEST(TrajectoryCsv, CrlfLineEndsReadLikeLf) {
+  std::ostringstream lf;
+  write_trajectory_csv(two_robots(), lf);
+  std::string crlf;
+  for (const char c : lf.str()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const Recording a = read_trajectory_csv(write_temp("swarmbox_lf.csv", lf.str()).string());
+  const Recording b = read_trajectory_csv(write_temp("swarmbox_crlf.csv", crlf).string());
+  EXPECT_EQ(a.time, b.time);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) EXPECT_EQ(a.samples[k].x, b.samples[k].x);
+}
+
+TEST(TrajectoryCsv, MessagesShowInputBoundedAndEscaped) {
+  // A 1 MB header came back whole; a NUL or a NEL (U+0085) inside a number was echoed raw.
+  const std::string message = refusal_of(std::string(1'000'000, 'h') + "\n");
+  EXPECT_LT(message.size(), 300u) << message.substr(0, 300);
+  EXPECT_NE(message.find("(1000000 bytes)"), std::string::npos) << message.substr(0, 300);
+  EXPECT_NE(refusal_of("t,robot,x,y,theta,u,omega,mode\n0,0,1\xc2\x85,2,3,0,0,formation\n")
+                .find("got \"1\\xc2\\x85\""),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace swarmbox
