@@ -311,6 +311,20 @@ TEST_F(SweepCli, ASecondSweepIntoARunningSweepsFolderIsRefusedNamingItsPid) {
   EXPECT_EQ(merged.exit_code, 0) << merged.err;
 }
 
+TEST_F(SweepCli, AnUnwritableFolderIsARuntimeFailureWithTheOsReason) {
+  // It was "internal error: filesystem error", or exit 2 (bad input), for a runtime failure.
+  for (const std::string out : {"/sys/swarmbox_sweep_cli", "/proc/swarmbox_sweep_cli/sub"}) {
+    const auto result = run_swarmbox({"sweep", "paper/fig3", "--set", "physics=kinematic",
+                                      "--param", "controller.c=4", "-q", "-o", out});
+    EXPECT_EQ(result.exit_code, 1) << result.err;
+    EXPECT_EQ(
+        result.err.rfind("swarmbox: sweep failed: cannot create output folder " + out + ": ", 0),
+        0u)
+        << result.err;
+    EXPECT_EQ(result.err.find("internal error"), std::string::npos) << result.err;
+  }
+}
+
 TEST_F(SweepCli, AFullDiskIsARuntimeFailureNamingResultsCsv) {
   // A disk-write failure is exit code 1, as in `run` (sweeps said 2, "bad input", before).
   const Strings sweep = long_sweep(dir("full"));
