@@ -272,6 +272,13 @@ TEST(CliRun, AnOverBudgetRunIsRefusedBeforeItStartsUnlessAllowed) {
   EXPECT_FALSE(fs::exists(folder.path() / "sweep"));
 }
 
+TEST(CliRun, AShippedNameWithoutItsFolderFindsTheOneItNames) {
+  // `run fig3` said "no such file"; it is the one shipped fig3, paper/fig3.
+  TempFolder folder("short_name");
+  run_ok(folder.path(), {"fig3", "--set", "duration=0.2", "-o", "o", "--no-png", "-q"});
+  EXPECT_EQ(json_token(summary_of(folder.path() / "o"), "scenario"), "\"fig3-formation-travel\"");
+}
+
 TEST(CliRun, PhysicsFlagOverridesTheFile) {
   TempFolder folder("physics_flag");
   run_ok(folder.path(), {"paper/fig3", "-o", "o", "--physics", "box2d", "--set", "duration=0.5",
