@@ -26,19 +26,20 @@ configure() {  # configure DIR FLAGS [CMAKE ARGS...]
 start=$(date +%s)
 case "$mode" in
   asan)
-    configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
-    cmake --build build-asan -j "$jobs"
+    # Before the build: gtest_discover_tests runs the test binaries to list their tests.
     export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
     export LSAN_OPTIONS=suppressions=$PWD/.ci/lsan-osmesa.supp:print_suppressions=0
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    cmake --build build-asan -j "$jobs"
     # The Slurm test drives the cluster with the main build's binary; it runs in the main job.
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^SlurmShardedSweep$'
     ;;
   tsan)
+    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     configure build-tsan "-fsanitize=thread"
     targets=(test_sweep test_sweep_cli test_ray_sensor test_box2d swarmbox)
     cmake --build build-tsan -j "$jobs" --target "${targets[@]}"
-    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     build-tsan/tests/sim/sweep/test_sweep
     build-tsan/tests/app/test_sweep_cli
     build-tsan/tests/sim/sensing/test_ray_sensor
