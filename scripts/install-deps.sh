@@ -5,7 +5,7 @@
 # and python3-selenium for the ctests VideoOutputs and ReplayPageInBrowser; python3-dev,
 # python3-pybind11, python3-numpy and python3-pytest for the Python module and its tests). Idempotent; needs
 # root (or sudo). Set SWARMBOX_WITH_SLURM=1 to also install the one-node Slurm cluster the sweep-shard
-# test uses.
+# test uses, and SWARMBOX_WITH_FUZZ=1 the clang-14 that scripts/sanitize.sh fuzz builds with.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
   libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev
@@ -14,6 +14,8 @@ packages=(build-essential cmake ninja-build pkg-config
   ffmpeg chromium chromium-driver python3-selenium
   python3-dev python3-pybind11 python3-pytest python3-numpy)
 if [ "${SWARMBOX_WITH_SLURM:-0}" = 1 ]; then packages+=(slurm-wlm munge); fi
+# scripts/sanitize.sh fuzz: clang with libFuzzer and the sanitizer runtimes.
+if [ "${SWARMBOX_WITH_FUZZ:-0}" = 1 ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
