@@ -81,7 +81,12 @@ void run_command(const RunCommandOptions& options) {
   if (!options.no_png) {
     render::RenderOptions render_options;
     render_options.plots = options.plots;
+    // Figures of a large run take seconds: their own bar (none with -q or off a terminal).
+    ProgressBar figures_bar("figures", options.quiet);
+    if (figures_bar.enabled())
+      render_options.progress = [&figures_bar](double f) { figures_bar.update(f); };
     files += "," + write_figures(dir, scenario, result.metrics, result.recording, render_options);
+    figures_bar.finish();
   }
   if (options.quiet) return;
   const Metrics& m = result.metrics;

@@ -30,10 +30,16 @@ case "$mode" in
     export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
     export LSAN_OPTIONS=suppressions=$PWD/.ci/lsan-osmesa.supp:print_suppressions=0
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    # Without the Python module: Debian's python3 is not built with ASan, so the module cannot be
+    # loaded into it (ASan's runtime must come first); PythonModule runs in the main job.
+    configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined" \
+      -DSWARMBOX_BUILD_PYTHON=OFF
     cmake --build build-asan -j "$jobs"
-    # The Slurm test drives the cluster with the main build's binary; it runs in the main job.
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" -E '^SlurmShardedSweep$'
+    # Run in the main job instead: the Slurm test drives the cluster with the main build's binary;
+    # InstallAndCustomLaw builds examples/custom-law against an install without the sanitizer
+    # flags (a packaging test, not a memory one).
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" \
+      -E '^(SlurmShardedSweep|InstallAndCustomLaw)$'
     ;;
   tsan)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1

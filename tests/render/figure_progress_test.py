@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""ctest FigureProgress: `swarmbox render DIR --plots` draws one progress bar over the figures.
+"""ctest FigureProgress: `swarmbox render DIR --plots` (and `swarmbox run --plots`) draws one progress
+bar over the figures.
 
 On a terminal (script(1) gives the command one) the bar ("figures [####...] 100.0%") is drawn
 while the map and the two time series are written, and the "wrote" lines follow it; under -q
@@ -51,6 +52,16 @@ def main():
                                 capture_output=True)
         check(result.returncode == 0 and b"figures [" not in result.stderr,
               "no bar when stderr is not a terminal")
+        # `run` draws the same bar over the figures it writes after the run's own bar.
+        for quiet in (False, True):
+            out = os.path.join(work, "ran" + ("q" if quiet else ""))
+            command = [swarmbox, "run", "paper/fig2", "-o", out, "--plots"] + (["-q"] if quiet else [])
+            result = subprocess.run(["script", "-qec", shlex.join(command), "/dev/null"],
+                                    capture_output=True)
+            bar = b"figures [" in result.stdout and b"100.0%" in result.stdout
+            check(result.returncode == 0 and os.path.exists(os.path.join(out, "headings.png"))
+                  and bar != quiet,
+                  "run: a progress bar over its figures" + (", none under -q" if quiet else ""))
 
 
 if __name__ == "__main__":
