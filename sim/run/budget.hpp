@@ -1,7 +1,8 @@
 // The resource budget of one run, checked at load time: a run that would take hours, fill the
 // disk or run out of memory is refused before it starts (exit code 2, nothing written) instead of
 // failing hours in. `check` prints the estimate; `--allow-large` (run, sweep, check) lifts the
-// limits for a run that really is meant to be that large. See scenarios/README.md ("Resource budget").
+// limits for a run that really is meant to be that large. See scenarios/README.md ("Resource
+// budget").
 #pragma once
 
 #include <cstdint>
