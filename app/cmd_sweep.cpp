@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -195,41 +194,31 @@ void run_sweep_command(const SweepOptions& options) {
   request.seeds = options.seeds;
   request.base_seed = base.seed;
   const SweepPlan plan = make_sweep_plan(request);
-  // The resource budget of every grid point (seeds do not change a run's size), before any run.
-  if (!options.allow_large) {
-    std::set<std::vector<std::string>> checked;
-    for (const PlannedRun& run : plan.runs) {
-      if (!checked.insert(run.values).second) continue;
-      std::optional<Scenario> point;
-      try {
-        point = load_scenario_file(scenario_file, run.overrides);
-      } catch (const InputError&) {
-        continue;  // a bad value: that run's error row
-      }
+  // Every grid point once, before any run (its seeds differ in nothing these look at): its
+  // resource budget, and whether anything in it draws on the seed. A point whose values are
+  // invalid is skipped: it becomes an error row of the sweep.
+  bool random = false;
+  for (const PlannedRun& run : plan.runs) {
+    if (run.seed_index != 0) continue;
+    std::optional<Scenario> point;
+    try {
+      point = load_scenario_file(scenario_file, run.overrides);
+    } catch (const InputError&) {
+      continue;
+    }
+    random = random || depends_on_seed(*point);
+    const bool budget_done = options.allow_large || problems.size() >= 5;  // 5: enough to show
+    if (!budget_done)
       for (std::string& message : budget_messages(*point, scenario_file, false))
         problems.push_back("run " + run.id + ": " + std::move(message));
-      if (problems.size() >= 5) break;  // enough to show what to change
-    }
-    if (!problems.empty()) throw InputError(problems);
+    if (budget_done && (random || options.seeds <= 1)) break;
   }
-  if (options.seeds > 1) {
-    // Seeds only matter if something draws on them, at some grid point (a point whose values
-    // are invalid becomes an error row of the sweep; it draws on nothing).
-    bool random = false;
-    for (const PlannedRun& run : plan.runs) {
-      if (run.seed_index != 0) continue;
-      try {
-        random = depends_on_seed(load_scenario_file(scenario_file, run.overrides));
-      } catch (const InputError&) {
-      }
-      if (random) break;
-    }
-    if (!random)
-      std::cerr << "sweep: warning: nothing in this scenario is random (no random_disk layout, "
-                   "no noise, no comm.dropout, no ray noise with avoidance), so its "
-                << options.seeds << " seeds give " << options.seeds
-                << " identical runs of each point\n";
-  }
+  if (!problems.empty()) throw InputError(problems);
+  if (options.seeds > 1 && !random)
+    std::cerr << "sweep: warning: nothing in this scenario is random (no random_disk layout, "
+                 "no noise, no comm.dropout, no ray noise with avoidance), so its "
+              << options.seeds << " seeds give " << options.seeds
+              << " identical runs of each point\n";
   std::optional<Shard> shard;
   if (!options.shard.empty()) shard = parse_shard(options.shard);
 
