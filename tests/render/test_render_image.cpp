@@ -17,20 +17,13 @@
 #include "render/render_error.hpp"
 #include "render/time_series.hpp"
 #include "sim/base/errors.hpp"
+#include "test_pixels.hpp"
 #include "test_recordings.hpp"
 
 namespace swarmbox::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-int distance(Colour a, Colour b) {
-  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
-}
-
-Colour pixel_at(const Image& image, Point px) {
-  return image.at(static_cast<int>(std::floor(px.x)), static_cast<int>(std::floor(px.y)));
-}
 
 class RenderImage : public ::testing::Test {
  protected:

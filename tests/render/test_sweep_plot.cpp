@@ -13,19 +13,12 @@
 #include "render/font.hpp"
 #include "render/png.hpp"
 #include "sim/base/errors.hpp"
+#include "test_pixels.hpp"
 
 namespace swarmbox::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-int distance(Colour a, Colour b) {
-  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
-}
-
-Colour pixel_at(const Image& image, Point px) {
-  return image.at(static_cast<int>(std::floor(px.x)), static_cast<int>(std::floor(px.y)));
-}
 
 bool has_label(const DrawList& list, const std::string& text) {
   for (const Label& label : list.labels)
