@@ -18,47 +18,15 @@ per form, how far each run's final positions, turned back by -psi, lie from the 
 Prints one line per psi and a closing count per form; exit 0 whatever the count.
 """
 import argparse
-import json
 import math
 import os
 import random
-import subprocess
 import sys
-import re
 import tempfile
 
+from scene_turns import read_poses_and_theta_d, run, turned_sets
+
 HEADING_LIMIT = 0.05  # rad
-
-
-def read_poses_and_theta_d(scenario_yaml):
-    """Poses and theta_d from a resolved scenario.yaml (angles in radians, one pose per line)."""
-    poses, theta_d, in_poses = [], None, False
-    for line in open(scenario_yaml):
-        stripped = line.strip()
-        if stripped.startswith("poses:"):
-            in_poses = True
-            continue
-        if in_poses:
-            m = re.match(r"- \[([^,]+), ([^,]+), ([^\]]+)\]", stripped)
-            if m:
-                poses.append(tuple(float(v) for v in m.groups()))
-                continue
-            in_poses = False
-        m = re.match(r"theta_d: (\S+)", stripped)
-        if m:
-            theta_d = float(m.group(1))
-    if not poses or theta_d is None:
-        sys.exit(f"frame-rotation: cannot read poses and theta_d from {scenario_yaml}")
-    return poses, theta_d
-
-
-def run(exe, scenario, sets, out):
-    command = [exe, "run", scenario, "--no-png", "-q", "-o", out]
-    for s in sets:
-        command += ["--set", s]
-    subprocess.run(command, check=True)
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)
 
 
 def final_positions(out):
@@ -107,11 +75,7 @@ def main():
             reference[form] = final_positions(out)
         for k, psi in enumerate(angles):
             c, s = math.cos(psi), math.sin(psi)
-            sets = list(base_sets)
-            for i, (x, y, theta) in enumerate(poses):
-                sets += [f"robots.poses.{i}.0={c * x - s * y!r}", f"robots.poses.{i}.1={s * x + c * y!r}",
-                         f"robots.poses.{i}.2={theta + psi!r}"]
-            sets.append(f"controller.theta_d={theta_d + psi!r}")
+            sets = base_sets + turned_sets(poses, theta_d, psi)
             for form in forms:
                 out = os.path.join(work, f"psi{k}-{form}")
                 m = run(exe, args.scenario, sets + ([f"controller.form={form}"] if form else []), out)["metrics"]

@@ -15,51 +15,13 @@ With --rotations K each cell also runs K random turns of the scene (poses and th
 scripts/frame-rotation.py) and prints how many reached. Exit 0 whatever the outcome.
 """
 import argparse
-import json
 import math
 import os
 import random
-import re
-import subprocess
 import sys
 import tempfile
 
-
-def run(exe, scenario, sets, out):
-    command = [exe, "run", scenario, "--no-png", "-q", "-o", out]
-    for s in sets:
-        command += ["--set", s]
-    subprocess.run(command, check=True)
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)["metrics"]
-
-
-def read_poses_and_theta_d(scenario_yaml):
-    poses, theta_d, in_poses = [], None, False
-    for line in open(scenario_yaml):
-        stripped = line.strip()
-        if stripped.startswith("poses:"):
-            in_poses = True
-            continue
-        if in_poses:
-            m = re.match(r"- \[([^,]+), ([^,]+), ([^\]]+)\]", stripped)
-            if m:
-                poses.append(tuple(float(v) for v in m.groups()))
-                continue
-            in_poses = False
-        m = re.match(r"theta_d: (\S+)", stripped)
-        if m:
-            theta_d = float(m.group(1))
-    return poses, theta_d
-
-
-def turned_sets(poses, theta_d, psi):
-    c, s = math.cos(psi), math.sin(psi)
-    sets = []
-    for i, (x, y, theta) in enumerate(poses):
-        sets += [f"robots.poses.{i}.0={c * x - s * y!r}", f"robots.poses.{i}.1={s * x + c * y!r}",
-                 f"robots.poses.{i}.2={theta + psi!r}"]
-    return sets + [f"controller.theta_d={theta_d + psi!r}"]
+from scene_turns import read_poses_and_theta_d, run, turned_sets
 
 
 def main():
@@ -85,7 +47,7 @@ def main():
                     sets = ["physics=box2d", f"robots.model.max_wheel_speed={speed}",
                             f"robots.model.saturation={saturation}", f"controller.form={form}"]
                     sets += args.set
-                    m = run(exe, args.scenario, sets, os.path.join(work, "run"))
+                    m = run(exe, args.scenario, sets, os.path.join(work, "run"))["metrics"]
                     heading = m["heading_error"]
                     line = (f"form = {form:9s} saturation = {saturation:10s} max_wheel_speed = "
                             f"{float(speed):4.1f} m/s  formation_error = {m['formation_error']:.3g} m  "
@@ -95,7 +57,7 @@ def main():
                     if angles:
                         reached = sum(
                             run(exe, args.scenario, sets + turned_sets(poses, theta_d, psi),
-                                os.path.join(work, "turned"))["converged"] for psi in angles)
+                                os.path.join(work, "turned"))["metrics"]["converged"] for psi in angles)
                         line += f"  turned: {reached} of {len(angles)} reached"
                     print(line)
                     sys.stdout.flush()
