@@ -71,15 +71,31 @@ TEST_P(Fuzz, MutatedInputsAreReadOrRefusedWithInputError) {
 }
 
 TEST_P(Fuzz, KeptRegressionInputsAreReadOrRefused) {
+  // The kept inputs of this reader: crash inputs in tests/fuzz/regressions/<target>/ (none kept
+  // yet), and the libFuzzer corpus entries whose first byte picks this target (libfuzzer_main.cpp).
   const Target target = GetParam();
-  const fs::path dir = fs::path(SWARMBOX_SOURCE_DIR) / "tests/fuzz/regressions" / name_of(target);
+  const fs::path source(SWARMBOX_SOURCE_DIR);
+  const auto read = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  };
+  int replayed = 0;
   std::error_code error;
-  if (!fs::is_directory(dir, error)) GTEST_SKIP() << "no kept inputs for " << name_of(target);
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    std::ifstream in(entry.path(), std::ios::binary);
-    const std::string input{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    expect_read_or_refused(target, input, entry.path().filename().string());
+  const fs::path regressions = source / "tests/fuzz/regressions" / name_of(target);
+  if (fs::is_directory(regressions, error))
+    for (const auto& entry : fs::directory_iterator(regressions)) {
+      expect_read_or_refused(target, read(entry.path()), entry.path().filename().string());
+      ++replayed;
+    }
+  for (const auto& entry : fs::directory_iterator(source / "tests/fuzz/corpus/libfuzzer")) {
+    const std::string input = read(entry.path());
+    if (input.empty() ||
+        kTargets[static_cast<unsigned char>(input[0]) % std::size(kTargets)] != target)
+      continue;
+    expect_read_or_refused(target, input.substr(1), entry.path().filename().string());
+    ++replayed;
   }
+  EXPECT_GT(replayed, 0) << "no kept input reaches " << name_of(target);
 }
 
 INSTANTIATE_TEST_SUITE_P(Readers, Fuzz, ::testing::ValuesIn(kTargets),
