@@ -5,7 +5,9 @@
 # slurmctld and slurmd in the foreground, every state file in a temporary folder), submits a
 # 3-shard job array, kills shard 2 mid-run (scancel -s KILL) and resubmits it (every task passes
 # --resume), merges the shards with `swarmbox sweep --merge`, and compares the merged results.csv
-# run by run with an unsharded sweep. Stops the daemons it
+# run by run with an unsharded sweep. Then runs the job script of docs/sweeps.md (the one the
+# README shows) with a shard that fails twice (full disk, then interrupted) and checks that it
+# requeues itself and that its merge equals the same unsharded sweep. Stops the daemons it
 # started, by pid, on every exit. Every wait is bounded.
 #
 #   tests/slurm/run_slurm_test.sh [path/to/swarmbox]
@@ -188,4 +190,83 @@ rows=$(wc -l <"$work/merged.rows")
 ok=$(grep -c ',ok,$' "$work/merged.rows" || true)
 [ "$ok" -eq "$total" ] || fail "only $ok of $total merged rows are ok"
 diff -u "$work/whole.rows" "$work/merged.rows" || fail "merged shards differ from the unsharded sweep"
-log "PASS: 3 Slurm shards, one killed mid-run and resubmitted, merged = unsharded sweep ($total runs)"
+log "3 Slurm shards, one killed mid-run and resubmitted, merged = unsharded sweep ($total runs)"
+
+# 5. The documented job script itself (docs/sweeps.md, the block after "requeues itself:"), run
+#    as written except for the sweep it runs and where it writes. Shard 2's first attempt meets a
+#    full disk (a 1 KB file-size limit: swarmbox exits 1), its second is interrupted after two
+#    rows (SIGINT: exit 130); the script must requeue it both times (scontrol requeue), the third
+#    attempt must resume, and the merge must equal the unsharded sweep. The README shows the same
+#    script: its exit-status handling must be the same lines.
+docs_script() {  # the ```sh block that follows the line ending in "requeues itself:"
+  awk 'found && /^```sh$/ { inside = 1; next } inside && /^```$/ { exit }
+       inside { print } /requeues itself:$/ { found = 1 }' "$1"
+}
+status_lines() { sed -n '/^ *status=\$?$/,/^ *exit "\$status"$/{s/^ *//;p}'; }
+docs_script docs/sweeps.md >"$work/documented.sbatch"
+grep -q 'scontrol requeue' "$work/documented.sbatch" \
+  || fail "no job script with 'scontrol requeue' found in docs/sweeps.md"
+diff <(status_lines <"$work/documented.sbatch") <(status_lines <README.md) >/dev/null \
+  || fail "README.md's job script handles a shard's exit status differently from docs/sweeps.md's"
+# Substitute exact documented strings; a docs change that breaks a substitution fails the test.
+substitute() {
+  grep -qF -- "$1" "$work/requeue.sbatch" || fail "docs/sweeps.md's job script no longer has: $1"
+  FROM="$1" TO="$2" perl -0pi -e 's/\Q$ENV{FROM}\E/$ENV{TO}/g' "$work/requeue.sbatch"
+}
+cp "$work/documented.sbatch" "$work/requeue.sbatch"
+substitute 'swarmbox sweep paper/fig3 --param controller.c=2:16:2 --param controller.u_d=0.1:1:0.1 --seeds 10' \
+  "$(printf '%q ' "$exe" sweep "${sweep_args[@]}")"
+substitute '-j "$SLURM_CPUS_PER_TASK"' '-j 1'
+substitute '/8" --resume' '/3" --resume'
+substitute '"sweeps/fig3/shard-' "\"$work/requeue/shard-"
+substitute 'set -uo pipefail' "set -uo pipefail
+# test only: shard 2's first attempt meets a full disk, its second is interrupted after two rows
+if [ \"\$SLURM_ARRAY_TASK_ID\" -eq 2 ]; then
+  case \"\${SLURM_RESTART_COUNT:-0}\" in
+    0) trap '' XFSZ; ulimit -f 1 ;;
+    1) (out=$work/requeue/shard-2/results.csv
+        for _ in \$(seq 1200); do
+          [ -f \"\$out\" ] && [ \"\$(wc -l <\"\$out\")\" -ge 3 ] && break; sleep 0.05
+        done
+        pkill -INT -f -- '-o $work/requeue/shard-2') & ;;
+  esac
+fi"
+job=$(timeout 30 sbatch --parsable --array=1-3 --cpus-per-task=1 --time=10 --chdir="$work" \
+  --open-mode=append --output="$work/requeue-%a-%j.out" "$work/requeue.sbatch") \
+  || fail "sbatch of the documented script failed"
+job=${job%%;*}
+log "documented job script submitted as array $job"
+restarts() { timeout 5 scontrol show job "${job}_2" 2>/dev/null | grep -o 'Restarts=[0-9]*' | cut -d= -f2; }
+done_rows() { rows_of "$work/requeue/shard-$1"; }
+# Slurm holds a requeued job for about two minutes (its BeginTime) before it may start again; the
+# test lifts that hold each time it sees a requeue, to keep CI short (a user's array just waits).
+released=0
+rows_at_restart=()
+for _ in $(seq 360); do  # bounded: 180 s
+  seen=$(restarts)
+  if [ "${seen:-0}" -gt "$released" ]; then
+    rows_at_restart+=("$(done_rows 2)")
+    timeout 5 scontrol update JobId="${job}_2" StartTime=now >/dev/null 2>&1 && released=$seen
+  fi
+  [ "$(done_rows 1)" -eq "$per_shard" ] && [ "$(done_rows 2)" -eq "$per_shard" ] \
+    && [ "$(done_rows 3)" -eq "$per_shard" ] && ! array_running && break
+  sleep 0.5
+done
+! array_running || fail "documented job array $job did not end within 180 s (shard 2 restarts: $(restarts))"
+[ "$(restarts)" = 2 ] || fail "shard 2 was requeued $(restarts) times, expected twice"
+grep -q 'File too large' "$work"/requeue-2-*.out \
+  || fail "shard 2's first attempt did not fail on the file size limit"
+grep -q 'interrupted after' "$work"/requeue-2-*.out \
+  || fail "shard 2's second attempt was not interrupted"
+[ "${rows_at_restart[1]:-$per_shard}" -ge 1 ] && [ "${rows_at_restart[1]:-$per_shard}" -lt "$per_shard" ] \
+  || fail "shard 2's second attempt stopped after ${rows_at_restart[1]:-?} rows: the resume proves nothing"
+for shard in 1 2 3; do
+  [ "$(done_rows "$shard")" -eq "$per_shard" ] \
+    || fail "shard $shard has $(done_rows "$shard") of $per_shard rows"
+done
+log "documented script: shard 2 requeued itself after a full disk (0 rows) and after an interrupt (${rows_at_restart[1]} rows), then resumed"
+"$exe" sweep --merge "$work"/requeue/shard-{1,2,3} -o "$work/requeue-merged" -q
+comparable "$work/requeue-merged" >"$work/requeue-merged.rows"
+diff -u "$work/whole.rows" "$work/requeue-merged.rows" \
+  || fail "the requeued shards' merge differs from the unsharded sweep"
+log "PASS: both merges (a shard killed and resubmitted; the documented script requeueing a failed shard) = the unsharded sweep ($total runs)"
