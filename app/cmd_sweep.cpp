@@ -21,6 +21,7 @@
 #include "sim/base/folder_lock.hpp"
 #include "sim/base/folder_name.hpp"
 #include "sim/base/message_text.hpp"
+#include "sim/base/number_text.hpp"
 #include "sim/base/shell_quote.hpp"
 #include "sim/sweep/sweep.hpp"
 #include "sim/sweep/sweep_runner.hpp"
@@ -129,6 +130,35 @@ std::string plot_list(const std::vector<std::string>& paths) {
   return list;
 }
 
+/// The pass fractions at the end of a sweep: a table of every grid point when there are at most
+/// 20, otherwise the whole sweep's fractions on one line (sweep_summary.csv has every point).
+void print_pass_fractions(const SweepSummary& summary) {
+  constexpr std::size_t kMaxTablePoints = 20;
+  if (summary.points.size() <= kMaxTablePoints) {
+    std::cerr << "sweep: pass fractions over each point's ok runs (passed = converged and "
+                 "contact-free):\n"
+              << pass_fraction_table(summary);
+    return;
+  }
+  GridPoint all;
+  for (const auto& point : summary.points) {
+    all.runs += point.runs;
+    all.failed += point.failed;
+    all.converged += point.converged;
+    all.contact_free += point.contact_free;
+    all.passed += point.passed;
+  }
+  auto shown = [&](std::size_t count) {
+    const auto fraction = all.fraction(count);
+    return fraction ? shortest_number(std::round(*fraction * 1000.0) / 1000.0) : std::string("-");
+  };
+  std::cerr << "sweep: over all " << all.ok() << " ok runs of " << summary.points.size()
+            << " points: converged " << shown(all.converged) << ", contact-free "
+            << shown(all.contact_free) << ", passed " << shown(all.passed)
+            << " (per point: converged_fraction, contact_free_fraction, passed_fraction in "
+               "sweep_summary.csv)\n";
+}
+
 void run_merge(const SweepOptions& options) {
   const FolderLock lock(options.output);
   const auto outcome = merge_sweeps(options.merge, options.output);
@@ -140,6 +170,7 @@ void run_merge(const SweepOptions& options) {
     const auto plots = write_sweep_plots(options.output, plan, summary, options.plots);
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
+    if (!options.quiet) print_pass_fractions(summary);
   }
   if (!options.quiet) {
     std::cerr << "sweep: merged " << outcome.rows << " of " << outcome.planned << " runs into "
@@ -238,7 +269,7 @@ void run_sweep_command(const SweepOptions& options) {
   std::optional<std::string> save_runs;
   if (options.save_runs) save_runs = (fs::path(settings.dir) / "runs").string();
 
-  const SweepRunner runner = scenario_runner(scenario_file, save_runs);  // warms Box2D up here
+  const SweepRunner runner = scenario_runner(scenario_file, save_runs);  // reads the file once
   ProgressBar bar("sweep", options.quiet);
   settings.progress = [&bar](const SweepProgress& progress) {
     const double total = static_cast<double>(std::max<std::size_t>(progress.total, 1));
@@ -276,6 +307,7 @@ void run_sweep_command(const SweepOptions& options) {
                       "sweep: interrupted after " + std::to_string(progress.done) + " of " +
                           std::to_string(progress.total) + " runs; finished rows are in " +
                           results + ". Resume with:\n  " + resume_command(options, settings.dir));
+  if (!options.quiet) print_pass_fractions(summary);
   if (!options.quiet)
     std::cerr << "sweep: " << progress.total << " runs (" << progress.failed << " failed, "
               << progress.resumed << " resumed) in "

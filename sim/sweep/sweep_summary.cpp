@@ -30,11 +30,25 @@ bool all_numeric(const std::vector<std::string>& values) {
 
 }  // namespace
 
+std::optional<double> GridPoint::fraction(std::size_t count) const {
+  if (ok() == 0) return std::nullopt;
+  return static_cast<double>(count) / static_cast<double>(ok());
+}
+
 SweepSummary summarize_sweep(const SweepPlan& plan, const std::vector<ResultRow>& rows) {
   SweepSummary summary;
   for (const auto& param : plan.request.params) summary.keys.push_back(param.path);
   summary.metric_names = metric_names();
   const std::size_t metric_count = summary.metric_names.size();
+  const std::size_t converged_at = *metric_index("converged");
+  const std::size_t robot_contacts_at = *metric_index("robot_contacts");
+  const std::size_t obstacle_contacts_at = *metric_index("obstacle_contacts");
+  // A pass test on a cell: the metric is present and equal to `wanted`.
+  auto is = [](const ResultRow& row, std::size_t at, double wanted) {
+    if (at >= row.metrics.size()) return false;
+    const auto value = parse_cell(row.metrics[at]);
+    return value && *value == wanted;
+  };
 
   // Grid points in plan order: runs are grouped by their point, seeds innermost.
   std::map<std::vector<std::string>, std::size_t> point_of;
@@ -61,6 +75,11 @@ SweepSummary summarize_sweep(const SweepPlan& plan, const std::vector<ResultRow>
       ++spread.count;
       sums[found->second][m] += *value;
     }
+    const bool converged = is(row, converged_at, 1.0);
+    const bool contact_free = is(row, robot_contacts_at, 0.0) && is(row, obstacle_contacts_at, 0.0);
+    point.converged += converged ? 1 : 0;
+    point.contact_free += contact_free ? 1 : 0;
+    point.passed += converged && contact_free ? 1 : 0;
   }
   for (std::size_t p = 0; p < summary.points.size(); ++p)
     for (std::size_t m = 0; m < metric_count; ++m) {
@@ -74,6 +93,8 @@ std::string sweep_summary_csv(const SweepSummary& summary) {
   std::vector<std::string> header = summary.keys;
   header.emplace_back("runs");
   header.emplace_back("failed");
+  for (const char* name : {"converged_fraction", "contact_free_fraction", "passed_fraction"})
+    header.emplace_back(name);
   for (const auto& name : summary.metric_names)
     for (const char* part : {"_count", "_mean", "_min", "_max"}) header.push_back(name + part);
   std::ostringstream out;
@@ -82,6 +103,10 @@ std::string sweep_summary_csv(const SweepSummary& summary) {
     std::vector<std::string> fields = point.values;
     fields.push_back(std::to_string(point.runs));
     fields.push_back(std::to_string(point.failed));
+    for (const std::size_t count : {point.converged, point.contact_free, point.passed}) {
+      const auto fraction = point.fraction(count);
+      fields.push_back(fraction ? shortest_number(*fraction) : std::string());
+    }
     for (const auto& spread : point.metrics) {
       fields.push_back(std::to_string(spread.count));
       for (double value : {spread.mean, spread.min, spread.max})
@@ -90,6 +115,37 @@ std::string sweep_summary_csv(const SweepSummary& summary) {
     out << csv_record(fields) << '\n';
   }
   return out.str();
+}
+
+std::string pass_fraction_table(const SweepSummary& summary) {
+  std::vector<std::vector<std::string>> lines;
+  std::vector<std::string> header = summary.keys;
+  for (const char* name : {"ok", "converged", "contact_free", "passed"}) header.emplace_back(name);
+  lines.push_back(header);
+  for (const auto& point : summary.points) {
+    std::vector<std::string> line = point.values;
+    line.push_back(std::to_string(point.ok()));
+    for (const std::size_t count : {point.converged, point.contact_free, point.passed}) {
+      const auto fraction = point.fraction(count);
+      // Three decimals are enough for a glance; sweep_summary.csv has the exact value.
+      line.push_back(fraction ? shortest_number(std::round(*fraction * 1000.0) / 1000.0)
+                              : std::string("-"));
+    }
+    lines.push_back(std::move(line));
+  }
+  std::vector<std::size_t> width(header.size(), 0);
+  for (const auto& line : lines)
+    for (std::size_t c = 0; c < line.size(); ++c) width[c] = std::max(width[c], line[c].size());
+  std::string text;
+  for (const auto& line : lines) {
+    std::string out;
+    for (std::size_t c = 0; c < line.size(); ++c) {
+      out += line[c];
+      if (c + 1 < line.size()) out += std::string(width[c] - line[c].size() + 2, ' ');
+    }
+    text += out + '\n';
+  }
+  return text;
 }
 
 std::optional<std::size_t> metric_index(const std::string& metric) {

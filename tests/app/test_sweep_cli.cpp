@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -459,4 +460,82 @@ TEST_F(SweepCli, NoisyRunsDoNotDependOnJobsButOnTheirSeed) {
     errors[table.column(row, "physics")].insert(table.column(row, "formation_error"));
   EXPECT_EQ(errors["kinematic"].size(), 3u);
   EXPECT_EQ(errors["box2d"].size(), 3u);
+}
+
+TEST_F(SweepCli, SummaryPassFractionsAreTheShareOfConvergedAndContactFreeOkRuns) {
+  // Five robots from a random disk close a ring formation; over 8 seeds some runs leave a robot
+  // pair closer than 2 x 0.1 m (a contact) and a short run does not always converge. duration=-1
+  // is an invalid value: that point's runs are error rows, which count for no fraction.
+  const fs::path scenario = temp_root() / "pass_fractions.yaml";
+  std::ofstream(scenario) << "name: pass-fractions\nduration: 8\ndt: 0.02\nseed: 1\n"
+                             "physics: kinematic\nrobots:\n  model: {radius: 0.1}\n"
+                             "  generate: {count: 5, layout: random_disk, radius: 3, "
+                             "min_spacing: 0.9}\ngraph: ring\ncontroller: {law: formation, c: 6}\n";
+  const auto result = run_swarmbox({"sweep", scenario.string(), "--param", "duration=4,8,-1",
+                                    "--seeds", "8", "-j", "2", "-o", dir("fractions").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+
+  // The fractions, computed here from results.csv.
+  const auto results = read_results(dir("fractions"));
+  ASSERT_EQ(results.rows.size(), 24u);
+  struct Counts {
+    int ok = 0, converged = 0, contact_free = 0, passed = 0;
+  };
+  std::map<std::string, Counts> counts;  // duration -> counts
+  for (const auto& row : results.rows) {
+    Counts& c = counts[results.column(row, "duration")];
+    if (results.column(row, "status") != "ok") continue;
+    ++c.ok;
+    const bool converged = results.column(row, "converged") == "1";
+    const bool contact_free = std::stod(results.column(row, "robot_contacts")) == 0.0 &&
+                              std::stod(results.column(row, "obstacle_contacts")) == 0.0;
+    c.converged += converged;
+    c.contact_free += contact_free;
+    c.passed += converged && contact_free;
+  }
+  ASSERT_EQ(counts.size(), 3u);
+  EXPECT_EQ(counts["-1"].ok, 0);
+  // The sweep is only a test of the fractions if they are not all 0 or 1.
+  EXPECT_LT(counts["4"].passed, counts["4"].ok);
+  EXPECT_GT(counts["4"].passed, 0);
+  EXPECT_LT(counts["4"].converged, counts["4"].ok);
+  EXPECT_LT(counts["8"].contact_free, counts["8"].ok);
+
+  std::ifstream in(dir("fractions") / "sweep_summary.csv", std::ios::binary);
+  Table summary;
+  summary.header = swarmbox::read_csv_record(in).value_or(Strings{});
+  while (auto row = swarmbox::read_csv_record(in)) summary.rows.push_back(*row);
+  ASSERT_EQ(summary.rows.size(), 3u);
+  for (const auto& row : summary.rows) {
+    const std::string duration = summary.column(row, "duration");
+    const Counts& c = counts[duration];
+    EXPECT_EQ(summary.column(row, "runs"), "8");
+    EXPECT_EQ(summary.column(row, "failed"), std::to_string(8 - c.ok));
+    const std::pair<const char*, int> columns[] = {{"converged_fraction", c.converged},
+                                                   {"contact_free_fraction", c.contact_free},
+                                                   {"passed_fraction", c.passed}};
+    for (const auto& [name, count] : columns) {
+      const std::string cell = summary.column(row, name);
+      if (c.ok == 0) {
+        EXPECT_EQ(cell, "") << duration << " " << name;
+      } else {
+        ASSERT_FALSE(cell.empty() || cell[0] == '<') << duration << " " << name << ": " << cell;
+        EXPECT_DOUBLE_EQ(std::stod(cell), static_cast<double>(count) / c.ok)
+            << duration << " " << name;
+      }
+    }
+  }
+
+  // The same fractions at the end of the sweep, as a table of the three points.
+  auto shown = [](int count, int ok) {
+    std::ostringstream text;
+    text << std::round(1000.0 * count / ok) / 1000.0;
+    return text.str();
+  };
+  EXPECT_NE(result.err.find("pass fractions over each point's ok runs"), std::string::npos)
+      << result.err;
+  const Counts& four = counts["4"];
+  const std::string line = "\n4         8   " + shown(four.converged, 8);
+  EXPECT_NE(result.err.find(line), std::string::npos) << result.err << "\nwanted:" << line;
+  EXPECT_NE(result.err.find("\n-1        0   -"), std::string::npos) << result.err;
 }

@@ -524,7 +524,93 @@ TEST(SweepSummary, AveragesEachGridPointOverSeeds) {
   physics.params = {parse_param("physics=box2d,kinematic")};
   EXPECT_EQ(sweep_plot_kind(make_sweep_plan(physics)), SweepPlotKind::none);
   const auto csv = sweep_summary_csv(summary);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')).substr(0, 58),
-            "controller.c,controller.u_d,runs,failed,formation_error_co");
+  EXPECT_EQ(csv.rfind("controller.c,controller.u_d,runs,failed,converged_fraction,"
+                      "contact_free_fraction,passed_fraction,formation_error_count,"
+                      "formation_error_mean,",
+                      0),
+            0u)
+      << csv.substr(0, csv.find('\n'));
   EXPECT_FALSE(metric_index("no_such_metric").has_value());
+}
+
+TEST(SweepSummary, PassFractionsCountConvergedAndContactFreeOkRunsPerPoint) {
+  SweepRequest request;
+  request.scenario = "paper/fig3";
+  request.params = {parse_param("controller.u_d=0.25,0.5,0.75")};
+  request.seeds = 4;
+  const auto plan = make_sweep_plan(request);
+  ASSERT_EQ(plan.runs.size(), 12u);
+  // Point 0.25: seeds converged, converged, not, converged (with a robot contact) -> of 4 ok runs
+  // 3 converged, 3 contact-free, 2 passed. Point 0.5: one error row, then converged and
+  // contact-free, converged but touching an obstacle, contact-free but not converged -> of 3 ok
+  // runs 2, 2, 1. Point 0.75: every run an error -> no fractions.
+  struct Spec {
+    bool error;
+    bool converged;
+    std::int64_t robot_contacts;
+    std::int64_t obstacle_contacts;
+  };
+  const Spec specs[12] = {{false, true, 0, 0}, {false, true, 0, 0},  {false, false, 0, 0},
+                          {false, true, 2, 0}, {true, false, 0, 0},  {false, true, 0, 0},
+                          {false, true, 0, 3}, {false, false, 0, 0}, {true, false, 0, 0},
+                          {true, false, 0, 0}, {true, false, 0, 0},  {true, false, 0, 0}};
+  std::vector<ResultRow> rows;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (specs[i].error) {
+      rows.push_back(error_row(plan.runs[i], "broken", 0.0));
+      continue;
+    }
+    Metrics metrics;
+    metrics.converged = specs[i].converged;
+    metrics.robot_contacts = specs[i].robot_contacts;
+    metrics.obstacle_contacts = specs[i].obstacle_contacts;
+    rows.push_back(ok_row(plan.runs[i], metrics, 0.0));
+  }
+  // Rows arrive in finish order: the summary must not care.
+  std::reverse(rows.begin(), rows.end());
+  const auto summary = summarize_sweep(plan, rows);
+  ASSERT_EQ(summary.points.size(), 3u);
+  const auto& first = summary.points[0];
+  EXPECT_EQ(first.ok(), 4u);
+  EXPECT_EQ(first.converged, 3u);
+  EXPECT_EQ(first.contact_free, 3u);
+  EXPECT_EQ(first.passed, 2u);
+  EXPECT_DOUBLE_EQ(*first.fraction(first.passed), 0.5);
+  const auto& second = summary.points[1];
+  EXPECT_EQ(second.ok(), 3u);
+  EXPECT_EQ(second.converged, 2u);
+  EXPECT_EQ(second.contact_free, 2u);
+  EXPECT_EQ(second.passed, 1u);
+  const auto& third = summary.points[2];
+  EXPECT_EQ(third.ok(), 0u);
+  EXPECT_FALSE(third.fraction(third.passed).has_value());
+
+  std::istringstream csv(sweep_summary_csv(summary));
+  const auto header = read_csv_record(csv);
+  ASSERT_TRUE(header.has_value());
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header->begin(), header->end(), name) -
+                                    header->begin());
+  };
+  const std::size_t converged = column("converged_fraction");
+  const std::size_t contact_free = column("contact_free_fraction");
+  const std::size_t passed = column("passed_fraction");
+  ASSERT_LT(passed, header->size());
+  std::vector<Strings> cells;
+  while (auto record = read_csv_record(csv))
+    cells.push_back({(*record)[converged], (*record)[contact_free], (*record)[passed]});
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[0], (Strings{"0.75", "0.75", "0.5"}));
+  EXPECT_EQ(cells[1][2], "0.3333333333333333");
+  EXPECT_EQ(cells[2], (Strings{"", "", ""}));
+
+  const std::string table = pass_fraction_table(summary);
+  EXPECT_EQ(table.substr(0, table.find('\n')),
+            "controller.u_d  ok  converged  contact_free  passed");
+  EXPECT_NE(table.find("\n0.25            4   0.75       0.75          0.5\n"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("\n0.5             3   0.667      0.667         0.333\n"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("\n0.75            0   -          -             -\n"), std::string::npos)
+      << table;
 }
