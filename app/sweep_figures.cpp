@@ -3,6 +3,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
+
+#include "render/font.hpp"
+#include "render/png.hpp"
+#include "render/raster.hpp"
 
 namespace swarmbox::app {
 
@@ -150,15 +155,22 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
     }
     return files;
   }
+  // What render_heatmap_png / render_line_plot_png do, with one font and one GL context for all
+  // the plots (they have one size): making an off-screen context is most of a plot's cost.
+  std::optional<render::Font> font;
+  render::Rasterizer rasterize;
   for (const auto& metric : metrics) {
     const auto index = metric_index(metric);
     if (!index) continue;  // the command line checks --plot
     const std::string path = (std::filesystem::path(dir) / ("plot_" + metric + ".png")).string();
     const std::string title = sweep_plot_title(plan, metric);
-    if (kind == SweepPlotKind::heatmap)
-      render::render_heatmap_png(sweep_heatmap(plan, summary, *index, title), options, path);
-    else
-      render::render_line_plot_png(sweep_line_plot(plan, summary, *index, title), options, path);
+    if (!font) font.emplace(render::find_font(options.font_path));
+    const render::DrawList list =
+        kind == SweepPlotKind::heatmap
+            ? render::build_heatmap(sweep_heatmap(plan, summary, *index, title), options, *font)
+            : render::build_line_plot(sweep_line_plot(plan, summary, *index, title), options,
+                                      *font);
+    render::write_png(rasterize(list, *font, options.supersample), path);
     files.written.push_back(path);
   }
   return files;

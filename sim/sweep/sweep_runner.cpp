@@ -1,7 +1,11 @@
 #include "sim/sweep/sweep_runner.hpp"
 
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
 
+#include "sim/base/errors.hpp"
 #include "sim/run/output.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
@@ -10,8 +14,18 @@ namespace swarmbox {
 
 SweepRunner scenario_runner(const std::string& scenario_file,
                             const std::optional<std::string>& save_runs_dir) {
-  return [scenario_file, save_runs_dir](const PlannedRun& run, const std::atomic<bool>& cancel) {
-    const Scenario scenario = load_scenario_file(scenario_file, run.overrides);
+  // The file is read once, here: every run parses the same text (a file edited while the sweep
+  // runs changes none of its runs), under the file's name, so its messages are those of
+  // load_scenario_file.
+  std::ifstream in(scenario_file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in || std::filesystem::is_directory(scenario_file))
+    load_scenario_file(scenario_file);  // throws the file's own InputError
+  auto shared_text = std::make_shared<const std::string>(text.str());
+  return [scenario_file, shared_text, save_runs_dir](const PlannedRun& run,
+                                                     const std::atomic<bool>& cancel) {
+    const Scenario scenario = load_scenario_text(*shared_text, scenario_file, run.overrides);
     RunOptions options;
     options.cancel = &cancel;
     const RunResult result = run_scenario(scenario, options);

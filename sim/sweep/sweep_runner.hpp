@@ -1,5 +1,5 @@
-// The real SweepRunner: each run loads the scenario file with its overrides and runs it in its
-// own world on the calling worker thread.
+// The real SweepRunner: each run loads the scenario (the file's text, read once when the runner is
+// made) with its overrides and runs it in its own world on the calling worker thread.
 #pragma once
 
 #include <optional>
