@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -21,6 +22,7 @@
 #include "sim/base/folder_lock.hpp"
 #include "sim/base/folder_name.hpp"
 #include "sim/base/message_text.hpp"
+#include "sim/base/number_text.hpp"
 #include "sim/base/shell_quote.hpp"
 #include "sim/sweep/sweep.hpp"
 #include "sim/sweep/sweep_runner.hpp"
@@ -122,11 +124,46 @@ class StopSignals {
   void (*previous_term_)(int) = nullptr;
 };
 
+/// The sweep's plots are drawn on as many threads as its runs were (-j; 0 = all cores).
+unsigned plot_threads(const SweepOptions& options) {
+  return options.jobs > 0 ? static_cast<unsigned>(options.jobs)
+                          : std::max(1u, std::thread::hardware_concurrency());
+}
+
 /// ", plot_formation_error.png, plot_convergence_time.png" for the summary line.
 std::string plot_list(const std::vector<std::string>& paths) {
   std::string list;
   for (const auto& path : paths) list += ", " + fs::path(path).filename().string();
   return list;
+}
+
+/// The pass fractions at the end of a sweep: a table of every grid point when there are at most
+/// 20, otherwise the whole sweep's fractions on one line (sweep_summary.csv has every point).
+void print_pass_fractions(const SweepSummary& summary) {
+  constexpr std::size_t kMaxTablePoints = 20;
+  if (summary.points.size() <= kMaxTablePoints) {
+    std::cerr << "sweep: pass fractions over each point's ok runs (passed = converged and "
+                 "contact-free):\n"
+              << pass_fraction_table(summary);
+    return;
+  }
+  GridPoint all;
+  for (const auto& point : summary.points) {
+    all.runs += point.runs;
+    all.failed += point.failed;
+    all.converged += point.converged;
+    all.contact_free += point.contact_free;
+    all.passed += point.passed;
+  }
+  auto shown = [&](std::size_t count) {
+    const auto fraction = all.fraction(count);
+    return fraction ? shortest_number(std::round(*fraction * 1000.0) / 1000.0) : std::string("-");
+  };
+  std::cerr << "sweep: over all " << all.ok() << " ok runs of " << summary.points.size()
+            << " points: converged " << shown(all.converged) << ", contact-free "
+            << shown(all.contact_free) << ", passed " << shown(all.passed)
+            << " (per point: converged_fraction, contact_free_fraction, passed_fraction in "
+               "sweep_summary.csv)\n";
 }
 
 void run_merge(const SweepOptions& options) {
@@ -137,9 +174,11 @@ void run_merge(const SweepOptions& options) {
     const auto manifest = read_sweep_manifest((fs::path(options.output) / "sweep.json").string());
     const SweepPlan plan = make_sweep_plan(manifest.request);
     const auto summary = summarize_sweep(plan, read_sweep_rows(options.output, plan));
-    const auto plots = write_sweep_plots(options.output, plan, summary, options.plots);
+    const auto plots =
+        write_sweep_plots(options.output, plan, summary, options.plots, {}, plot_threads(options));
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
+    if (!options.quiet) print_pass_fractions(summary);
   }
   if (!options.quiet) {
     std::cerr << "sweep: merged " << outcome.rows << " of " << outcome.planned << " runs into "
@@ -238,7 +277,7 @@ void run_sweep_command(const SweepOptions& options) {
   std::optional<std::string> save_runs;
   if (options.save_runs) save_runs = (fs::path(settings.dir) / "runs").string();
 
-  const SweepRunner runner = scenario_runner(scenario_file, save_runs);  // warms Box2D up here
+  const SweepRunner runner = scenario_runner(scenario_file, save_runs);  // reads the file once
   ProgressBar bar("sweep", options.quiet);
   settings.progress = [&bar](const SweepProgress& progress) {
     const double total = static_cast<double>(std::max<std::size_t>(progress.total, 1));
@@ -264,7 +303,8 @@ void run_sweep_command(const SweepOptions& options) {
   if (shard && shard->count > 1) {
     if (!options.quiet) std::cerr << "sweep: no plots for a shard; --merge draws them\n";
   } else if (!outcome.interrupted) {
-    const auto plots = write_sweep_plots(settings.dir, plan, summary, options.plots);
+    const auto plots =
+        write_sweep_plots(settings.dir, plan, summary, options.plots, {}, plot_threads(options));
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
   }
@@ -276,6 +316,7 @@ void run_sweep_command(const SweepOptions& options) {
                       "sweep: interrupted after " + std::to_string(progress.done) + " of " +
                           std::to_string(progress.total) + " runs; finished rows are in " +
                           results + ". Resume with:\n  " + resume_command(options, settings.dir));
+  if (!options.quiet) print_pass_fractions(summary);
   if (!options.quiet)
     std::cerr << "sweep: " << progress.total << " runs (" << progress.failed << " failed, "
               << progress.resumed << " resumed) in "
