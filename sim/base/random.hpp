@@ -17,6 +17,9 @@ enum class RandomPurpose : std::uint64_t {
   heading_noise = 6,  ///< noise.heading_std: counter step
   wheel_noise = 7,    ///< noise.wheel_std: counter 2 step (left wheel), 2 step + 1 (right)
   comm_dropout = 8,   ///< comm.dropout: counter (step << 32) | neighbour
+  /// obstacles.<k>.generate: the `robot` slot holds the entry index k, counter = draw number
+  /// (sim/scenario/obstacle_field.hpp), so a field never shifts any other draw.
+  obstacle_field = 9,
 };
 
 /// SplitMix64 finaliser: a good 64-bit mixer.

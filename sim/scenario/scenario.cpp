@@ -35,7 +35,7 @@ std::int64_t Scenario::record_stride() const {
 }
 
 bool depends_on_seed(const Scenario& s) {
-  return (s.generate && s.generate->layout == Layout::random_disk) ||
+  return (s.generate && s.generate->layout == Layout::random_disk) || !s.obstacle_fields.empty() ||
          (s.avoidance.enabled && s.sensor.noise_std > 0.0) || s.noise.any() || s.comm.dropout > 0.0;
 }
 

@@ -180,6 +180,25 @@ struct Obstacle {
   std::vector<Eigen::Vector2d> vertices;  ///< polygon: world coordinates, m
 };
 
+/// An `obstacles` entry `generate: {...}`: a field of random obstacles, expanded by the loader
+/// (sim/scenario/obstacle_field.hpp) from (seed, entry, draw counter) into Scenario::obstacles.
+struct ObstacleFieldSpec {
+  int count = 0;  ///< obstacles to place, >= 1
+  /// Shapes to draw from, each equally likely; default all three.
+  std::vector<ObstacleShape> kinds{ObstacleShape::circle, ObstacleShape::box,
+                                   ObstacleShape::polygon};
+  /// Range of a circle's diameter, a box's sides, a polygon's circumscribed diameter, m.
+  double size_min = 0.4;
+  double size_max = 2.5;
+  Eigen::Vector2d region_min{0.0, 0.0};  ///< obstacle centres lie in [region_min, region_max], m
+  Eigen::Vector2d region_max{0.0, 0.0};
+  double clearance = 1.0;  ///< min gap from every robot's start footprint, m
+  double spacing = 0.5;    ///< min gap from every other obstacle placed before it, m
+  int entry = 0;           ///< index of the entry in the file's `obstacles` list
+  /// Filled by the loader: the generated obstacles are Scenario::obstacles[first, first + count).
+  int first = 0;
+};
+
 /// Optional rectangular arena: four static walls around [min, max].
 struct ArenaSpec {
   bool enabled = false;
@@ -237,7 +256,9 @@ struct Scenario {
   SensorSpec sensor;
   NoiseSpec noise;
   CommSpec comm;
-  std::vector<Obstacle> obstacles;
+  std::vector<Obstacle> obstacles;  ///< explicit and generated, in file order
+  /// The `generate` entries that obstacles came from (already expanded into `obstacles`).
+  std::vector<ObstacleFieldSpec> obstacle_fields;
   ArenaSpec arena;
   RecordSpec record;
   MetricsSpec metrics;
@@ -252,9 +273,9 @@ struct Scenario {
   std::int64_t record_stride() const;
 };
 
-/// Whether anything in the run draws on `seed`: a random_disk layout, ray noise (with avoidance
-/// on, the only time rays are cast), `noise`, or `comm.dropout`. If not, every seed gives the
-/// same run (`sweep` says so when --seeds asks for several).
+/// Whether anything in the run draws on `seed`: a random_disk layout, a generated obstacle field,
+/// ray noise (with avoidance on, the only time rays are cast), `noise`, or `comm.dropout`. If not,
+/// every seed gives the same run (`sweep` says so when --seeds asks for several).
 bool depends_on_seed(const Scenario& scenario);
 
 const char* to_string(Physics);

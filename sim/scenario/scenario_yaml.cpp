@@ -27,6 +27,7 @@
 #include "sim/base/folder_name.hpp"
 #include "sim/base/number_text.hpp"
 #include "sim/scenario/layout.hpp"
+#include "sim/scenario/obstacle_field.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
 #include "sim/scenario/yaml_reader.hpp"
 
@@ -82,7 +83,12 @@ constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
                                             "noise_std", "detect_robots", "period"};
 constexpr std::string_view kNoiseKeys[] = {"range_std", "bearing_std", "heading_std", "wheel_std"};
 constexpr std::string_view kCommKeys[] = {"dropout", "delay"};
-constexpr std::string_view kObstacleKeys[] = {"circle", "box", "polygon"};
+constexpr std::string_view kObstacleKeys[] = {"circle", "box", "polygon", "generate"};
+constexpr std::string_view kObstacleFieldKeys[] = {"count",  "kinds",     "size",
+                                                   "region", "clearance", "spacing"};
+constexpr ObstacleShape kShapes[] = {ObstacleShape::circle, ObstacleShape::box,
+                                     ObstacleShape::polygon};
+constexpr double kMinFieldSize = 0.05;  ///< obstacles.N.generate.size lower limit, m
 constexpr std::string_view kCircleKeys[] = {"center", "radius"};
 constexpr std::string_view kBoxKeys[] = {"center", "size", "angle"};
 constexpr std::string_view kArenaKeys[] = {"enabled", "min", "max", "wall_thickness"};
@@ -557,22 +563,111 @@ void read_sensor(const MapReader& m, SensorSpec& sensor) {
   m.number("period", sensor.period, Limits::non_negative(kMaxDuration));
 }
 
-void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bool& ok) {
+/// The `generate: {...}` map of obstacles entry `entry`.
+void read_obstacle_field(const MapReader& m, int entry, ObstacleFieldSpec& spec) {
+  Problems& problems = m.problems();
+  spec.entry = entry;
+  if (!m.is_map()) return;
+  if (const auto count = m.require("count", "the number of obstacles, 1 to 100000"))
+    if (const auto value =
+            yaml::read_integer(problems, *count, 1, static_cast<std::int64_t>(kMaxObstacles)))
+      spec.count = static_cast<int>(*value);
+  if (const auto kinds = m.get("kinds")) {
+    if (!kinds->node.IsSequence() || kinds->node.size() == 0) {
+      problems.report(*kinds, "expected a non-empty list of circle, box, polygon, got " +
+                                  yaml::describe(kinds->node));
+    } else {
+      std::vector<std::string_view> names;
+      for (const ObstacleShape shape : kShapes) names.emplace_back(to_string(shape));
+      std::vector<ObstacleShape> chosen;
+      bool all_read = true;
+      for (const Field& item : yaml::items(*kinds)) {
+        const auto index = yaml::read_choice(problems, item, names);
+        if (!index) {
+          all_read = false;
+          continue;
+        }
+        if (std::find(chosen.begin(), chosen.end(), kShapes[*index]) != chosen.end()) {
+          problems.report(item, std::string(names[*index]) + " is listed twice");
+          all_read = false;
+          continue;
+        }
+        chosen.push_back(kShapes[*index]);
+      }
+      if (all_read) spec.kinds = std::move(chosen);
+    }
+  }
+  if (const auto size = m.get("size")) {
+    if (!size->node.IsSequence() || size->node.size() != 2) {
+      problems.report(*size, "expected [min, max] in m, got " + yaml::describe(size->node));
+    } else {
+      const auto parts = yaml::items(*size);
+      const Limits limits{kMinFieldSize, kMaxLength};
+      const auto lo = yaml::read_number(problems, parts[0], limits);
+      const auto hi = yaml::read_number(problems, parts[1], limits);
+      if (lo && hi && *lo > *hi) {
+        problems.report(
+            *size, "expected min <= max, got [" + number_text(*lo) + ", " + number_text(*hi) + "]");
+      } else if (lo && hi) {
+        spec.size_min = *lo;
+        spec.size_max = *hi;
+      }
+    }
+  }
+  if (const auto region = m.require("region", "[x0, y0, x1, y1]")) {
+    if (!region->node.IsSequence() || region->node.size() != 4) {
+      problems.report(*region,
+                      "expected [x0, y0, x1, y1] in m, got " + yaml::describe(region->node));
+    } else {
+      const auto parts = yaml::items(*region);
+      std::optional<double> v[4];
+      for (std::size_t k = 0; k < 4; ++k)
+        v[k] = yaml::read_number(problems, parts[k], Limits::symmetric(kMaxCoordinate));
+      if (v[0] && v[1] && v[2] && v[3]) {
+        if (!(*v[0] < *v[2] && *v[1] < *v[3]))
+          problems.report(*region,
+                          "expected x0 < x1 and y0 < y1 (a region of positive area), got [" +
+                              number_text(*v[0]) + ", " + number_text(*v[1]) + ", " +
+                              number_text(*v[2]) + ", " + number_text(*v[3]) + "]");
+        spec.region_min = Eigen::Vector2d(*v[0], *v[1]);
+        spec.region_max = Eigen::Vector2d(*v[2], *v[3]);
+      }
+    }
+  }
+  m.number("clearance", spec.clearance, Limits::non_negative(kMaxLength));
+  m.number("spacing", spec.spacing, Limits::non_negative(kMaxLength));
+}
+
+void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bool& ok,
+                   std::optional<ObstacleFieldSpec>& field, int entry) {
   ok = false;
   if (item.node.IsNull()) {
-    problems.report(item, "expected {circle: ...}, {box: ...} or {polygon: ...}, got nothing");
+    problems.report(item,
+                    "expected {circle: ...}, {box: ...}, {polygon: ...} or {generate: ...}, got "
+                    "nothing");
     return;
   }
   const MapReader m(problems, item, kObstacleKeys);
   if (!m.is_map()) return;
-  const int shapes = int{m.has("circle")} + int{m.has("box")} + int{m.has("polygon")};
+  const int shapes =
+      int{m.has("circle")} + int{m.has("box")} + int{m.has("polygon")} + int{m.has("generate")};
   if (shapes != 1) {
     if (shapes > 1)
-      problems.report(item, "expected one shape per obstacle (circle, box or polygon), got " +
-                                std::to_string(shapes));
+      problems.report(item,
+                      "expected one shape per obstacle (circle, box or polygon) or a generate "
+                      "entry, got " +
+                          std::to_string(shapes));
     else if (item.node.size() == 0)
       problems.report(item,
-                      "expected {circle: ...}, {box: ...} or {polygon: ...}, got an empty map");
+                      "expected {circle: ...}, {box: ...}, {polygon: ...} or {generate: ...}, got "
+                      "an empty map");
+    return;
+  }
+  if (const auto generate = m.get("generate")) {
+    const std::size_t before = problems.count();
+    ObstacleFieldSpec spec;
+    read_obstacle_field(MapReader(problems, *generate, kObstacleFieldKeys), entry, spec);
+    if (problems.count() == before) field = std::move(spec);
     return;
   }
   const std::size_t before = problems.count();
@@ -603,7 +698,10 @@ void read_obstacle(Problems& problems, const Field& item, Obstacle& obstacle, bo
   ok = problems.count() == before;
 }
 
-void read_obstacles(Problems& problems, const Field& field, std::vector<Obstacle>& obstacles) {
+/// The `obstacles` list: explicit obstacles into `obstacles` (their entry indices into
+/// `explicit_entries`), generate entries into `fields` (expanded later, expand_obstacle_fields).
+void read_obstacles(Problems& problems, const Field& field, std::vector<Obstacle>& obstacles,
+                    std::vector<int>& explicit_entries, std::vector<ObstacleFieldSpec>& fields) {
   if (field.node.IsNull()) return;
   if (!field.node.IsSequence()) {
     problems.report(field,
@@ -618,12 +716,98 @@ void read_obstacles(Problems& problems, const Field& field, std::vector<Obstacle
     return;
   }
   obstacles.clear();
+  std::size_t total = 0;
+  int entry = 0;
   for (const Field& item : yaml::items(field)) {
     Obstacle obstacle;
     bool ok = false;
-    read_obstacle(problems, item, obstacle, ok);
-    if (ok) obstacles.push_back(std::move(obstacle));
+    std::optional<ObstacleFieldSpec> generator;
+    read_obstacle(problems, item, obstacle, ok, generator, entry);
+    if (ok) {
+      obstacles.push_back(std::move(obstacle));
+      explicit_entries.push_back(entry);
+      ++total;
+    } else if (generator) {
+      total += static_cast<std::size_t>(generator->count);
+      if (total > kMaxObstacles) {
+        problems.report(*lookup(lookup(item, "generate"), "count"),
+                        "expected at most " + std::to_string(kMaxObstacles) +
+                            " obstacles in all, got " + std::to_string(total) + " up to here");
+      } else {
+        fields.push_back(std::move(*generator));
+      }
+    }
+    ++entry;
   }
+}
+
+/// Expands the generate entries of `fields` (entry order) among s.obstacles (the explicit ones,
+/// from entries `explicit_entries`) and the robots' start poses: s.obstacles becomes the whole
+/// list in file order, s.obstacle_fields the fields, `paths` the file path each obstacle came
+/// from ("obstacles.3", "obstacles.1.generate"). A field that cannot be placed is reported at
+/// its generate key; then s.obstacles is left as it was.
+void expand_obstacle_fields(Problems& problems, const std::optional<Field>& list, Scenario& s,
+                            const std::vector<int>& explicit_entries,
+                            std::vector<ObstacleFieldSpec> fields,
+                            std::vector<std::string>& paths) {
+  std::vector<std::vector<Obstacle>> generated;
+  std::vector<Obstacle> existing = s.obstacles;
+  bool all_placed = true;
+  for (const ObstacleFieldSpec& spec : fields) {
+    try {
+      generated.push_back(
+          generate_obstacle_field(spec, existing, s.poses, s.model, s.arena, s.seed));
+      existing.insert(existing.end(), generated.back().begin(), generated.back().end());
+    } catch (const InputError& error) {
+      const auto item = item_at(*list, static_cast<std::size_t>(spec.entry));
+      problems.report(*lookup(item, "generate"), error.what());
+      all_placed = false;
+      generated.emplace_back();
+    }
+  }
+  if (!all_placed) return;
+  std::vector<Obstacle> merged;
+  paths.clear();
+  std::size_t next_explicit = 0;
+  std::size_t next_field = 0;
+  while (next_explicit < explicit_entries.size() || next_field < fields.size()) {
+    const bool take_field =
+        next_field < fields.size() && (next_explicit == explicit_entries.size() ||
+                                       fields[next_field].entry < explicit_entries[next_explicit]);
+    if (take_field) {
+      ObstacleFieldSpec& spec = fields[next_field];
+      spec.first = static_cast<int>(merged.size());
+      for (Obstacle& obstacle : generated[next_field]) {
+        merged.push_back(std::move(obstacle));
+        paths.push_back("obstacles." + std::to_string(spec.entry) + ".generate");
+      }
+      ++next_field;
+    } else {
+      merged.push_back(std::move(s.obstacles[next_explicit]));
+      paths.push_back("obstacles." + std::to_string(explicit_entries[next_explicit]));
+      ++next_explicit;
+    }
+  }
+  s.obstacles = std::move(merged);
+  s.obstacle_fields = std::move(fields);
+}
+
+/// `path` with a leading "obstacles.K" (K an index into the current Scenario::obstacles) put
+/// as the file spells it (`paths`, from expand_obstacle_fields); a generated obstacle is named
+/// by its generate entry.
+std::string file_obstacle_path(const std::string& path, const std::vector<std::string>& paths) {
+  constexpr std::string_view kPrefix = "obstacles.";
+  if (!path.starts_with(kPrefix)) return path;
+  const std::size_t end = path.find('.', kPrefix.size());
+  const std::string index_text = path.substr(
+      kPrefix.size(), end == std::string::npos ? std::string::npos : end - kPrefix.size());
+  std::size_t index = 0;
+  const auto result =
+      std::from_chars(index_text.data(), index_text.data() + index_text.size(), index);
+  if (index_text.empty() || result.ec != std::errc() || index >= paths.size()) return path;
+  const std::string& to = paths[index];
+  if (to.ends_with(".generate")) return to;
+  return to + (end == std::string::npos ? std::string() : path.substr(end));
 }
 
 void read_arena(const MapReader& m, ArenaSpec& arena) {
@@ -680,8 +864,15 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   if (problems.count() == before_placement) {
     robot_count = s.generate ? s.generate->count : s.robot_count();
   }
-  if (const auto obstacles = top.get("obstacles"))
-    read_obstacles(problems, *obstacles, s.obstacles);
+  std::vector<int> explicit_entries;
+  std::vector<ObstacleFieldSpec> obstacle_fields;
+  const auto obstacles_list = top.get("obstacles");
+  if (obstacles_list)
+    read_obstacles(problems, *obstacles_list, s.obstacles, explicit_entries, obstacle_fields);
+  // The file path of each obstacle of s.obstacles, for messages (identity until fields expand).
+  std::vector<std::string> obstacle_paths;
+  for (const int entry : explicit_entries)
+    obstacle_paths.push_back("obstacles." + std::to_string(entry));
   if (const auto arena = top.get("arena"))
     read_arena(MapReader(problems, *arena, kArenaKeys), s.arena);
   const bool placement_ok = problems.count() == before_placement;
@@ -791,7 +982,9 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   const auto report_problems = [&](const std::vector<ScenarioProblem>& found, bool closing) {
     std::optional<Field> last;  // emplaced, never assigned (see field_at)
     for (std::size_t k = 0; k < found.size(); ++k) {
-      const ScenarioProblem& problem = found[k];
+      ScenarioProblem problem = found[k];
+      problem.path = file_obstacle_path(problem.path, obstacle_paths);
+      if (!problem.other.empty()) problem.other = file_obstacle_path(problem.other, obstacle_paths);
       if (closing && last && k + 1 == found.size()) {
         if (problems.set_by_override(last->path))
           problems.report_whole(field_at(top_field, problem.path), problem.what);
@@ -818,6 +1011,10 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
                         error.what());
       }
     }
+    // obstacles' generate entries, clear of the robots' start poses.
+    if (shapes.empty() && !obstacle_fields.empty() && problems.count() == before_checks)
+      expand_obstacle_fields(problems, obstacles_list, s, explicit_entries,
+                             std::move(obstacle_fields), obstacle_paths);
     if (problems.count() == before_checks && s.physics == Physics::box2d) {
       const std::vector<ScenarioProblem> overlaps = start_overlaps(s, scenario_pieces(s));
       const bool closing = !overlaps.empty() && overlaps.back().what.starts_with("... and ");

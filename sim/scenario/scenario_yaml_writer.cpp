@@ -169,7 +169,21 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "  dropout: " << number_text(s.comm.dropout) << "  # per message per control period\n";
   out << "  delay: " << number_text(s.comm.delay) << "  # s\n";
   out << "obstacles:" << (s.obstacles.empty() ? " []" : "") << "\n";
-  for (const Obstacle& o : s.obstacles) {
+  for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
+    for (const ObstacleFieldSpec& f : s.obstacle_fields) {
+      if (f.first != static_cast<int>(k)) continue;
+      out << "  # The next " << f.count << " came from obstacles." << f.entry
+          << ".generate: {count: " << f.count << ", kinds: [";
+      for (std::size_t j = 0; j < f.kinds.size(); ++j)
+        out << (j == 0 ? "" : ", ") << to_string(f.kinds[j]);
+      out << "], size: [" << number_text(f.size_min) << ", " << number_text(f.size_max)
+          << "], region: [" << number_text(f.region_min.x()) << ", "
+          << number_text(f.region_min.y()) << ", " << number_text(f.region_max.x()) << ", "
+          << number_text(f.region_max.y()) << "], clearance: " << number_text(f.clearance)
+          << ", spacing: " << number_text(f.spacing) << "} with seed " << s.seed
+          << ";\n  # they are written out so this file does not depend on the generator.\n";
+    }
+    const Obstacle& o = s.obstacles[k];
     switch (o.shape) {
       case ObstacleShape::circle:
         out << "  - {circle: {center: " << vec2_text(o.center)

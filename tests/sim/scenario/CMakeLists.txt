@@ -1,1 +1,2 @@
 swarmbox_add_test(test_scenario_yaml SOURCES test_scenario_yaml.cpp LIBS swarmbox_scenario yaml-cpp)
+swarmbox_add_test(test_obstacle_field SOURCES test_obstacle_field.cpp LIBS swarmbox_scenario)
