@@ -19,12 +19,18 @@ struct CheckCommandOptions {
   std::vector<std::string> sets;
   std::string physics;  ///< empty = as in each file
   bool allow_large = false;
+  bool print = false;  ///< also print each file's fully resolved scenario.yaml
 };
 
 namespace {
 
 const char* yes_no(bool value) {
   return value ? "yes" : "no";
+}
+
+/// "1 box", "3 boxes", "0 circles".
+std::string counted(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : noun.ends_with("x") ? "es" : "s");
 }
 
 void check_command(const CheckCommandOptions& options) {
@@ -59,6 +65,20 @@ void check_command(const CheckCommandOptions& options) {
           significant_number(estimate.samples, 3).c_str(), byte_text(estimate.memory_bytes).c_str(),
           byte_text(estimate.trajectory_bytes).c_str(),
           options.allow_large ? " (--allow-large: not limited)" : "");
+      for (const ObstacleFieldSpec& field : scenario.obstacle_fields) {
+        int kinds[3] = {0, 0, 0};
+        for (int k = field.first; k < field.first + field.count; ++k)
+          ++kinds[static_cast<int>(scenario.obstacles[static_cast<std::size_t>(k)].shape)];
+        std::printf(
+            "  obstacles.%d.generate: %s (%s, %s, %s) at seed %llu, obstacles.%d to %d of "
+            "the expanded list%s\n",
+            field.entry, counted(field.count, "obstacle").c_str(),
+            counted(kinds[0], "circle").c_str(), counted(kinds[1], "box").c_str(),
+            counted(kinds[2], "polygon").c_str(), static_cast<unsigned long long>(scenario.seed),
+            field.first, field.first + field.count - 1,
+            options.print ? "" : " (--print lists them)");
+      }
+      if (options.print) std::printf("%s", write_scenario_yaml(scenario).c_str());
       for (const std::string& warning : scenario.warnings)
         std::fprintf(stderr, "%s\n", warning.c_str());
       for (const std::string& warning : feasibility_warnings(scenario, report))
@@ -95,6 +115,9 @@ void setup_check(CLI::App& app) {
   check->add_option("--physics", options->physics, "Backend to check for, overriding the files")
       ->check(CLI::IsMember({"box2d", "kinematic"}));
   check->add_flag("--allow-large", options->allow_large, kAllowLargeHelp);
+  check->add_flag("--print", options->print,
+                  "Also print each file's fully resolved scenario (as a run's scenario.yaml, "
+                  "generated poses and obstacles written out)");
   check->callback([options] { check_command(*options); });
 }
 

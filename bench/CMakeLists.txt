@@ -11,3 +11,7 @@ target_link_libraries(swarmbox_box2d_bench PRIVATE swarmbox_run box2d::box2d swa
 # `/usr/bin/time -v` for the peak RSS).
 add_executable(swarmbox_render_bench render_bench.cpp)
 target_link_libraries(swarmbox_render_bench PRIVATE swarmbox_render swarmbox_warnings)
+
+# Obstacle-field generation time: `build/bench/swarmbox_obstacle_field_bench [--repeats N]`.
+add_executable(swarmbox_obstacle_field_bench obstacle_field_bench.cpp)
+target_link_libraries(swarmbox_obstacle_field_bench PRIVATE swarmbox_scenario swarmbox_warnings)

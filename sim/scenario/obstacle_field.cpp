@@ -88,14 +88,18 @@ bool inside_arena(const ArenaSpec& arena, const ConvexPiece& piece) {
           piece.bounds.max.x() <= arena.max.x() && piece.bounds.max.y() <= arena.max.y());
 }
 
-std::string failure_text(const ObstacleFieldSpec& spec, int placed) {
+std::string failure_text(const ObstacleFieldSpec& spec, const ArenaSpec& arena, int placed) {
   return "could not place " + std::to_string(spec.count) + " obstacles of " +
          number_text(spec.size_min) + " to " + number_text(spec.size_max) + " m in region [" +
          number_text(spec.region_min.x()) + ", " + number_text(spec.region_min.y()) + ", " +
          number_text(spec.region_max.x()) + ", " + number_text(spec.region_max.y()) +
          "] with clearance " + number_text(spec.clearance) + " m and spacing " +
-         number_text(spec.spacing) + " m (placed " + std::to_string(placed) +
-         "); lower count or enlarge the region";
+         number_text(spec.spacing) + " m" +
+         (arena.enabled ? " inside the arena [" + number_text(arena.min.x()) + ", " +
+                              number_text(arena.min.y()) + "] to [" + number_text(arena.max.x()) +
+                              ", " + number_text(arena.max.y()) + "]"
+                        : std::string()) +
+         " (placed " + std::to_string(placed) + "); lower count or enlarge the region";
 }
 
 }  // namespace
@@ -176,7 +180,7 @@ std::vector<Obstacle> generate_obstacle_field(const ObstacleFieldSpec& spec,
       placed.push_back(std::move(c.obstacle));
       kept = true;
     }
-    if (!kept) throw InputError(failure_text(spec, static_cast<int>(placed.size())));
+    if (!kept) throw InputError(failure_text(spec, arena, static_cast<int>(placed.size())));
   }
   return placed;
 }

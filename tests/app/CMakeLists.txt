@@ -18,3 +18,7 @@ add_test(NAME SlurmShardedSweep
   COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/run_slurm_test.sh $<TARGET_FILE:swarmbox>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(SlurmShardedSweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The shipped obstacle courses and generated obstacle fields through the real binary.
+swarmbox_add_test(test_courses_cli SOURCES test_courses_cli.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_courses_cli swarmbox)

@@ -272,6 +272,14 @@ TEST(ObstacleField, ImpossibleRequestsNameTheKey) {
                       "(placed 0)");
 }
 
+TEST(ObstacleField, ARegionOutsideTheArenaCannotBeFilled) {
+  expect_single_error(
+      course("{count: 2, region: [20, 20, 30, 30]}", "", "arena: {min: [-5, -5], max: [10, 10]}\n"),
+      "test.yaml:6:15: obstacles.0.generate: could not place 2 obstacles of 0.4 "
+      "to 2.5 m in region [20, 20, 30, 30] with clearance 1 m and spacing 0.5 m "
+      "inside the arena [-5, -5] to [10, 10] (placed 0)");
+}
+
 TEST(ObstacleField, BadKeysAreLocatedWithHints) {
   expect_single_error(course("{count: 3, region: [4, -3, 14, 5], spacng: 1}"),
                       "test.yaml:5:50: obstacles.0.generate.spacng: unknown key, did you mean "

@@ -1,0 +1,26 @@
+# A 12-robot ring (law (11)) through a 10 m wide corridor in an arena, re-forming after it.
+# 12 robots on a circle (robots.generate layout circle, ring graph, spacing 2 m, law (11) in its
+# default invariant form, a 7.7 m wide group) travel along theta_d = 0 through a 10 m wide,
+# 20 m long corridor of two walls (boxes) in a 90 m x 24 m arena, and re-form after it.
+# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`).
+# Measured: with Section V's switch (14) (`avoidance: {}` before a default strategy replaced it)
+# it fails: 67 robot contacts, 1 obstacle contact, not converged (formation error 9.6 m at
+# 120 s). Without the walls (`--set 'obstacles=[]'`) it passes. No other strategy measured yet.
+name: corridor-arena
+duration: 120.0
+dt: 0.01
+seed: 1
+robots:
+  generate: {count: 12, layout: circle, radius: 3.9, center: [0, 0], heading: 0}
+graph: ring
+controller:
+  law: formation_travel
+  spacing: 2.0
+  u_d: 0.5
+  theta_d: 0
+avoidance: {}
+arena: {min: [-15, -12], max: [75, 12]}
+obstacles:                # the corridor: free from y = -5 to 5, x from 15 to 35
+  - {box: {center: [25, 5.5], size: [20, 1]}}
+  - {box: {center: [25, -5.5], size: [20, 1]}}
+record: {every: 0.05}

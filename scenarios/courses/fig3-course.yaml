@@ -1,0 +1,37 @@
+# Obstacle course: the Fig. 3 group (4 robots, ring, law (11)) through a seeded field of 4 obstacles.
+# The four robots of paper/fig3 (ring graph, c = 8, so a 2.83 m square; law (11) in its default
+# invariant form, u_d = 0.5 m/s, theta_d = 45deg) start near their square and travel along
+# theta_d through a seeded field of 4 obstacles, circles, boxes and convex polygons 0.4 to 2.5 m
+# across, placed across their path 6 to 17 m ahead. Each seed is another course:
+#   scripts/course-pass.py build/app/swarmbox courses/fig3-course --seeds 100 -j 2
+# counts a pass as no contact, `converged` at the end and the centroid past the field.
+# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`).
+# Measured: with Section V's switch (14) (`avoidance: {}` before a default strategy replaced it)
+# 6 of seeds 1-100 pass (robot contacts in 91, not converged in 54); without the obstacles
+# (`--set 'obstacles=[]'`) the group passes. No other strategy measured on this file yet.
+name: fig3-course
+duration: 90.0
+dt: 0.01
+seed: 1
+robots:
+  poses:                  # the Fig. 3 square about the origin, slightly out of shape
+    - [-2.0, -1.2, 40deg]
+    - [-0.8, 1.6, 50deg]
+    - [2.0, 1.0, 45deg]
+    - [0.9, -1.4, 35deg]
+graph: ring
+controller:
+  law: formation_travel
+  c: 8.0
+  u_d: 0.5
+  theta_d: 45deg
+avoidance: {}
+obstacles:
+  - generate:
+      count: 4
+      kinds: [circle, box, polygon]
+      size: [0.4, 2.5]
+      region: [4, 4, 12, 12]    # centres within 4 m of the path's centre line y = x
+      clearance: 1.0
+      spacing: 0.5
+record: {every: 0.05}

@@ -1,0 +1,31 @@
+# Obstacle course: a 12-robot ring (law (11)) through a seeded field of 6 obstacles.
+# 12 robots on a circle (robots.generate layout circle, ring graph, spacing 2 m, so a 7.7 m
+# wide group; law (11) in its default invariant form) travel along theta_d = 45deg through a
+# seeded field of 6 circles, boxes and convex polygons 0.4 to 2.5 m across, placed across the
+# path 8 to 24 m ahead. Each seed is another course:
+#   scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 100 -j 2
+# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`).
+# Measured: with Section V's switch (14) (`avoidance: {}` before a default strategy replaced it)
+# 0 of seeds 1-50 pass (robot contacts in all 50, not converged in 19); without the obstacles
+# the group passes. No other strategy measured on this file yet.
+name: ring12-course
+duration: 120.0
+dt: 0.01
+seed: 1
+robots:
+  generate: {count: 12, layout: circle, radius: 3.9, center: [0, 0], heading: 45deg}
+graph: ring
+controller:
+  law: formation_travel
+  spacing: 2.0
+  u_d: 0.5
+  theta_d: 45deg
+avoidance: {}
+obstacles:
+  - generate:
+      count: 6
+      size: [0.4, 2.5]
+      region: [6, 6, 17, 17]    # centres within 5.5 m of the path's centre line y = x
+      clearance: 1.0
+      spacing: 0.5
+record: {every: 0.05}
