@@ -10,8 +10,8 @@ counts a run as passed when all four hold:
     on (cos theta_d, sin theta_d) exceeds that of every obstacle point).
 Prints one line per run and the totals, with how many runs failed each condition.
 
-  scripts/course-pass.py build/app/swarmbox scenarios/courses/fig3_course.yaml --seeds 100 -j 2
-  scripts/course-pass.py build/app/swarmbox courses/ring12 --seeds 20 --set avoidance.r_detection=1
+  scripts/course-pass.py build/app/swarmbox courses/fig3-course --seeds 100 -j 2
+  scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 20 --set avoidance.r_detection=1
 
 Exit 0 whatever the outcome (1 when the sweep itself fails).
 """
