@@ -7,7 +7,8 @@
 # counts a pass as no contact, `converged` at the end and the centroid past the field.
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`).
 # Measured: with Section V's switch (14) (`avoidance: {}` before a default strategy replaced it)
-# 6 of seeds 1-100 pass (robot contacts in 91, not converged in 54); without the obstacles
+# 6 of seeds 1-100 pass (robot contacts in 91, not converged in 54), 5 of the held-out seeds
+# 1001-1100 (`--set seed=1001`); without the obstacles
 # (`--set 'obstacles=[]'`) the group passes. No other strategy measured on this file yet.
 name: fig3-course
 duration: 90.0
