@@ -14,6 +14,7 @@
 
 #include "sim/base/errors.hpp"
 #include "sim/scenario/obstacle_field.hpp"
+#include "sim/scenario/scenario_geometry.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
 
 using namespace swarmbox;
@@ -58,14 +59,15 @@ int main(int argc, char** argv) {
     spec.count = c.count;
     spec.region_min = Eigen::Vector2d(6, -c.side / 2);
     spec.region_max = Eigen::Vector2d(6 + c.side, c.side / 2);
-    const std::vector<Pose> poses{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}};
+    std::vector<ConvexPiece> robots;
+    for (const Pose& pose : {Pose{0, 0, 0}, Pose{2, 0, 0}, Pose{0, 2, 0}, Pose{2, 2, 0}})
+      robots.push_back(robot_footprint(RobotModel{}, pose));
     std::vector<double> generate, load;
     const std::string text = scenario_text(c.count, c.side);
     for (int r = 0; r < repeats; ++r) {
       const auto seed = static_cast<std::uint64_t>(r + 1);
       generate.push_back(milliseconds([&] {
-        const auto field =
-            generate_obstacle_field(spec, {}, poses, RobotModel{}, ArenaSpec{}, seed);
+        const auto field = generate_obstacle_field(spec, {}, robots, ArenaSpec{}, seed);
         if (static_cast<int>(field.size()) != c.count) std::abort();
       }));
       load.push_back(milliseconds([&] {

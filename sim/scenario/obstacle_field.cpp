@@ -11,7 +11,6 @@
 #include "sim/base/random.hpp"
 #include "sim/geometry/geometry.hpp"
 #include "sim/geometry/spatial_grid.hpp"
-#include "sim/scenario/layout.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
 
 namespace swarmbox {
@@ -106,22 +105,19 @@ std::string failure_text(const ObstacleFieldSpec& spec, const ArenaSpec& arena, 
 
 std::vector<Obstacle> generate_obstacle_field(const ObstacleFieldSpec& spec,
                                               const std::vector<Obstacle>& existing,
-                                              const std::vector<Pose>& poses,
-                                              const RobotModel& model, const ArenaSpec& arena,
-                                              std::uint64_t seed) {
+                                              const std::vector<ConvexPiece>& robots,
+                                              const ArenaSpec& arena, std::uint64_t seed) {
   // What a candidate must keep clear of: robots (by footprint), the obstacles given before this
   // entry expands (by convex piece) and the ones it has placed.
-  std::vector<ConvexPiece> robots;
   std::vector<Vector2d> robot_centres;
-  robots.reserve(poses.size());
-  robot_centres.reserve(poses.size());
-  for (const Pose& pose : poses) {
-    robots.push_back(robot_footprint(model, pose));
-    robot_centres.emplace_back(pose.x, pose.y);
+  robot_centres.reserve(robots.size());
+  double robot_reach = 0.0;  // the largest footprint's bounding radius about its centre
+  for (const ConvexPiece& robot : robots) {
+    robot_centres.push_back(robot.center);
+    robot_reach = std::max(robot_reach, robot.radius);
   }
   SpatialGrid robot_grid;
   robot_grid.build(robot_centres);
-  const double robot_reach = robot_bounding_radius(model);
 
   Scenario given;
   given.obstacles = existing;

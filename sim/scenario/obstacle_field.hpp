@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/geometry/geometry.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace swarmbox {
@@ -19,17 +20,17 @@ namespace swarmbox {
 /// - polygon: 5 to 7 vertices on the circle of diameter s, at evenly spaced angles each jittered
 ///   by up to a quarter of the spacing (so convex, with circumscribed diameter s).
 /// A candidate is kept when its gap (sim/geometry's separation, a lower bound of the true gap)
-/// to every robot footprint at `poses` is >= spec.clearance, to every obstacle of `existing`
-/// and every one placed before it is >= spec.spacing, and (with an arena) it lies inside the
-/// arena. After kFieldAttemptsPerObstacle rejected candidates in a row it gives up and throws
-/// InputError (one message, no file position): "could not place 40 obstacles of 0.4 to 2.5 m in
-/// region [...] with clearance 1 m and spacing 0.5 m (placed 17); lower count or enlarge the
-/// region". `existing` must be free of shape_problems.
+/// to every robot footprint of `robots` (robot_footprint at each start pose) is >=
+/// spec.clearance, to every obstacle of `existing` and every one placed before it is >=
+/// spec.spacing, and (with an arena) it lies inside the arena. After kFieldAttemptsPerObstacle
+/// rejected candidates in a row it gives up and throws InputError (one message, no file
+/// position): "could not place 40 obstacles of 0.4 to 2.5 m in region [...] with clearance 1 m
+/// and spacing 0.5 m (placed 17); lower count or enlarge the region". `existing` must be free of
+/// shape_problems.
 std::vector<Obstacle> generate_obstacle_field(const ObstacleFieldSpec& spec,
                                               const std::vector<Obstacle>& existing,
-                                              const std::vector<Pose>& poses,
-                                              const RobotModel& model, const ArenaSpec& arena,
-                                              std::uint64_t seed);
+                                              const std::vector<ConvexPiece>& robots,
+                                              const ArenaSpec& arena, std::uint64_t seed);
 
 /// Rejected candidates in a row before generate_obstacle_field gives up.
 inline constexpr int kFieldAttemptsPerObstacle = 2000;

@@ -752,11 +752,13 @@ void expand_obstacle_fields(Problems& problems, const std::optional<Field>& list
                             std::vector<std::string>& paths) {
   std::vector<std::vector<Obstacle>> generated;
   std::vector<Obstacle> existing = s.obstacles;
+  std::vector<ConvexPiece> robots;
+  robots.reserve(s.poses.size());
+  for (const Pose& pose : s.poses) robots.push_back(robot_footprint(s.model, pose));
   bool all_placed = true;
   for (const ObstacleFieldSpec& spec : fields) {
     try {
-      generated.push_back(
-          generate_obstacle_field(spec, existing, s.poses, s.model, s.arena, s.seed));
+      generated.push_back(generate_obstacle_field(spec, existing, robots, s.arena, s.seed));
       existing.insert(existing.end(), generated.back().begin(), generated.back().end());
     } catch (const InputError& error) {
       const auto item = item_at(*list, static_cast<std::size_t>(spec.entry));

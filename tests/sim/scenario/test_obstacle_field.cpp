@@ -366,14 +366,16 @@ TEST(ObstacleField, GeneratorIsAPureFunctionOfItsInputs) {
   spec.entry = 3;
   const std::vector<Pose> poses{{-2, 0, 0}, {30, 30, 0}};
   const RobotModel model;
+  const std::vector<ConvexPiece> robots{robot_footprint(model, poses[0]),
+                                        robot_footprint(model, poses[1])};
   const ArenaSpec arena;
-  const auto a = generate_obstacle_field(spec, {}, poses, model, arena, 5);
-  const auto b = generate_obstacle_field(spec, {}, poses, model, arena, 5);
+  const auto a = generate_obstacle_field(spec, {}, robots, arena, 5);
+  const auto b = generate_obstacle_field(spec, {}, robots, arena, 5);
   ASSERT_EQ(a.size(), 100u);
   EXPECT_TRUE(same(a, b));
   // The entry index is part of the stream: another entry, another field.
   spec.entry = 4;
-  EXPECT_FALSE(same(generate_obstacle_field(spec, {}, poses, model, arena, 5), a));
+  EXPECT_FALSE(same(generate_obstacle_field(spec, {}, robots, arena, 5), a));
   // Every generated obstacle can be built (what the world builders assert).
   Scenario s;
   s.poses = poses;
