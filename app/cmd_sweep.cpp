@@ -255,7 +255,8 @@ void run_sweep_command(const SweepOptions& options) {
   if (!problems.empty()) throw InputError(problems);
   if (options.seeds > 1 && !random)
     std::cerr << "sweep: warning: nothing in this scenario is random (no random_disk layout, "
-                 "no noise, no comm.dropout, no ray noise with avoidance), so its "
+                 "no generated obstacles, no noise, no comm.dropout, no ray noise with "
+                 "avoidance), so its "
               << options.seeds << " seeds give " << options.seeds
               << " identical runs of each point\n";
   std::optional<Shard> shard;

@@ -419,7 +419,8 @@ TEST_F(SweepCli, SeedsOfAScenarioWithNothingRandomGetAWarning) {
       run_swarmbox({"sweep", "paper/fig3", "--set", "duration=2", "--param", "controller.u_d=0.5",
                     "--seeds", "2", "-q", "-o", dir("seeds_fixed").string()});
   ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
-  EXPECT_NE(fixed.err.find(warning + " (no random_disk layout, no noise, no comm.dropout, no ray "
+  EXPECT_NE(fixed.err.find(warning + " (no random_disk layout, no generated obstacles, no noise, "
+                                     "no comm.dropout, no ray "
                                      "noise with avoidance), so its 2 seeds give 2 identical runs"),
             std::string::npos)
       << fixed.err;
