@@ -37,6 +37,14 @@ render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& met
                 (scenario.avoidance.enabled ? ", avoidance (14)" : "");
   scene.robot_radius = scenario.model.radius;
   for (const Eigen::Vector2d& v : scenario.model.footprint) scene.footprint.push_back(point(v));
+  if (scenario.mixed())  // each robot drawn at its own size
+    for (int i = 0; i < scenario.robot_count(); ++i) {
+      const RobotModel& m = scenario.robot_model(i);
+      render::RenderScene::Body body;
+      body.radius = m.radius;
+      for (const Eigen::Vector2d& v : m.footprint) body.footprint.push_back(point(v));
+      scene.bodies.push_back(std::move(body));
+    }
   for (const Obstacle& o : scenario.obstacles) {
     switch (o.shape) {
       case ObstacleShape::circle: {

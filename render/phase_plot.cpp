@@ -37,10 +37,31 @@ Point rotate(Point body, double theta) {
 
 }  // namespace
 
-double footprint_extent(const RenderScene& scene) {
-  if (scene.footprint.empty()) return scene.robot_radius;
+namespace {
+
+double body_extent(double radius, const std::vector<Point>& footprint) {
+  if (footprint.empty()) return radius;
   double extent = 0.0;
-  for (Point v : scene.footprint) extent = std::max(extent, std::hypot(v.x, v.y));
+  for (Point v : footprint) extent = std::max(extent, std::hypot(v.x, v.y));
+  return extent;
+}
+
+/// The smallest robot's extent (mixed robots), m.
+double smallest_extent(const RenderScene& scene) {
+  if (scene.bodies.empty()) return body_extent(scene.robot_radius, scene.footprint);
+  double extent = std::numeric_limits<double>::infinity();
+  for (const RenderScene::Body& b : scene.bodies)
+    extent = std::min(extent, body_extent(b.radius, b.footprint));
+  return extent;
+}
+
+}  // namespace
+
+double footprint_extent(const RenderScene& scene) {
+  if (scene.bodies.empty()) return body_extent(scene.robot_radius, scene.footprint);
+  double extent = 0.0;
+  for (const RenderScene::Body& b : scene.bodies)
+    extent = std::max(extent, body_extent(b.radius, b.footprint));
   return extent;
 }
 
@@ -108,16 +129,22 @@ Stroke halo_stroke(Colour colour, double width) {
 }  // namespace
 
 void add_footprint(std::vector<Shape>& out, const RenderScene& scene, Point at, double theta,
-                   double scale, double min_radius_px, Colour colour, double line_px) {
-  const double extent = footprint_extent(scene);
-  const double grow = std::max(1.0, min_radius_px / std::max(extent * scale, 1e-12));
+                   double scale, double min_radius_px, Colour colour, double line_px, int robot) {
+  const bool own = robot >= 0 && static_cast<std::size_t>(robot) < scene.bodies.size();
+  const double radius =
+      own ? scene.bodies[static_cast<std::size_t>(robot)].radius : scene.robot_radius;
+  const std::vector<Point>& footprint =
+      own ? scene.bodies[static_cast<std::size_t>(robot)].footprint : scene.footprint;
+  const double extent = body_extent(radius, footprint);
+  const double grow =
+      std::max(1.0, min_radius_px / std::max(smallest_extent(scene) * scale, 1e-12));
   const Colour fill = mix(colour, palette::kBackground, 0.55);
   const Stroke outline{colour, line_px, std::nullopt};
-  if (scene.footprint.empty()) {
-    out.push_back(Circle{at, scene.robot_radius * grow, false, fill, outline});
+  if (footprint.empty()) {
+    out.push_back(Circle{at, radius * grow, false, fill, outline});
   } else {
     Polygon body{{}, fill, outline};
-    for (Point v : scene.footprint) {
+    for (Point v : footprint) {
       const Point r = rotate({v.x * grow, v.y * grow}, theta);
       body.vertices.push_back({at.x + r.x, at.y + r.y});
     }
@@ -615,7 +642,7 @@ DrawList build_phase_plot(const Recording& recording, const RenderScene& scene,
     const RobotSample& s = recording.at(last, i);
     if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.theta)) continue;
     add_footprint(list.data, scene, {s.x, s.y}, s.theta, scale, min_body_px, robot_colour(i, n),
-                  std::max(1.0, 0.8 * line_px));
+                  std::max(1.0, 0.8 * line_px), i);
   }
   if (n <= kMaxIdLabels)
     add_id_labels(list, recording, std::max(min_body_px, footprint_extent(scene) * scale), style,

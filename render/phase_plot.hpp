@@ -24,14 +24,17 @@ void check_render_options(const RenderOptions& options);
 /// Checks the recording's shape; throws InputError saying what is wrong.
 void check_recording(const Recording& recording);
 
-/// Largest distance from the body centre to the footprint outline, m.
+/// Largest distance from the body centre to the footprint outline, m (of the largest robot with
+/// mixed robots).
 double footprint_extent(const RenderScene& scene);
 
 /// A robot's body (footprint polygon or circle, light fill, outline) at a pose with its heading
 /// tick, world units, never smaller than `min_radius_px` at `scale` px/m. The video draws its
-/// robots with it too.
+/// robots with it too. Robot `robot`'s own body when the scene has bodies (mixed robots), all
+/// grown by one factor (that of the smallest), so their sizes compare.
 void add_footprint(std::vector<Shape>& out, const RenderScene& scene, Point at, double theta,
-                   double scale, double min_radius_px, Colour colour, double line_px);
+                   double scale, double min_radius_px, Colour colour, double line_px,
+                   int robot = -1);
 
 /// Stroke width of a robot's path for a group of `robot_count`, px at ui = 1.
 double path_width_px(int robot_count);

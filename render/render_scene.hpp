@@ -39,6 +39,13 @@ struct RenderScene {
   double robot_radius = 0.2;  ///< circular footprint radius, m
   /// Optional footprint polygon in the body frame (x forward), m; empty = circle of robot_radius.
   std::vector<Point> footprint;
+  /// Each robot's own body with mixed robots (robots.groups), by robot id; empty = every robot is
+  /// robot_radius / footprint.
+  struct Body {
+    double radius = 0.2;           ///< m
+    std::vector<Point> footprint;  ///< body frame, m; empty = circle of radius
+  };
+  std::vector<Body> bodies;
   std::vector<RenderObstacle> obstacles;
   /// formation_error tolerance, m; drawn as a band on formation_error.png. Absent = no band.
   std::optional<double> tolerance;

@@ -235,6 +235,15 @@ std::string replay_html(const Recording& recording, const MotionScene& motion,
   add_field(data, "speed", num(speed));
   add_field(data, "radius", num(motion.scene.robot_radius));
   add_field(data, "footprint", point_list(motion.scene.footprint));
+  if (!motion.scene.bodies.empty()) {  // mixed robots: each robot's own body
+    std::string radii = "[", footprints = "[";
+    for (std::size_t i = 0; i < motion.scene.bodies.size(); ++i) {
+      radii += (i ? "," : "") + num(motion.scene.bodies[i].radius);
+      footprints += (i ? "," : "") + point_list(motion.scene.bodies[i].footprint);
+    }
+    add_field(data, "radii", radii + "]");
+    add_field(data, "footprints", footprints + "]");
+  }
   add_field(data, "colours", colours);
   add_field(data, "obstacles", obstacles);
   add_field(data, "graph", graph);

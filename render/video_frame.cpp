@@ -286,7 +286,7 @@ void MotionFrames::add_robots(DrawList& list, int sample) const {
       list.data.push_back(Circle{
           {s.x, s.y}, 1.9 * body_px, true, std::nullopt, avoid_ring_stroke(colour, style_.ui)});
     add_footprint(list.data, motion_.scene, {s.x, s.y}, s.theta, scale, min_px, colour,
-                  std::max(1.0, 0.8 * line_px_));
+                  std::max(1.0, 0.8 * line_px_), i);
   }
   if (n > options_.max_id_labels) return;
   const double size = style_.tick_px * 0.85;

@@ -89,6 +89,11 @@ double default_tolerance(const Scenario& scenario) {
     for (const Edge& e : scenario.graph.edges)
       if (!std::isnan(e.spacing)) in.smallest_spacing = std::min(in.smallest_spacing, e.spacing);
   in.robot_radius = scenario.model.radius;
+  if (scenario.mixed()) {  // the largest robot's, which packing is about
+    in.robot_radius = 0.0;
+    for (const RobotGroup& g : scenario.groups)
+      in.robot_radius = std::max(in.robot_radius, g.model.radius);
+  }
   in.rigid_bodies = scenario.physics == Physics::box2d;
   return scenario.controller.law().default_tolerance(in);
 }

@@ -28,6 +28,10 @@ struct Metrics {
   double centroid_speed = 0.0;          ///< m/s over the last 10 % of the run
   double max_slip = 0.0;                ///< m/s, largest lateral speed (box2d)
   std::int64_t skid_events = 0;         ///< wheel grip saturations entered (box2d)
+  /// m, smallest surface gap d_ij - r_i - r_j over the run (< 0: overlap), each pair by its own
+  /// radii; only with mixed robots (robots.groups), where summary.json adds it to its metrics.
+  /// Not one of metric_fields (results.csv columns stay those of every scenario).
+  std::optional<double> min_clearance;
 };
 
 /// A metric as a name and a number (null = absent); booleans are 0/1.

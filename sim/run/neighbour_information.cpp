@@ -23,6 +23,8 @@ NeighbourInformation::NeighbourInformation(const Scenario& scenario, std::size_t
       capacity_(std::max<std::size_t>(1, capacity)),
       nearest_c_(scenario.controller.c),
       nearest_spacing_(std::sqrt(scenario.controller.c)) {
+  if (scenario.mixed())
+    for (int i = 0; i < n_; ++i) wheel_bases_.push_back(scenario.robot_model(i).wheel_base);
   if (!holds_) return;
   history_.resize(static_cast<std::size_t>(delay_ + 1) * static_cast<std::size_t>(n_));
   held_.resize(static_cast<std::size_t>(n_) * capacity_);
@@ -137,10 +139,12 @@ UnicycleCommand NeighbourInformation::actuated(int i, const UnicycleCommand& com
       1.0 + wheel_std_ * random_gaussian(seed_, robot, RandomPurpose::wheel_noise, 2 * counter);
   const double right_factor =
       1.0 + wheel_std_ * random_gaussian(seed_, robot, RandomPurpose::wheel_noise, 2 * counter + 1);
-  const double half = 0.5 * wheel_base_ * command.omega;
+  const double wheel_base =
+      wheel_bases_.empty() ? wheel_base_ : wheel_bases_[static_cast<std::size_t>(i)];
+  const double half = 0.5 * wheel_base * command.omega;
   const double left = (command.u - half) * left_factor;
   const double right = (command.u + half) * right_factor;
-  return {0.5 * (left + right), (right - left) / wheel_base_};
+  return {0.5 * (left + right), (right - left) / wheel_base};
 }
 
 }  // namespace swarmbox

@@ -94,6 +94,7 @@ class NeighbourInformation {
   const double dropout_;
   const std::int64_t delay_;  // control steps
   const double wheel_std_, wheel_base_;
+  std::vector<double> wheel_bases_;  // each robot's (robots.groups); empty = wheel_base_
   const bool inertial_, active_, holds_;
   const int n_;
   const std::size_t capacity_;

@@ -35,9 +35,26 @@ std::string summary_json(const Scenario& scenario, const RunResult& result) {
       out << (field.value && *field.value != 0.0 ? "true" : "false");
     else
       out << json::number(field.value);
-    out << (f + 1 < fields.size() ? ",\n" : "\n");
+    out << (f + 1 < fields.size() || scenario.mixed() ? ",\n" : "\n");
   }
-  out << "  }\n}\n";
+  if (scenario.mixed())
+    out << "    \"min_clearance\": " << json::number(result.metrics.min_clearance) << "\n";
+  out << "  }";
+  if (scenario.mixed()) {  // each robot's model (robots.groups)
+    out << ",\n  \"robot_models\": [\n";
+    for (int i = 0; i < scenario.robot_count(); ++i) {
+      const RobotModel& m = scenario.robot_model(i);
+      out << "    {\"id\": " << i << ", \"group\": " << scenario.group_of(i)
+          << ", \"radius\": " << json::number(m.radius)
+          << ", \"wheel_base\": " << json::number(m.wheel_base)
+          << ", \"max_wheel_speed\": " << json::number(m.max_wheel_speed)
+          << ", \"mass\": " << json::number(m.mass)
+          << ", \"footprint\": " << (m.footprint.empty() ? "false" : "true") << "}"
+          << (i + 1 < scenario.robot_count() ? ",\n" : "\n");
+    }
+    out << "  ]";
+  }
+  out << "\n}\n";
   return out.str();
 }
 

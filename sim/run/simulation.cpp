@@ -73,6 +73,13 @@ class Simulation::Loop {
         nearest_(n_, -1),
         readings_(n_),
         commands_(n_) {
+    if (scenario.mixed()) {  // min_clearance: each pair's surface gap, by their own radii
+      radii_.resize(static_cast<std::size_t>(n_));
+      for (int i = 0; i < n_; ++i)
+        radii_[static_cast<std::size_t>(i)] = scenario.robot_model(i).radius;
+      radius_spread_ = *std::max_element(radii_.begin(), radii_.end()) -
+                       *std::min_element(radii_.begin(), radii_.end());
+    }
     if (scenario.avoidance.enabled) {
       sensor_ = std::make_unique<RaySensor>(scenario);
       sensor_->set_thread_count(scenario.sensor.threads);
@@ -150,6 +157,7 @@ class Simulation::Loop {
     m.convergence_time = convergence_time(scenario_, recording_, criteria_);
     m.converged = m.convergence_time.has_value();
     if (std::isfinite(min_separation_)) m.min_separation = min_separation_;
+    if (std::isfinite(min_clearance_)) m.min_clearance = min_clearance_;
     const BackendCounters counters = backend_->counters();
     m.robot_contacts = counters.robot_contacts;
     m.obstacle_contacts = counters.obstacle_contacts;
@@ -213,12 +221,24 @@ class Simulation::Loop {
     grid_.nearest_of_each(nearest_);
   }
 
-  /// min_separation from nearest_.
+  /// min_separation from nearest_; with mixed robots also min_clearance, the smallest
+  /// d_ij - r_i - r_j: a pair with a smaller gap than i's nearest centre is closer than
+  /// d_nearest + (largest - smallest radius).
   void track_separation() {
     for (int i = 0; i < n_; ++i)
       if (nearest_[i] >= 0)
         min_separation_ =
             std::min(min_separation_, (positions_[i] - positions_[nearest_[i]]).norm());
+    if (radii_.empty() || n_ < 2) return;
+    clearance_grid_.build(positions_);
+    for (int i = 0; i < n_; ++i) {
+      const double reach = (positions_[i] - positions_[nearest_[i]]).norm() + radius_spread_;
+      clearance_grid_.for_each_within(i, reach * (1.0 + 1e-12) + 1e-12, [&](int j) {
+        min_clearance_ = std::min(min_clearance_, (positions_[i] - positions_[j]).norm() -
+                                                      radii_[static_cast<std::size_t>(i)] -
+                                                      radii_[static_cast<std::size_t>(j)]);
+      });
+    }
   }
 
   void record(double t) {
@@ -280,6 +300,10 @@ class Simulation::Loop {
   std::vector<UnicycleCommand> commands_;
   SpatialGrid grid_;
   double min_separation_ = std::numeric_limits<double>::infinity();
+  std::vector<double> radii_;   // each robot's radius with robots.groups; else empty
+  double radius_spread_ = 0.0;  // largest - smallest radius, m
+  SpatialGrid clearance_grid_;
+  double min_clearance_ = std::numeric_limits<double>::infinity();
   Recording recording_;
 };
 

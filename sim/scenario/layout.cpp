@@ -21,11 +21,26 @@ namespace {
 /// rejection sampling cannot succeed, so say so at once instead of trying.
 constexpr double kRandomJammingCoverage = 0.547;
 
-/// Where robots may stand: clear of obstacles by the robot's radius, inside the arena.
+/// Where robots may stand: clear of obstacles by the robot's radius, inside the arena, clear of
+/// the robots of other groups by the pair's radii (and min_spacing).
 class FreeSpace {
  public:
-  FreeSpace(const std::vector<Obstacle>& obstacles, const ArenaSpec& arena, double robot_radius)
-      : obstacles_(obstacles), arena_(arena), robot_radius_(robot_radius) {}
+  FreeSpace(const std::vector<Obstacle>& obstacles, const ArenaSpec& arena, double robot_radius,
+            std::span<const PlacedRobot> others = {}, double min_spacing = 0.0)
+      : obstacles_(obstacles),
+        arena_(arena),
+        robot_radius_(robot_radius),
+        others_(others),
+        min_spacing_(min_spacing) {
+    if (others_.empty()) return;
+    std::vector<Eigen::Vector2d> centres;
+    centres.reserve(others_.size());
+    for (const PlacedRobot& other : others_) {
+      centres.push_back(other.position);
+      reach_ = std::max(reach_, std::max(min_spacing_, robot_radius_ + other.radius));
+    }
+    others_grid_.build(centres);
+  }
 
   /// What blocks a robot centred at p ("obstacles.2", "the arena walls"), or nullopt.
   std::optional<std::string> blocker(const Eigen::Vector2d& p) const {
@@ -36,6 +51,14 @@ class FreeSpace {
     for (std::size_t k = 0; k < obstacles_.size(); ++k)
       if (signed_distance(obstacles_[k], p) < robot_radius_)
         return "obstacles." + std::to_string(k);
+    if (others_.empty()) return std::nullopt;
+    int blocking = -1;
+    others_grid_.for_each_near(p, reach_, [&](int j) {
+      const PlacedRobot& other = others_[static_cast<std::size_t>(j)];
+      const double keep = std::max(min_spacing_, robot_radius_ + other.radius);
+      if (blocking < 0 && (other.position - p).squaredNorm() < keep * keep) blocking = other.id;
+    });
+    if (blocking >= 0) return "robot " + std::to_string(blocking) + " of another group";
     return std::nullopt;
   }
 
@@ -43,6 +66,10 @@ class FreeSpace {
   const std::vector<Obstacle>& obstacles_;
   const ArenaSpec& arena_;
   double robot_radius_;
+  std::span<const PlacedRobot> others_;
+  double min_spacing_;
+  double reach_ = 0.0;
+  SpatialGrid others_grid_;
 };
 
 /// The robots placed so far, in a SpatialGrid over the disk with cells of about `spacing`: is a
@@ -84,7 +111,7 @@ std::string cannot_place(const GenerateSpec& spec, double spacing, const std::st
 }
 
 std::vector<Pose> random_disk(const GenerateSpec& spec, double spacing, const FreeSpace& free,
-                              std::uint64_t seed) {
+                              std::uint64_t seed, int first_robot) {
   const double radius_with_margin = spec.radius + 0.5 * spacing;
   const double coverage =
       spec.count * (0.25 * spacing * spacing) / (radius_with_margin * radius_with_margin);
@@ -101,7 +128,8 @@ std::vector<Pose> random_disk(const GenerateSpec& spec, double spacing, const Fr
     bool done = false;
     for (int attempt = 0; attempt < kLayoutAttemptsPerRobot && !done; ++attempt) {
       const auto draw = [&](std::uint64_t which) {
-        return random_uniform(seed, static_cast<std::uint64_t>(robot), RandomPurpose::layout,
+        return random_uniform(seed, static_cast<std::uint64_t>(first_robot + robot),
+                              RandomPurpose::layout,
                               3 * static_cast<std::uint64_t>(attempt) + which);
       };
       const double r = spec.radius * std::sqrt(draw(0));
@@ -233,13 +261,14 @@ double effective_spacing(const GenerateSpec& spec, const RobotModel& model) {
 
 std::vector<Pose> generate_poses(const GenerateSpec& spec, const RobotModel& model,
                                  const std::vector<Obstacle>& obstacles, const ArenaSpec& arena,
-                                 std::uint64_t seed) {
+                                 std::uint64_t seed, std::span<const PlacedRobot> others,
+                                 int first_robot) {
   if (spec.count <= 0) return {};
   const double spacing = effective_spacing(spec, model);
-  const FreeSpace free(obstacles, arena, robot_bounding_radius(model));
+  const FreeSpace free(obstacles, arena, robot_bounding_radius(model), others, spec.min_spacing);
   switch (spec.layout) {
     case Layout::random_disk:
-      return random_disk(spec, spacing, free, seed);
+      return random_disk(spec, spacing, free, seed, first_robot);
     case Layout::grid:
       return grid(spec, spacing, free);
     case Layout::circle:

@@ -34,8 +34,21 @@ std::int64_t Scenario::record_stride() const {
   return std::max<std::int64_t>(1, std::llround(record.every / dt));
 }
 
+int Scenario::group_of(int robot) const {
+  const auto after = std::upper_bound(groups.begin(), groups.end(), robot,
+                                      [](int id, const RobotGroup& g) { return id < g.first; });
+  return after == groups.begin() ? 0 : static_cast<int>(after - groups.begin()) - 1;
+}
+
+const RobotModel& Scenario::robot_model(int robot) const {
+  return groups.empty() ? model : groups[static_cast<std::size_t>(group_of(robot))].model;
+}
+
 bool depends_on_seed(const Scenario& s) {
-  return (s.generate && s.generate->layout == Layout::random_disk) ||
+  const bool random_group = std::any_of(s.groups.begin(), s.groups.end(), [](const RobotGroup& g) {
+    return g.generate && g.generate->layout == Layout::random_disk;
+  });
+  return random_group || (s.generate && s.generate->layout == Layout::random_disk) ||
          (s.avoidance.enabled && s.sensor.noise_std > 0.0) || s.noise.any() || s.comm.dropout > 0.0;
 }
 

@@ -82,6 +82,17 @@ struct GenerateSpec {
   std::optional<double> heading;     ///< rad; absent = random (random_disk) or outward (circle)
 };
 
+/// One entry of robots.groups: robots sharing one model, placed by explicit poses or by
+/// `generate`. Robot ids run in group order; every group's poses are in Scenario::poses.
+struct RobotGroup {
+  /// robots.model with the group's own model keys applied (saturation is the team's: the one of
+  /// Scenario::model, since `group` saturation scales the whole team by one factor).
+  RobotModel model;
+  std::optional<GenerateSpec> generate;  ///< absent = the group's poses were given
+  int first = 0;                         ///< id of the group's first robot
+  int count = 0;                         ///< robots first .. first + count - 1
+};
+
 struct GraphSpec {
   GraphKind kind = GraphKind::complete;
   std::vector<Edge> edges;  ///< kind == edges
@@ -228,9 +239,12 @@ struct Scenario {
   double dt = 0.01;        ///< control period, s
   std::uint64_t seed = 1;
   Physics physics = Physics::box2d;
+  /// The robots' model; with `groups`, the default each group's model starts from.
   RobotModel model;
   std::vector<Pose> poses;  ///< explicit poses; filled from `generate` when given
   std::optional<GenerateSpec> generate;
+  /// robots.groups (mixed robots); empty = every robot has `model` (robots.poses / generate).
+  std::vector<RobotGroup> groups;
   GraphSpec graph;
   ControllerSpec controller;
   AvoidanceSpec avoidance;
@@ -244,6 +258,12 @@ struct Scenario {
   KinematicSpec kinematic;
 
   int robot_count() const { return static_cast<int>(poses.size()); }
+  /// Whether the robots come in groups (robots.groups), each with its own model.
+  bool mixed() const { return !groups.empty(); }
+  /// The group robot `robot` belongs to (0 without groups).
+  int group_of(int robot) const;
+  /// Robot `robot`'s model: its group's, or `model` without groups.
+  const RobotModel& robot_model(int robot) const;
   /// Number of control steps, rounded to the nearest whole step.
   std::int64_t step_count() const;
   /// comm.delay in control steps (the loader makes it a whole number of them).

@@ -108,13 +108,12 @@ double signed_distance(const Obstacle& obstacle, const Vector2d& point) {
   return std::numeric_limits<double>::infinity();
 }
 
-std::vector<ScenarioProblem> model_problems(const RobotModel& m) {
+std::vector<ScenarioProblem> model_problems(const RobotModel& m, const std::string& at) {
   std::vector<ScenarioProblem> problems;
   auto positive = [&](double value, const char* name, const char* unit) {
     if (!finite_positive(value))
-      problems.push_back(
-          {std::string("robots.model.") + name,
-           std::string("expected a finite number > 0 ") + unit + ", got " + number_text(value)});
+      problems.push_back({at + "." + name, std::string("expected a finite number > 0 ") + unit +
+                                               ", got " + number_text(value)});
   };
   positive(m.radius, "radius", "m");
   positive(m.wheel_base, "wheel_base", "m");
@@ -122,11 +121,11 @@ std::vector<ScenarioProblem> model_problems(const RobotModel& m) {
   positive(m.max_wheel_speed, "max_wheel_speed", "m/s");
   positive(m.max_wheel_force, "max_wheel_force", "N");
   if (!(m.lateral_friction >= 0.0) || !std::isfinite(m.lateral_friction))
-    problems.push_back({"robots.model.lateral_friction",
+    problems.push_back({at + ".lateral_friction",
                         "expected a finite number >= 0, got " + number_text(m.lateral_friction)});
   if (!m.footprint.empty()) {
     std::string problem = convex_piece_problem(m.footprint, "footprint polygon");
-    if (!problem.empty()) problems.push_back({"robots.model.footprint", std::move(problem)});
+    if (!problem.empty()) problems.push_back({at + ".footprint", std::move(problem)});
   }
   return problems;
 }
@@ -185,6 +184,10 @@ std::vector<ScenarioProblem> arena_problems(const ArenaSpec& arena) {
 
 std::vector<ScenarioProblem> shape_problems(const Scenario& scenario) {
   std::vector<ScenarioProblem> problems = model_problems(scenario.model);
+  for (std::size_t g = 0; g < scenario.groups.size(); ++g)
+    for (ScenarioProblem& problem :
+         model_problems(scenario.groups[g].model, "robots.groups." + std::to_string(g) + ".model"))
+      problems.push_back(std::move(problem));
   for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
     for (ScenarioProblem& problem : obstacle_problems(scenario.obstacles[i], static_cast<int>(i)))
       problems.push_back(std::move(problem));
@@ -243,6 +246,17 @@ ConvexPiece robot_footprint(const RobotModel& model, const Pose& pose) {
   return make_polygon_piece(world);
 }
 
+std::string robot_path(const Scenario& scenario, int robot) {
+  if (scenario.mixed()) {
+    const int g = scenario.group_of(robot);
+    const RobotGroup& group = scenario.groups[static_cast<std::size_t>(g)];
+    const std::string at = "robots.groups." + std::to_string(g);
+    return group.generate ? at + ".generate" : at + ".poses." + std::to_string(robot - group.first);
+  }
+  return scenario.generate ? std::string("robots.generate")
+                           : "robots.poses." + std::to_string(robot);
+}
+
 std::vector<ScenarioProblem> start_overlaps(const Scenario& scenario,
                                             const std::vector<ConvexPiece>& pieces) {
   constexpr std::size_t kMaxReported = 20;
@@ -250,17 +264,18 @@ std::vector<ScenarioProblem> start_overlaps(const Scenario& scenario,
   std::vector<ScenarioProblem> problems;
   const int n = scenario.robot_count();
   if (n == 0) return problems;
-  const std::string list = scenario.generate ? "robots.generate" : "robots.poses";
-  const auto path_of = [&](int robot) {
-    return scenario.generate ? list : list + "." + std::to_string(robot);
-  };
+  const std::string list = scenario.mixed()    ? "robots.groups"
+                           : scenario.generate ? "robots.generate"
+                                               : "robots.poses";
+  const auto path_of = [&](int robot) { return robot_path(scenario, robot); };
   std::vector<ConvexPiece> footprints;
   std::vector<Vector2d> centres;
   footprints.reserve(static_cast<std::size_t>(n));
   centres.reserve(static_cast<std::size_t>(n));
   double reach = 0.0;  // largest footprint bounding-box half-size about the robot centre, m
-  for (const Pose& pose : scenario.poses) {
-    footprints.push_back(robot_footprint(scenario.model, pose));
+  for (int i = 0; i < n; ++i) {
+    const Pose& pose = scenario.poses[static_cast<std::size_t>(i)];
+    footprints.push_back(robot_footprint(scenario.robot_model(i), pose));
     centres.emplace_back(pose.x, pose.y);
     const ConvexPiece& f = footprints.back();
     reach = std::max(reach, std::max((f.bounds.max - centres.back()).cwiseAbs().maxCoeff(),
@@ -286,10 +301,11 @@ std::vector<ScenarioProblem> start_overlaps(const Scenario& scenario,
       if (gap >= -kTouching) return;
       std::string what =
           "robots " + std::to_string(i) + " and " + std::to_string(j) + " overlap at the start (";
-      if (scenario.model.footprint.empty()) {
+      const RobotModel& mi = scenario.robot_model(i);
+      const RobotModel& mj = scenario.robot_model(j);
+      if (mi.footprint.empty() && mj.footprint.empty()) {
         const double distance = (footprints[i].center - footprints[j].center).norm();
-        what +=
-            "distance " + metres(distance) + " m < " + metres(2 * scenario.model.radius) + " m)";
+        what += "distance " + metres(distance) + " m < " + metres(mi.radius + mj.radius) + " m)";
       } else {
         what += "footprints " + metres(-gap) + " m deep)";
       }

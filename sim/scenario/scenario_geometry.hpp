@@ -24,6 +24,10 @@ struct ScenarioProblem {
   std::string other = {};
 };
 
+/// Where robot `robot` came from in the file: robots.poses.<k> / robots.generate, or with groups
+/// robots.groups.<g>.poses.<k> / robots.groups.<g>.generate.
+std::string robot_path(const Scenario& scenario, int robot);
+
 /// Human name of an obstacle for messages, e.g. "obstacles.2 (box)".
 std::string describe_obstacle(const Scenario& scenario, int obstacle);
 /// Human name of a piece's origin: an obstacle or "the arena's left wall".
@@ -33,15 +37,18 @@ std::string describe_piece(const Scenario& scenario, const ConvexPiece& piece);
 double signed_distance(const Obstacle& obstacle, const Eigen::Vector2d& point);
 
 /// What keeps the robot model from being built (sizes, masses, forces not finite and > 0; a
-/// footprint that is not one convex piece of 3 to 8 vertices), paths under robots.model.
-std::vector<ScenarioProblem> model_problems(const RobotModel& model);
+/// footprint that is not one convex piece of 3 to 8 vertices), paths under `at` (robots.model,
+/// or robots.groups.<g>.model).
+std::vector<ScenarioProblem> model_problems(const RobotModel& model,
+                                            const std::string& at = "robots.model");
 /// What keeps obstacle `index` from being built into convex pieces (split_polygon's reasons,
 /// a box side under 5 mm, ...), with paths under obstacles.<index>; empty when it can be.
 std::vector<ScenarioProblem> obstacle_problems(const Obstacle& obstacle, int index);
 /// What keeps the arena walls from being built (max not above min, walls thinner than 5 mm).
 std::vector<ScenarioProblem> arena_problems(const ArenaSpec& arena);
-/// model_problems + obstacle_problems of every obstacle + arena_problems: everything a backend
-/// or the ray sensor would refuse to build, whatever the physics.
+/// model_problems (of every group's model too) + obstacle_problems of every obstacle +
+/// arena_problems: everything a backend or the ray sensor would refuse to build, whatever the
+/// physics.
 std::vector<ScenarioProblem> shape_problems(const Scenario& scenario);
 
 /// Every obstacle and (if enabled) arena wall of the scenario as convex pieces, in scenario order
@@ -54,9 +61,10 @@ ConvexPiece robot_footprint(const RobotModel& model, const Pose& pose);
 
 /// Every robot whose start footprint overlaps another robot, an obstacle piece or a wall, or
 /// whose centre lies outside the arena, in robot order, each at the robot's path
-/// ("robots.poses.3", or "robots.generate" for generated robots): "robots 3 and 7 overlap at the
-/// start (distance 0.31 m < 0.40 m)". At most 20, then one "... and N more" at robots.poses.
-/// Uses SpatialGrid and PieceGrid: O(n) for n robots.
+/// ("robots.poses.3", or "robots.generate" for generated robots; robots.groups.<g>.poses.<k> or
+/// robots.groups.<g>.generate with groups), each robot with its own model: "robots 3 and 7
+/// overlap at the start (distance 0.31 m < 0.40 m)". At most 20, then one "... and N more" at
+/// robots.poses. Uses SpatialGrid and PieceGrid: O(n) for n robots.
 std::vector<ScenarioProblem> start_overlaps(const Scenario& scenario,
                                             const std::vector<ConvexPiece>& pieces);
 

@@ -68,7 +68,8 @@ constexpr std::string_view kTopKeys[] = {
     "name",   "duration",   "dt",        "seed",   "physics",   "robots",
     "graph",  "controller", "avoidance", "sensor", "obstacles", "arena",
     "record", "metrics",    "kinematic", "noise",  "comm"};
-constexpr std::string_view kRobotsKeys[] = {"model", "poses", "generate"};
+constexpr std::string_view kRobotsKeys[] = {"model", "poses", "generate", "groups"};
+constexpr std::string_view kGroupKeys[] = {"model", "poses", "generate"};
 constexpr std::string_view kModelKeys[] = {"radius",          "wheel_base",      "mass",
                                            "max_wheel_speed", "max_wheel_force", "lateral_friction",
                                            "footprint",       "saturation"};
@@ -231,6 +232,72 @@ void read_generate(const MapReader& m, GenerateSpec& spec) {
   m.optional_angle("heading", spec.heading, Limits::symmetric(kMaxAngle));
 }
 
+/// robots.groups: a list of {model: {...}, poses: [...] | generate: {...}}; each group's model
+/// starts from robots.model (read already), ids run in group order. A generated group's poses
+/// are placeholders until the placement stage (read_scenario) generates them.
+void read_groups(Problems& problems, const Field& field, Scenario& s) {
+  if (!field.node.IsSequence() || field.node.size() == 0) {
+    problems.report(field,
+                    "expected a list of groups [{model: {...}, poses: [...] or generate: "
+                    "{...}}, ...], got " +
+                        yaml::describe(field.node));
+    return;
+  }
+  std::int64_t total = 0;
+  for (const Field& item : yaml::items(field)) {
+    const MapReader group(problems, item, kGroupKeys);
+    if (!group.is_map()) continue;
+    RobotGroup g;
+    g.model = s.model;
+    if (const auto model = group.get("model")) {
+      const MapReader m(problems, *model, kModelKeys);
+      read_model(m, g.model);
+      if (const auto saturation = m.get("saturation"))
+        problems.report(*saturation,
+                        "saturation is the team's (group saturation scales every robot by one "
+                        "factor): set it in robots.model");
+      g.model.saturation = s.model.saturation;
+    }
+    const auto poses = group.get("poses");
+    const auto generate = group.get("generate");
+    if (poses && generate) {
+      problems.report(*generate, "give either poses or generate in a group, not both");
+      continue;
+    }
+    if (!poses && !generate) {
+      problems.report(item,
+                      "a group without robots: expected poses: [[x, y, theta], ...] or "
+                      "generate: {count: N, ...}, got neither");
+      continue;
+    }
+    g.first = s.robot_count();
+    if (poses) {
+      std::vector<Pose> mine;
+      const std::size_t before = problems.count();
+      read_poses(problems, *poses, mine);
+      if (problems.count() != before) continue;
+      g.count = static_cast<int>(mine.size());
+      s.poses.insert(s.poses.end(), mine.begin(), mine.end());
+    } else {
+      GenerateSpec spec;
+      const std::size_t before = problems.count();
+      read_generate(MapReader(problems, *generate, kGenerateKeys), spec);
+      if (problems.count() != before) continue;
+      g.count = spec.count;
+      g.generate = spec;
+      s.poses.resize(s.poses.size() + static_cast<std::size_t>(spec.count));
+    }
+    total += g.count;
+    if (total > kMaxRobots) {
+      problems.report(item, "expected at most " + std::to_string(kMaxRobots) +
+                                " robots in all groups, got " + std::to_string(total) +
+                                " up to this group");
+      return;
+    }
+    s.groups.push_back(std::move(g));
+  }
+}
+
 void read_robots(Problems& problems, const Field& field, Scenario& s) {
   const MapReader robots(problems, field, kRobotsKeys);
   if (!robots.is_map()) return;
@@ -238,12 +305,22 @@ void read_robots(Problems& problems, const Field& field, Scenario& s) {
     read_model(MapReader(problems, *model, kModelKeys), s.model);
   const auto poses = robots.get("poses");
   const auto generate = robots.get("generate");
+  if (const auto groups = robots.get("groups")) {
+    if (poses || generate) {
+      problems.report(poses ? *poses : *generate,
+                      "give either groups (each with its poses or generate) or poses / generate, "
+                      "not both");
+      return;
+    }
+    read_groups(problems, *groups, s);
+    return;
+  }
   if (poses && generate) {
     problems.report(*generate, "give either poses or generate, not both");
   } else if (!poses && !generate) {
     problems.report(field.mark, field.path,
-                    "expected poses: [[x, y, theta], ...] or generate: {count: N, ...}, got "
-                    "neither");
+                    "expected poses: [[x, y, theta], ...] or generate: {count: N, ...} (or "
+                    "groups: [{model: ..., poses: ... or generate: ...}, ...]), got none of them");
   }
   if (poses) read_poses(problems, *poses, s.poses);
   if (generate && !poses) {
@@ -772,7 +849,21 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   // What a backend would build, once the placement input reads cleanly: validate_scenario's two
   // halves, shape_problems and start_overlaps, with robots.generate expanded between them.
   const std::size_t before_checks = problems.count();
-  if (placement_ok && s.arena.enabled && !s.generate) {
+  if (placement_ok && s.arena.enabled && s.mixed()) {
+    for (const RobotGroup& g : s.groups) {
+      if (g.generate) continue;
+      const double r = robot_bounding_radius(g.model);
+      for (int k = g.first; k < g.first + g.count; ++k) {
+        const Pose& p = s.poses[static_cast<std::size_t>(k)];
+        if (p.x - r < s.arena.min.x() || p.x + r > s.arena.max.x() || p.y - r < s.arena.min.y() ||
+            p.y + r > s.arena.max.y())
+          problems.report_whole(field_at(top_field, robot_path(s, k)),
+                                "robot " + std::to_string(k) + " at (" + number_text(p.x) + ", " +
+                                    number_text(p.y) + ") does not fit inside the arena " +
+                                    vec2_text(s.arena.min) + " to " + vec2_text(s.arena.max));
+      }
+    }
+  } else if (placement_ok && s.arena.enabled && !s.generate) {
     const double r = robot_bounding_radius(s.model);
     const auto poses = lookup(top.get("robots"), "poses");
     for (std::size_t k = 0; k < s.poses.size(); ++k) {
@@ -816,6 +907,36 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
       } catch (const InputError& error) {
         problems.report(lookup(top.get("robots"), "generate").value_or(place_of("robots")),
                         error.what());
+      }
+    }
+    // robots.groups: each generated group among the given robots and the groups generated
+    // before it, clear of each by the pair's radii.
+    if (shapes.empty() && s.mixed()) {
+      std::vector<PlacedRobot> placed;
+      for (const RobotGroup& g : s.groups) {
+        if (g.generate) continue;
+        const double r = robot_bounding_radius(g.model);
+        for (int k = g.first; k < g.first + g.count; ++k) {
+          const Pose& p = s.poses[static_cast<std::size_t>(k)];
+          placed.push_back({Eigen::Vector2d(p.x, p.y), r, k});
+        }
+      }
+      for (std::size_t gi = 0; gi < s.groups.size(); ++gi) {
+        const RobotGroup& g = s.groups[gi];
+        if (!g.generate) continue;
+        try {
+          const std::vector<Pose> poses =
+              generate_poses(*g.generate, g.model, s.obstacles, s.arena, s.seed, placed, g.first);
+          const double r = robot_bounding_radius(g.model);
+          for (int k = 0; k < g.count; ++k) {
+            const Pose& p = poses[static_cast<std::size_t>(k)];
+            s.poses[static_cast<std::size_t>(g.first + k)] = p;
+            placed.push_back({Eigen::Vector2d(p.x, p.y), r, g.first + k});
+          }
+        } catch (const InputError& error) {
+          problems.report(field_at(top_field, "robots.groups." + std::to_string(gi) + ".generate"),
+                          error.what());
+        }
       }
     }
     if (problems.count() == before_checks && s.physics == Physics::box2d) {

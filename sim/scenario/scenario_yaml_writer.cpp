@@ -1,6 +1,8 @@
 // write_scenario_yaml: the fully resolved scenario as YAML, every key written, doubles in their
 // shortest round-trip form, so that loading the text gives back the same Scenario.
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <sstream>
 
 #include "sim/base/json.hpp"
@@ -67,11 +69,39 @@ std::string parameter_text(const ParameterSpec& p, const ParameterValues& values
   return text;
 }
 
+void write_model(std::ostringstream& out, const RobotModel& m, const std::string& indent,
+                 bool saturation) {
+  out << indent << "radius: " << number_text(m.radius) << "  # m\n";
+  out << indent << "wheel_base: " << number_text(m.wheel_base) << "  # m\n";
+  out << indent << "mass: " << number_text(m.mass) << "  # kg\n";
+  out << indent << "max_wheel_speed: " << number_text(m.max_wheel_speed) << "  # m/s\n";
+  out << indent << "max_wheel_force: " << number_text(m.max_wheel_force) << "  # N\n";
+  out << indent << "lateral_friction: " << number_text(m.lateral_friction) << "\n";
+  if (saturation) out << indent << "saturation: " << to_string(m.saturation) << "\n";
+  out << indent << "footprint: " << vertices_text(m.footprint) << "  # m, [] = circle\n";
+}
+
+void write_generated_note(std::ostringstream& out, const GenerateSpec& g, std::uint64_t seed,
+                          const std::string& indent) {
+  out << indent << "# These poses came from robots.generate: {count: " << g.count
+      << ", layout: " << to_string(g.layout) << ", radius: " << number_text(g.radius)
+      << ", min_spacing: " << number_text(g.min_spacing) << ", center: " << vec2_text(g.center)
+      << ", heading: " << optional_text(g.heading) << "} with seed " << seed << ";\n"
+      << indent << "# they are written out so this file does not depend on the layout code.\n";
+}
+
+void write_poses(std::ostringstream& out, std::span<const Pose> poses, const std::string& indent) {
+  out << indent << "poses:  # [x m, y m, theta rad]\n";
+  if (poses.empty()) out << indent << "  []\n";
+  for (const Pose& p : poses)
+    out << indent << "  - [" << number_text(p.x) << ", " << number_text(p.y) << ", "
+        << number_text(p.theta) << "]\n";
+}
+
 }  // namespace
 
 std::string write_scenario_yaml(const Scenario& s) {
   std::ostringstream out;
-  const auto& m = s.model;
   out << "# swarmbox scenario, fully resolved: every key, defaults and --set applied, angles in\n"
          "# radians. Running this file repeats the run exactly.\n";
   if (!s.source.empty()) {
@@ -86,28 +116,25 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "seed: " << s.seed << "\n";
   out << "physics: " << to_string(s.physics) << "\n";
   out << "robots:\n";
-  out << "  model:\n";
-  out << "    radius: " << number_text(m.radius) << "  # m\n";
-  out << "    wheel_base: " << number_text(m.wheel_base) << "  # m\n";
-  out << "    mass: " << number_text(m.mass) << "  # kg\n";
-  out << "    max_wheel_speed: " << number_text(m.max_wheel_speed) << "  # m/s\n";
-  out << "    max_wheel_force: " << number_text(m.max_wheel_force) << "  # N\n";
-  out << "    lateral_friction: " << number_text(m.lateral_friction) << "\n";
-  out << "    saturation: " << to_string(m.saturation) << "\n";
-  out << "    footprint: " << vertices_text(m.footprint) << "  # m, [] = circle\n";
-  if (s.generate) {
-    const GenerateSpec& g = *s.generate;
-    out << "  # These poses came from robots.generate: {count: " << g.count
-        << ", layout: " << to_string(g.layout) << ", radius: " << number_text(g.radius)
-        << ", min_spacing: " << number_text(g.min_spacing) << ", center: " << vec2_text(g.center)
-        << ", heading: " << optional_text(g.heading) << "} with seed " << s.seed
-        << ";\n  # they are written out so this file does not depend on the layout code.\n";
+  out << "  model:" << (s.mixed() ? "  # the default each group's model starts from" : "") << "\n";
+  write_model(out, s.model, "    ", true);
+  if (s.mixed()) {
+    out << "  groups:  # robot ids run in group order\n";
+    for (std::size_t k = 0; k < s.groups.size(); ++k) {
+      const RobotGroup& g = s.groups[k];
+      out << "    - model:  # robots " << g.first << " to " << g.first + g.count - 1
+          << "; saturation is robots.model's\n";
+      write_model(out, g.model, "        ", false);
+      if (g.generate) write_generated_note(out, *g.generate, s.seed, "      ");
+      write_poses(out,
+                  std::span(s.poses).subspan(static_cast<std::size_t>(g.first),
+                                             static_cast<std::size_t>(g.count)),
+                  "      ");
+    }
+  } else {
+    if (s.generate) write_generated_note(out, *s.generate, s.seed, "  ");
+    write_poses(out, s.poses, "  ");
   }
-  out << "  poses:  # [x m, y m, theta rad]\n";
-  if (s.poses.empty()) out << "    []\n";
-  for (const Pose& p : s.poses)
-    out << "    - [" << number_text(p.x) << ", " << number_text(p.y) << ", " << number_text(p.theta)
-        << "]\n";
   switch (s.graph.kind) {
     case GraphKind::complete:
       out << "graph: complete\n";

@@ -41,7 +41,8 @@ double ray_angle(const SensorSpec& sensor, int ray) {
 struct RaySensor::Impl {
   SensorSpec spec;
   std::uint64_t seed = 0;
-  double robot_radius = 0.0;
+  double robot_radius = 0.0;        ///< the largest robot radius, m
+  std::vector<double> robot_radii;  ///< each robot's radius (robots.groups); empty = robot_radius
   std::vector<ConvexPiece> pieces;
   PieceGrid grid;
   std::vector<Vector2d> directions;  ///< body-frame beam directions
@@ -106,6 +107,7 @@ struct RaySensor::Impl {
     std::vector<int> candidates;
     std::vector<const ConvexPiece*> shapes;  // obstacle pieces within range
     std::vector<Vector2d> others;            // other robots' centres within range
+    std::vector<double> other_radii;         // and their radii
     std::vector<Vector2d> world_directions;  // beams of the current robot
     std::vector<double> nearest;             // per beam: nearest entry so far, m
     std::vector<std::uint8_t> hit;           // per beam: something was hit
@@ -115,6 +117,7 @@ struct RaySensor::Impl {
       const Vector2d p(robot.x, robot.y);
       shapes.clear();
       others.clear();
+      other_radii.clear();
       candidates.clear();
       grid.query({p - Vector2d(range, range), p + Vector2d(range, range)}, candidates);
       for (int c : candidates) {
@@ -129,7 +132,12 @@ struct RaySensor::Impl {
         const double reach = (range + robot_radius) * (1.0 + 1e-9);
         robot_grid.for_each_within(static_cast<int>(i), reach, [&](int j) {
           const Vector2d& q = robot_centres[static_cast<std::size_t>(j)];
-          if ((q - p).norm() - robot_radius <= range) others.push_back(q);
+          const double r =
+              robot_radii.empty() ? robot_radius : robot_radii[static_cast<std::size_t>(j)];
+          if ((q - p).norm() - r <= range) {
+            others.push_back(q);
+            other_radii.push_back(r);
+          }
         });
       }
       ObstacleReading reading;
@@ -160,10 +168,13 @@ struct RaySensor::Impl {
           cast(shape->center, shape->radius, [&](const Vector2d& direction, double limit) {
             return ray_entry_distance(*shape, p, direction, limit);
           });
-        for (const Vector2d& other : others)
-          cast(other, robot_radius, [&](const Vector2d& direction, double limit) {
-            return ray_circle_entry(other, robot_radius, p, direction, limit);
+        for (std::size_t o = 0; o < others.size(); ++o) {
+          const Vector2d& other = others[o];
+          const double r = other_radii[o];
+          cast(other, r, [&](const Vector2d& direction, double limit) {
+            return ray_circle_entry(other, r, p, direction, limit);
           });
+        }
         for (std::size_t k = 0; k < rays; ++k) {
           if (!hit[k]) continue;  // a beam that hits nothing reports nothing, noise or not
           double measured = nearest[k];
@@ -191,6 +202,14 @@ RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
   impl.spec = scenario.sensor;
   impl.seed = scenario.seed;
   impl.robot_radius = scenario.model.radius;
+  if (scenario.mixed()) {  // each robot seen at its own radius
+    impl.robot_radii.resize(static_cast<std::size_t>(scenario.robot_count()));
+    impl.robot_radius = 0.0;
+    for (int i = 0; i < scenario.robot_count(); ++i) {
+      impl.robot_radii[static_cast<std::size_t>(i)] = scenario.robot_model(i).radius;
+      impl.robot_radius = std::max(impl.robot_radius, scenario.robot_model(i).radius);
+    }
+  }
   impl.pieces = scenario_pieces(scenario);
   // Cells two ranges wide: a robot's query box touches at most 2 x 2 cells.
   impl.grid = PieceGrid(impl.pieces, std::max(2.0 * scenario.sensor.range, 0.5));

@@ -66,6 +66,9 @@ def run_cases(exe, work):
     fig3 = os.path.join(ROOT, "scenarios", "paper", "fig3_formation_travel.yaml")
     cases.append(("one_robot.kinematic", fig3,
                   ["--set", "duration=1", "--set", "robots.poses=[[0, 0, 0]]"]))
+    cases.append(("mixed_team.kinematic",
+                  os.path.join(ROOT, "scenarios", "examples", "mixed_team.yaml"),
+                  ["--physics", "kinematic", "--set", "duration=5"]))
     out = []
     for name, path, args in cases:
         folder = os.path.join(work, name)
@@ -155,6 +158,27 @@ def main():
                 print(f"broken copy, {what}: {'rejected' if rejected else 'ACCEPTED'}")
                 if not rejected:
                     failures.append(f"the schema accepts a summary with {what}")
+
+        # Mixed robots: each robot's model and min_clearance, which the schema ties together.
+        mixed = next((s for n, s in summaries if n == "mixed_team.kinematic"), None)
+        if mixed is None or "robot_models" not in mixed:
+            failures.append("no mixed-team summary with robot_models")
+        elif len({r["radius"] for r in mixed["robot_models"]}) < 2:
+            failures.append("the mixed-team summary lists one radius only")
+        else:
+            r = "robot_models"
+            for what, change in (
+                    ("min_clearance removed", lambda d: d["metrics"].pop("min_clearance")),
+                    ("robot_models removed", lambda d: d.pop(r)),
+                    ("a robot's radius removed", lambda d: d[r][0].pop("radius")),
+                    ("a robot's mass as a string", lambda d: d[r][0].update(mass="4")),
+                    ("a robot's group negative", lambda d: d[r][0].update(group=-1))):
+                document = copy.deepcopy(mixed)
+                change(document)
+                rejected = bool(problems(validator, document))
+                print(f"broken mixed copy, {what}: {'rejected' if rejected else 'ACCEPTED'}")
+                if not rejected:
+                    failures.append(f"the schema accepts a mixed summary with {what}")
 
     for f in failures:
         print(f"summary schema test: FAIL: {f}")

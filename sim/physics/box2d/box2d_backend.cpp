@@ -12,7 +12,7 @@ namespace swarmbox {
 Box2dBackend::Box2dBackend(const Scenario& scenario, double max_physics_step)
     : max_physics_step_(max_physics_step),
       world_(scenario),
-      drive_(scenario.model, scenario.robot_count()),
+      drive_(scenario),
       states_(static_cast<std::size_t>(scenario.robot_count())),
       last_angle_(static_cast<std::size_t>(scenario.robot_count())) {
   assert(max_physics_step > 0.0);

@@ -78,28 +78,33 @@ Box2dWorld::Box2dWorld(const Scenario& scenario) {
     }
   }
 
-  // Robots: dynamic bodies whose fixture density gives the model's mass.
-  const RobotModel& model = scenario.model;
-  b2CircleShape circle;
-  circle.m_radius = static_cast<float>(model.radius);
-  b2PolygonShape footprint;
-  double area = std::numbers::pi * model.radius * model.radius;
-  if (!model.footprint.empty()) {
-    const ConvexPiece local = robot_footprint(model, Pose{});
-    footprint = polygon_shape(local, b2Vec2(0.0f, 0.0f));
-    area = polygon_area(
-        std::span(local.vertices.data(), static_cast<std::size_t>(local.vertex_count)));
-  }
+  // Robots: dynamic bodies whose fixture density gives the robot model's mass (each robot's
+  // own with robots.groups).
   b2FixtureDef robot_fixture;
-  robot_fixture.shape = model.footprint.empty() ? static_cast<const b2Shape*>(&circle)
-                                                : static_cast<const b2Shape*>(&footprint);
-  robot_fixture.density = static_cast<float>(model.mass / area);
   robot_fixture.friction = kSurfaceFriction;
   robot_fixture.restitution = 0.0f;
   robot_fixture.filter.categoryBits = kRobotCategory;
   robot_fixture.filter.maskBits = kRobotCategory | kObstacleCategory;
   robots_.reserve(scenario.poses.size());
+  const RobotModel* shaped = nullptr;  // the model the shapes below are of
+  b2CircleShape circle;
+  b2PolygonShape footprint;
   for (std::size_t i = 0; i < scenario.poses.size(); ++i) {
+    const RobotModel& model = scenario.robot_model(static_cast<int>(i));
+    if (&model != shaped) {
+      shaped = &model;
+      circle.m_radius = static_cast<float>(model.radius);
+      double area = std::numbers::pi * model.radius * model.radius;
+      if (!model.footprint.empty()) {
+        const ConvexPiece local = robot_footprint(model, Pose{});
+        footprint = polygon_shape(local, b2Vec2(0.0f, 0.0f));
+        area = polygon_area(
+            std::span(local.vertices.data(), static_cast<std::size_t>(local.vertex_count)));
+      }
+      robot_fixture.shape = model.footprint.empty() ? static_cast<const b2Shape*>(&circle)
+                                                    : static_cast<const b2Shape*>(&footprint);
+      robot_fixture.density = static_cast<float>(model.mass / area);
+    }
     const Pose& pose = scenario.poses[i];
     b2BodyDef def;
     def.type = b2_dynamicBody;

@@ -33,8 +33,20 @@ UnicycleCommand body_velocity(const WheelSpeeds& wheels, const RobotModel& model
   return {0.5 * (wheels.left + wheels.right), (wheels.right - wheels.left) / model.wheel_base};
 }
 
-DiffDrive::DiffDrive(const RobotModel& model, int robot_count)
-    : model_(model), skidding_(2 * static_cast<std::size_t>(robot_count), 0) {}
+DiffDrive::DiffDrive(const Scenario& scenario)
+    : model_of_(static_cast<std::size_t>(scenario.robot_count()), 0),
+      group_(scenario.model.saturation == WheelSaturation::group),
+      skidding_(2 * static_cast<std::size_t>(scenario.robot_count()), 0) {
+  if (!scenario.mixed()) {
+    models_.push_back(scenario.model);
+    return;
+  }
+  for (const RobotGroup& g : scenario.groups) {
+    models_.push_back(g.model);
+    for (int i = g.first; i < g.first + g.count; ++i)
+      model_of_[static_cast<std::size_t>(i)] = static_cast<int>(models_.size()) - 1;
+  }
+}
 
 namespace {
 
@@ -66,16 +78,27 @@ Frame frame_of(const b2Body& body) {
 void DiffDrive::apply_traction(std::span<b2Body* const> bodies,
                                std::span<const UnicycleCommand> commands, double h) {
   assert(bodies.size() == commands.size());
-  const double half = 0.5 * model_.wheel_base;
-  const double cap = model_.max_wheel_force;
-  const bool group = model_.saturation == WheelSaturation::group;
-  const double scale = group ? group_scale(commands, model_.max_wheel_speed, half) : 1.0;
+  // The team's factor (saturation: group): the smallest robot's own, max_wheel_speed / its
+  // fastest wheel (with one model, group_scale of the whole team: the same number).
+  double scale = 1.0;
+  if (group_ && models_.size() == 1) {
+    scale = group_scale(commands, models_[0].max_wheel_speed, 0.5 * models_[0].wheel_base);
+  } else if (group_) {
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const RobotModel& m = models_[static_cast<std::size_t>(model_of_[i])];
+      scale = std::min(scale,
+                       group_scale(commands.subspan(i, 1), m.max_wheel_speed, 0.5 * m.wheel_base));
+    }
+  }
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     b2Body& body = *bodies[i];
-    const WheelSpeeds target = group
+    const RobotModel& model = models_[static_cast<std::size_t>(model_of_[i])];
+    const double half = 0.5 * model.wheel_base;
+    const double cap = model.max_wheel_force;
+    const WheelSpeeds target = group_
                                    ? WheelSpeeds{scale * (commands[i].u - commands[i].omega * half),
                                                  scale * (commands[i].u + commands[i].omega * half)}
-                                   : wheel_speeds(commands[i], model_);
+                                   : wheel_speeds(commands[i], model);
     // A resting robot told to rest stays asleep (Box2D skips sleeping bodies).
     if (!body.IsAwake() && target.left == 0.0 && target.right == 0.0) continue;
     const Frame f = frame_of(body);
@@ -90,7 +113,7 @@ void DiffDrive::apply_traction(std::span<b2Body* const> bodies,
                            mass * static_cast<double>(body.GetLocalCenter().LengthSquared());
     const double du = 0.5 * ((target.left - left_speed) + (target.right - right_speed));
     const double domega =
-        ((target.right - right_speed) - (target.left - left_speed)) / model_.wheel_base;
+        ((target.right - right_speed) - (target.left - left_speed)) / model.wheel_base;
     const double sum = mass * du / h;
     const double difference = inertia * domega / (half * h);
     const double left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
@@ -108,8 +131,9 @@ void DiffDrive::apply_grip(std::span<b2Body* const> bodies, double h) {
     b2Body& body = *bodies[i];
     if (!body.IsAwake()) continue;
     const Frame f = frame_of(body);
-    const double share = 0.5 * static_cast<double>(body.GetMass());     // each wheel's load share
-    const double cap = model_.lateral_friction * share * kGravity * h;  // N s per wheel
+    const RobotModel& model = models_[static_cast<std::size_t>(model_of_[i])];
+    const double share = 0.5 * static_cast<double>(body.GetMass());    // each wheel's load share
+    const double cap = model.lateral_friction * share * kGravity * h;  // N s per wheel
     // The wheels are offset along the normal, so rotation moves them only forward: both see
     // the origin's sideways speed, and each cancels its share of it.
     const double sideways = f.velocity.dot(f.left);

@@ -32,7 +32,8 @@ struct WheelSpeeds {
 /// v_L = u - omega b/2, v_R = u + omega b/2 within max_wheel_speed as model.saturation says:
 /// curvature: both scaled down together when either exceeds the limit, so the curvature
 /// omega/u of the command is kept; turn_first: turn_first_limited (backend.hpp); group: as
-/// curvature for this one command (DiffDrive scales the whole team by group_scale).
+/// curvature for this one command (DiffDrive scales the whole team by group_scale; with mixed
+/// robots by the smallest of the robots' factors, each from its own limit and wheel base).
 WheelSpeeds wheel_speeds(const UnicycleCommand& command, const RobotModel& model);
 
 /// The body velocity (u, omega) the wheel speeds give.
@@ -40,7 +41,8 @@ UnicycleCommand body_velocity(const WheelSpeeds& wheels, const RobotModel& model
 
 class DiffDrive {
  public:
-  DiffDrive(const RobotModel& model, int robot_count);
+  /// Every robot's wheels are those of its own model (scenario.robot_model).
+  explicit DiffDrive(const Scenario& scenario);
 
   /// Stage 1 of a substep: traction forces toward the commanded wheel speeds.
   void apply_traction(std::span<b2Body* const> bodies, std::span<const UnicycleCommand> commands,
@@ -53,7 +55,12 @@ class DiffDrive {
   double max_slip() const { return max_slip_; }
 
  private:
-  RobotModel model_;
+  /// One model per group (one without groups) and each robot's index into it.
+  std::vector<RobotModel> models_;
+  std::vector<int> model_of_;
+  /// saturation: group with more than one model: the team's factor is the smallest of each
+  /// robot's own (its limit over its fastest wheel).
+  bool group_ = false;
   std::vector<std::uint8_t> skidding_;  ///< per wheel (2 per robot): grip saturated last substep
   std::int64_t skid_events_ = 0;
   double max_slip_ = 0.0;

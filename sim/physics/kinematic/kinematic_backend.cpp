@@ -46,11 +46,16 @@ constexpr int kMaxInternalSteps = 200000;
 
 /// Robot pairs whose footprints overlap, for the kinematic backend's contact count (it has no
 /// contact solver, so contacts are geometric overlaps that begin): circles of the model's
-/// radius whose centres are closer than two radii.
+/// radius whose centres are closer than two radii (with mixed robots, the pair's two radii).
 class OverlapCounter {
  public:
   OverlapCounter(int robots, double contact_distance)
       : contact_distance_(contact_distance), positions_(static_cast<std::size_t>(robots)) {}
+  /// Each robot's own radius: pairs closer than r_i + r_j.
+  explicit OverlapCounter(std::vector<double> radii)
+      : contact_distance_(2.0 * *std::max_element(radii.begin(), radii.end())),
+        radii_(std::move(radii)),
+        positions_(radii_.size()) {}
 
   /// Counts the pairs that overlap at these states and did not at the last call.
   void update(std::span<const RobotState> states) {
@@ -61,7 +66,9 @@ class OverlapCounter {
     current_.clear();
     for (int i = 0; i < n; ++i)
       grid_.for_each_within(i, contact_distance_, [&](int j) {
-        if (j > i)
+        if (j > i && (radii_.empty() || (positions_[j] - positions_[i]).norm() <=
+                                            radii_[static_cast<std::size_t>(i)] +
+                                                radii_[static_cast<std::size_t>(j)]))
           current_.push_back(static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
       });
     std::sort(current_.begin(), current_.end());
@@ -74,6 +81,7 @@ class OverlapCounter {
 
  private:
   double contact_distance_;
+  std::vector<double> radii_;  // empty = every robot's radius is contact_distance_ / 2
   std::vector<Eigen::Vector2d> positions_;
   SpatialGrid grid_;
   std::vector<std::uint64_t> previous_, current_;
@@ -90,10 +98,18 @@ class KinematicBackend final : public Backend {
         saturate_(scenario.kinematic.saturate),
         turn_first_(scenario.model.saturation == WheelSaturation::turn_first),
         group_(scenario.model.saturation == WheelSaturation::group),
-        half_wheel_base_(0.5 * scenario.model.wheel_base),
-        max_wheel_speed_(scenario.model.max_wheel_speed),
+        mixed_(scenario.mixed()),
+        half_wheel_base_(static_cast<std::size_t>(scenario.robot_count())),
+        max_wheel_speed_(static_cast<std::size_t>(scenario.robot_count())),
         h_(scenario.dt),
-        overlaps_(scenario.robot_count(), 2.0 * scenario.model.radius) {
+        overlaps_(scenario.mixed()
+                      ? OverlapCounter(radii_of(scenario))
+                      : OverlapCounter(scenario.robot_count(), 2.0 * scenario.model.radius)) {
+    for (int i = 0; i < n_; ++i) {  // each robot's own wheels (robots.groups)
+      const RobotModel& model = scenario.robot_model(i);
+      half_wheel_base_[static_cast<std::size_t>(i)] = 0.5 * model.wheel_base;
+      max_wheel_speed_[static_cast<std::size_t>(i)] = model.max_wheel_speed;
+    }
     const std::size_t size = 3 * static_cast<std::size_t>(n_);
     y_.resize(size);
     for (auto* k : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_}) k->resize(size);
@@ -176,28 +192,46 @@ class KinematicBackend final : public Backend {
   }
 
  private:
-  UnicycleCommand limited(UnicycleCommand c) const {
+  static std::vector<double> radii_of(const Scenario& scenario) {
+    std::vector<double> radii(static_cast<std::size_t>(scenario.robot_count()));
+    for (int i = 0; i < scenario.robot_count(); ++i)
+      radii[static_cast<std::size_t>(i)] = scenario.robot_model(i).radius;
+    return radii;
+  }
+
+  UnicycleCommand limited(int i, UnicycleCommand c) const {
     if (!saturate_) return c;
     if (group_) return {group_scale_ * c.u, group_scale_ * c.omega};
-    if (turn_first_) return turn_first_limited(c, max_wheel_speed_, half_wheel_base_);
+    const double half_wheel_base = half_wheel_base_[static_cast<std::size_t>(i)];
+    const double max_wheel_speed = max_wheel_speed_[static_cast<std::size_t>(i)];
+    if (turn_first_) return turn_first_limited(c, max_wheel_speed, half_wheel_base);
     // Wheel speeds v = u -+ omega b/2, scaled together to keep the curvature.
-    const double largest = std::abs(c.u) + std::abs(c.omega) * half_wheel_base_;
-    if (largest > max_wheel_speed_) {
-      const double scale = max_wheel_speed_ / largest;
+    const double largest = std::abs(c.u) + std::abs(c.omega) * half_wheel_base;
+    if (largest > max_wheel_speed) {
+      const double scale = max_wheel_speed / largest;
       c.u *= scale;
       c.omega *= scale;
     }
     return c;
   }
 
+  /// The team's factor: the smallest of each robot's own (with one model, group_scale of the
+  /// team, the same number: max_wheel_speed / the largest wheel speed).
   void set_group_scale(std::span<const UnicycleCommand> commands) {
-    if (saturate_ && group_)
-      group_scale_ = group_scale(commands, max_wheel_speed_, half_wheel_base_);
+    if (!saturate_ || !group_) return;
+    if (!mixed_) {
+      group_scale_ = group_scale(commands, max_wheel_speed_[0], half_wheel_base_[0]);
+      return;
+    }
+    group_scale_ = 1.0;
+    for (std::size_t i = 0; i < commands.size(); ++i)
+      group_scale_ = std::min(group_scale_, group_scale(commands.subspan(i, 1), max_wheel_speed_[i],
+                                                        half_wheel_base_[i]));
   }
 
   void derivative(int i, UnicycleCommand c, const std::vector<double>& y,
                   std::vector<double>& out) const {
-    c = limited(c);
+    c = limited(i, c);
     const double theta = y[3 * i + 2];
     out[3 * i] = c.u * std::cos(theta);
     out[3 * i + 1] = c.u * std::sin(theta);
@@ -260,10 +294,11 @@ class KinematicBackend final : public Backend {
   bool saturate_;
   bool turn_first_;  // model.saturation (with saturate_)
   bool group_;
-  double group_scale_ = 1.0;  // of the commands being differentiated (group_)
-  double half_wheel_base_;
-  double max_wheel_speed_;
-  double h_;  // internal step carried from period to period, s
+  double group_scale_ = 1.0;             // of the commands being differentiated (group_)
+  bool mixed_;                           // robots.groups: per-robot wheels differ
+  std::vector<double> half_wheel_base_;  // per robot, m
+  std::vector<double> max_wheel_speed_;  // per robot, m/s
+  double h_;                             // internal step carried from period to period, s
   std::vector<double> y_, y_new_, stage_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
   std::vector<RobotState> states_, scratch_states_;
   std::vector<UnicycleCommand> commands_;

@@ -2,6 +2,7 @@
 // key path, overrides, robots.generate and the round trip through write_scenario_yaml.
 #include "sim/scenario/scenario_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -1051,6 +1052,22 @@ void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.model.max_wheel_force, b.model.max_wheel_force);
   EXPECT_EQ(a.model.lateral_friction, b.model.lateral_friction);
   EXPECT_EQ(a.model.footprint, b.model.footprint);
+  EXPECT_EQ(a.model.saturation, b.model.saturation);
+  ASSERT_EQ(a.groups.size(), b.groups.size());
+  for (std::size_t g = 0; g < a.groups.size(); ++g) {
+    const RobotModel& ma = a.groups[g].model;
+    const RobotModel& mb = b.groups[g].model;
+    EXPECT_EQ(ma.radius, mb.radius) << g;
+    EXPECT_EQ(ma.wheel_base, mb.wheel_base) << g;
+    EXPECT_EQ(ma.mass, mb.mass) << g;
+    EXPECT_EQ(ma.max_wheel_speed, mb.max_wheel_speed) << g;
+    EXPECT_EQ(ma.max_wheel_force, mb.max_wheel_force) << g;
+    EXPECT_EQ(ma.lateral_friction, mb.lateral_friction) << g;
+    EXPECT_EQ(ma.footprint, mb.footprint) << g;
+    EXPECT_EQ(ma.saturation, mb.saturation) << g;
+    EXPECT_EQ(a.groups[g].first, b.groups[g].first) << g;
+    EXPECT_EQ(a.groups[g].count, b.groups[g].count) << g;
+  }
   ASSERT_EQ(a.poses.size(), b.poses.size());
   for (std::size_t k = 0; k < a.poses.size(); ++k) {
     EXPECT_EQ(a.poses[k].x, b.poses[k].x) << k;
@@ -1114,8 +1131,13 @@ void expect_round_trip(const Scenario& original) {
   ASSERT_NO_THROW(reread = load_scenario_text(written, "scenario.yaml")) << written;
   expect_same_scenario(original, reread);
   EXPECT_FALSE(reread.generate);  // the poses are written out
+  for (const RobotGroup& g : reread.groups) EXPECT_FALSE(g.generate);
   EXPECT_EQ(reread.source, "scenario.yaml");
-  if (!original.generate) {  // then the text is a fixed point too (but for the source comment)
+  const bool generated_group =
+      std::any_of(original.groups.begin(), original.groups.end(),
+                  [](const RobotGroup& g) { return g.generate.has_value(); });
+  if (!original.generate &&
+      !generated_group) {  // then the text is a fixed point too (but for the source comment)
     Scenario same_source = original;
     same_source.source = "scenario.yaml";
     EXPECT_EQ(write_scenario_yaml(reread), write_scenario_yaml(same_source));
@@ -1189,6 +1211,137 @@ TEST(ScenarioYamlRoundTrip, DoublesThatDoNotPrintShort) {
 
 // ---------------------------------------------------------------------------------------------
 // Geometry used by layout (the polygon predicates are tested in tests/sim/geometry)
+
+// ---------------------------------------------------------------------------------------------
+// robots.groups: mixed robots, each group with its own model.
+
+constexpr const char* kMixedTeam = R"(robots:
+  model: {radius: 0.3, mass: 6, saturation: turn_first}
+  groups:
+    - model: {radius: 0.1, max_wheel_speed: 0.5}
+      poses: [[0, 0, 0], [1, 0, 0]]
+    - poses: [[3, 0, 0]]
+    - model: {radius: 0.5, wheel_base: 0.8, mass: 20, footprint: [[0.6, 0.3], [-0.6, 0.3], [-0.6, -0.3], [0.6, -0.3]]}
+      generate: {count: 5, layout: circle, radius: 8}
+)";
+
+TEST(ScenarioYamlGroups, EachGroupHasItsModelAndIdsRunInGroupOrder) {
+  const Scenario s = load_scenario_text(kMixedTeam, "t.yaml");
+  ASSERT_TRUE(s.mixed());
+  ASSERT_EQ(s.groups.size(), 3u);
+  ASSERT_EQ(s.robot_count(), 8);
+  EXPECT_EQ(s.groups[0].first, 0);
+  EXPECT_EQ(s.groups[0].count, 2);
+  EXPECT_EQ(s.groups[1].first, 2);
+  EXPECT_EQ(s.groups[1].count, 1);
+  EXPECT_EQ(s.groups[2].first, 3);
+  EXPECT_EQ(s.groups[2].count, 5);
+  // Group 0 overrides radius and wheel limit; the rest comes from robots.model, then defaults.
+  EXPECT_EQ(s.robot_model(0).radius, 0.1);
+  EXPECT_EQ(s.robot_model(1).max_wheel_speed, 0.5);
+  EXPECT_EQ(s.robot_model(1).mass, 6.0);
+  EXPECT_EQ(s.robot_model(1).wheel_base, RobotModel{}.wheel_base);
+  // Group 1 gives no model: it is robots.model's.
+  EXPECT_EQ(s.robot_model(2).radius, 0.3);
+  EXPECT_EQ(s.robot_model(2).mass, 6.0);
+  EXPECT_EQ(s.robot_model(2).max_wheel_speed, RobotModel{}.max_wheel_speed);
+  // Group 2 is generated after the given poses: ids 3..7, on its circle, with its footprint.
+  EXPECT_EQ(s.group_of(3), 2);
+  EXPECT_EQ(s.group_of(7), 2);
+  EXPECT_EQ(s.robot_model(7).mass, 20.0);
+  EXPECT_EQ(s.robot_model(7).footprint.size(), 4u);
+  EXPECT_NEAR(std::hypot(s.poses[3].x, s.poses[3].y), 8.0, 1e-12);
+  EXPECT_NEAR(s.poses[3].x, 8.0, 1e-12);
+  // Saturation is the team's.
+  for (int i = 0; i < s.robot_count(); ++i)
+    EXPECT_EQ(s.robot_model(i).saturation, WheelSaturation::turn_first) << i;
+  EXPECT_TRUE(validate_scenario(s).empty());
+}
+
+TEST(ScenarioYamlGroups, RoundTripKeepsTheGroupsAndTheirModels) {
+  const Scenario s = load_scenario_text(kMixedTeam, "t.yaml");
+  const std::string written = write_scenario_yaml(s);
+  EXPECT_NE(written.find("  groups:"), std::string::npos);
+  EXPECT_NE(written.find("# These poses came from robots.generate: {count: 5"), std::string::npos);
+  expect_round_trip(s);
+  // And with explicit poses only, the written text is a fixed point.
+  expect_round_trip(
+      load_scenario_text("robots:\n  groups:\n    - {model: {radius: 0.1}, poses: [[0, 0, 0]]}\n"
+                         "    - {model: {radius: 0.4, max_wheel_speed: 3}, poses: [[2, 0, 1]]}\n",
+                         "t.yaml"));
+}
+
+TEST(ScenarioYamlGroups, AGroupWithoutRobotsIsAnErrorAtTheGroup) {
+  expect_single_error("robots:\n  groups:\n    - poses: [[0, 0, 0]]\n    - model: {radius: 0.1}\n",
+                      "test.yaml:4:7: robots.groups.1: a group without robots: expected poses");
+  expect_single_error("robots:\n  groups:\n    - {poses: []}\n",
+                      "test.yaml:3:15: robots.groups.0.poses: expected 1 to 100000 poses");
+  expect_single_error("robots:\n  groups:\n    - {generate: {count: 0}}\n",
+                      "test.yaml:3:26: robots.groups.0.generate.count: ");
+  expect_single_error("robots:\n  groups: []\n",
+                      "test.yaml:2:11: robots.groups: expected a list of groups");
+}
+
+TEST(ScenarioYamlGroups, GroupsAndPosesAreAlternatives) {
+  expect_single_error(
+      "robots:\n  poses: [[0, 0, 0]]\n  groups:\n    - poses: [[1, 0, 0]]\n",
+      "test.yaml:2:10: robots.poses: give either groups (each with its poses or generate) or");
+  expect_single_error(
+      "robots:\n  groups:\n    - poses: [[1, 0, 0]]\n      generate: {count: 2}\n",
+      "test.yaml:4:17: robots.groups.0.generate: give either poses or generate in a group");
+  expect_single_error(
+      "robots:\n  groups:\n    - model: {saturation: group}\n      poses: [[1, 0, 0]]\n",
+      "test.yaml:3:27: robots.groups.0.model.saturation: saturation is the team's");
+  expect_single_error(
+      "robots:\n  groups:\n    - {model: {radius: 0.1}, poses: [[0, 0, 0]], "
+      "gnerate: {count: 2}}\n",
+      "test.yaml:3:50: robots.groups.0.gnerate: unknown key, did you mean "
+      "`generate`?");
+}
+
+TEST(ScenarioYamlGroups, AGeneratedGroupKeepsClearOfOtherGroupsByThePairsRadii) {
+  // A big robot at the centre of a small group's circle: the circle runs through it.
+  expect_single_error(
+      "robots:\n  groups:\n    - {model: {radius: 1.5}, poses: [[2, 0, 0]]}\n"
+      "    - {model: {radius: 0.2}, generate: {count: 4, layout: circle, radius: 2}}\n",
+      "test.yaml:4:40: robots.groups.1.generate: cannot place 4 robots");
+  // Two random groups in the same disk: every cross pair at least r_i + r_j apart, and the
+  // second group's draws are not the first's.
+  const Scenario s = load_scenario_text(
+      "seed: 3\nrobots:\n  groups:\n"
+      "    - {model: {radius: 0.6}, generate: {count: 30, radius: 9, min_spacing: 0}}\n"
+      "    - {model: {radius: 0.1}, generate: {count: 60, radius: 9, min_spacing: 0}}\n",
+      "t.yaml");
+  ASSERT_EQ(s.robot_count(), 90);
+  double closest_gap = 1e9;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 30; j < 90; ++j) {
+      const double d = std::hypot(s.poses[i].x - s.poses[j].x, s.poses[i].y - s.poses[j].y);
+      closest_gap = std::min(closest_gap, d - 0.6 - 0.1);
+    }
+  EXPECT_GE(closest_gap, 0.0);
+  EXPECT_LT(closest_gap, 0.5);  // they do pack: the check is by the pair's radii, not 2 x 0.6
+  for (int k = 0; k < 30; ++k) EXPECT_NE(s.poses[k].x, s.poses[30 + k].x) << k;
+  EXPECT_TRUE(depends_on_seed(s));
+}
+
+TEST(ScenarioYamlGroups, StartOverlapsUseEachPairsRadii) {
+  // 0.5 m apart: two 0.2 m robots fit, a 0.2 m and a 0.4 m robot do not.
+  const std::string two = "physics: box2d\nrobots:\n  groups:\n";
+  EXPECT_NO_THROW(load_scenario_text(two + "    - {model: {radius: 0.2}, poses: [[0, 0, 0]]}\n"
+                                           "    - {model: {radius: 0.2}, poses: [[0.5, 0, 0]]}\n",
+                                     "t.yaml"));
+  expect_single_error(two +
+                          "    - {model: {radius: 0.2}, poses: [[0, 0, 0]]}\n"
+                          "    - {model: {radius: 0.4}, poses: [[0.5, 0, 0]]}\n",
+                      "test.yaml:4:38: robots.groups.0.poses.0: robots 0 and 1 overlap at the "
+                      "start (distance 0.50 m < 0.60 m)");
+  // A group's model that cannot be built is named at its own key.
+  expect_single_error(
+      "robots:\n  groups:\n    - {model: {footprint: [[0, 0], [1, 0], [2, 0]]}, "
+      "poses: [[0, 0, 0]]}\n",
+      "test.yaml:3:27: robots.groups.0.model.footprint: ");
+}
 
 TEST(ObstacleGeometry, SignedDistances) {
   Obstacle box;
