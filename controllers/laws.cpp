@@ -85,7 +85,11 @@ UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& pa
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
     command.u -= d_i.dot(t_i);  // -grad(g_a)^T t_i
     const Angles a = angles_of(robot, neighbour, params);
-    command.omega -= a.theta - a.phi;
+    // Invariant: the turn toward each neighbour the short way, theta_i - phi_ij wrapped to
+    // (-pi, pi]: no reference direction, no branch cut, so a turned scene gathers at the turned
+    // point (docs/reproduction.md #9).
+    command.omega -=
+        params.form == AngleForm::printed ? a.theta - a.phi : wrap_angle(a.theta - a.phi);
   }
   return command;
 }

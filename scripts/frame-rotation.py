@@ -3,13 +3,15 @@
 
 Turns a whole scenario by an angle psi about the origin -- every pose (x, y rotated, theta + psi)
 and controller.theta_d + psi -- runs it, and counts the runs that end in the formation on
-heading: formation_error <= tolerance and heading_error < 0.05 rad (summary.json). A law that does
-not depend on the frame gives the same verdict for every psi.
+heading: formation_error <= tolerance and heading_error < 0.05 rad (summary.json); for the
+rendezvous law (6), which has no theta_d, the runs that report `converged` (gathered within the
+rendezvous tolerance). A law that does not depend on the frame gives the same verdict for every psi.
 
   scripts/frame-rotation.py build/app/swarmbox                       # paper/fig3, 30 random psi
   scripts/frame-rotation.py build/app/swarmbox --count 60 --seed 2 --physics box2d
   scripts/frame-rotation.py build/app/swarmbox --grid 36             # psi = k * 10deg
   scripts/frame-rotation.py build/app/swarmbox --count 100 --forms printed,invariant
+  scripts/frame-rotation.py build/app/swarmbox --scenario paper/fig2 --count 100 --forms printed,invariant
 
 --forms runs every psi once per `controller.form` (paper/fig3 pins `printed`) and also reports,
 per form, how far each run's final positions, turned back by -psi, lie from the psi = 0 run's
@@ -80,7 +82,10 @@ def main():
                 out = os.path.join(work, f"psi{k}-{form}")
                 m = run(exe, args.scenario, sets + ([f"controller.form={form}"] if form else []), out)["metrics"]
                 heading = m["heading_error"]
-                ok = m["formation_error"] <= m["tolerance"] and heading is not None and heading < HEADING_LIMIT
+                if theta_d is None:  # rendezvous (6): no heading to reach; `converged` = gathered
+                    ok = m["converged"]
+                else:
+                    ok = m["formation_error"] <= m["tolerance"] and heading is not None and heading < HEADING_LIMIT
                 reached[form] += ok
                 contacts[form] += m["robot_contacts"] > 0
                 worst = 0.0
@@ -96,8 +101,9 @@ def main():
                 sys.stdout.flush()
         for form in forms:
             label = f" with controller.form = {form}" if form else ""
-            print(f"{reached[form]} of {len(angles)} rotations reached the formation on heading "
-                  f"(formation_error <= tolerance, heading_error < {HEADING_LIMIT} rad), "
+            verdict = ("gathered (summary.json: converged)" if theta_d is None else
+                       f"reached the formation on heading (formation_error <= tolerance, heading_error < {HEADING_LIMIT} rad)")
+            print(f"{reached[form]} of {len(angles)} rotations {verdict}, "
                   f"{args.scenario} on {args.physics}{label}; {contacts[form]} runs with robot contacts; "
                   f"final positions turned back lie up to {deviation[form]:.3g} m from the psi = 0 run's")
 

@@ -19,7 +19,8 @@ def run(exe, scenario, sets, out):
 
 
 def read_poses_and_theta_d(scenario_yaml):
-    """Poses and theta_d from a resolved scenario.yaml (angles in radians, one pose per line)."""
+    """Poses and theta_d (None for a law without one, e.g. rendezvous (6)) from a resolved
+    scenario.yaml (angles in radians, one pose per line)."""
     poses, theta_d, in_poses = [], None, False
     for line in open(scenario_yaml):
         stripped = line.strip()
@@ -35,16 +36,17 @@ def read_poses_and_theta_d(scenario_yaml):
         m = re.match(r"theta_d: (\S+)", stripped)
         if m:
             theta_d = float(m.group(1))
-    if not poses or theta_d is None:
-        sys.exit(f"{os.path.basename(sys.argv[0])}: cannot read poses and theta_d from {scenario_yaml}")
+    if not poses:
+        sys.exit(f"{os.path.basename(sys.argv[0])}: cannot read poses from {scenario_yaml}")
     return poses, theta_d
 
 
 def turned_sets(poses, theta_d, psi):
-    """--set values turning the scene by psi about the origin: every pose and controller.theta_d."""
+    """--set values turning the scene by psi about the origin: every pose and controller.theta_d
+    (when the law has one)."""
     c, s = math.cos(psi), math.sin(psi)
     sets = []
     for i, (x, y, theta) in enumerate(poses):
         sets += [f"robots.poses.{i}.0={c * x - s * y!r}", f"robots.poses.{i}.1={s * x + c * y!r}",
                  f"robots.poses.{i}.2={theta + psi!r}"]
-    return sets + [f"controller.theta_d={theta_d + psi!r}"]
+    return sets + ([] if theta_d is None else [f"controller.theta_d={theta_d + psi!r}"])

@@ -92,10 +92,39 @@ TEST(RendezvousEq6, DrivesTowardsANeighbourAheadAndTurnsTowardsItsBearing) {
   EXPECT_DOUBLE_EQ(both.omega, pi / 2);
 }
 
-TEST(RendezvousEq6, UsesTheRawUnwrappedHeading) {
+TEST(RendezvousEq6, PrintedFormUsesTheRawUnwrappedHeading) {
+  LawParameters printed;
+  printed.form = AngleForm::printed;
   const std::vector<NeighbourView> ahead{at({3.0, 0.0}, 0.0)};
-  const UnicycleCommand wound = rendezvous_eq6(observe({0, 0}, 2 * pi, ahead), {});
+  const UnicycleCommand wound = rendezvous_eq6(observe({0, 0}, 2 * pi, ahead), printed);
   EXPECT_NEAR(wound.omega, -2 * pi, 1e-12);  // not wrapped to 0 (docs/reproduction.md #8)
+}
+
+TEST(RendezvousEq6, InvariantFormTurnsTheShortWayWhateverTheFrame) {
+  LawParameters printed;
+  printed.form = AngleForm::printed;
+  const LawParameters invariant;  // the default form
+  const std::vector<NeighbourView> ahead{at({3.0, 0.0}, 0.0)};
+  // A whole turn of heading is the same pose: no command to unwind it.
+  EXPECT_NEAR(rendezvous_eq6(observe({0, 0}, 2 * pi, ahead), invariant).omega, 0.0, 1e-12);
+  // Neighbour at bearing -3 rad, robot heading 3 rad: 0.28 rad apart the short way (through pi),
+  // which the printed form takes as 6 rad the long way round.
+  const std::vector<NeighbourView> behind{at({std::cos(-3.0), std::sin(-3.0)}, 0.0)};
+  EXPECT_NEAR(rendezvous_eq6(observe({0, 0}, 3.0, behind), printed).omega, -6.0, 1e-12);
+  EXPECT_NEAR(rendezvous_eq6(observe({0, 0}, 3.0, behind), invariant).omega, 2 * pi - 6.0, 1e-12);
+  // Turning the scene by any angle gives the same command.
+  const std::vector<NeighbourView> two{at({3.0, 1.0}, 0.0), at({-1.0, 2.0}, 0.0)};
+  const UnicycleCommand base = rendezvous_eq6(observe({0, 0}, 0.4, two), invariant);
+  for (double psi : {0.5, 2.0, 2.9, 4.0, 6.0}) {
+    const double c = std::cos(psi), s = std::sin(psi);
+    std::vector<NeighbourView> turned;
+    for (const NeighbourView& n : two)
+      turned.push_back(at(
+          {c * n.position.x() - s * n.position.y(), s * n.position.x() + c * n.position.y()}, 0.0));
+    const UnicycleCommand t = rendezvous_eq6(observe({0, 0}, 0.4 + psi, turned), invariant);
+    EXPECT_NEAR(t.omega, base.omega, 1e-12) << "psi = " << psi;
+    EXPECT_NEAR(t.u, base.u, 1e-12) << "psi = " << psi;
+  }
 }
 
 TEST(FormationEq9, RestsAtTheSpacingAndRepelsWhenTooClose) {

@@ -103,5 +103,42 @@ TEST(FrameRotation, InvariantFormReachesTheFormationOnBox2dFromTurnedScenes) {
   }
 }
 
+/// Fig. 2 (rendezvous (6), no theta_d) in the given form, turned by psi about the origin.
+Scenario turned_fig2(const char* form, double psi, Physics physics = Physics::kinematic) {
+  Scenario s = testing::fig2();
+  s.physics = physics;
+  s.controller.parameters.set_choice("form", form);
+  const double c = std::cos(psi), sn = std::sin(psi);
+  for (Pose& p : s.poses) p = {c * p.x - sn * p.y, sn * p.x + c * p.y, p.theta + psi};
+  return s;
+}
+
+double farthest_turned_back(const RunResult& turned, double psi, const RunResult& reference) {
+  const std::vector<Eigen::Vector2d> back = final_positions_turned_back(turned, psi);
+  const std::vector<Eigen::Vector2d> expected = final_positions_turned_back(reference, 0.0);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < back.size(); ++i)
+    worst = std::max(worst, (back[i] - expected[i]).norm());
+  return worst;
+}
+
+TEST(FrameRotation, PrintedRendezvousMeetsElsewhereWhenTheSceneTurnsInvariantDoesNot) {
+  // scripts/frame-rotation.py --scenario paper/fig2: every rotation gathers in both forms, but
+  // the printed form's meeting point, turned back, lies up to 10 m from the unturned run's.
+  const RunResult printed = run_scenario(turned_fig2("printed", 0.0));
+  const RunResult invariant = run_scenario(turned_fig2("invariant", 0.0));
+  ASSERT_TRUE(printed.metrics.converged);
+  ASSERT_TRUE(invariant.metrics.converged);
+  for (double degrees : {48.37, 87.39, 194.26, 342.89}) {
+    const double psi = degrees * pi / 180;
+    const RunResult p = run_scenario(turned_fig2("printed", psi));
+    const RunResult v = run_scenario(turned_fig2("invariant", psi));
+    EXPECT_TRUE(p.metrics.converged) << "psi = " << degrees << " deg";
+    EXPECT_TRUE(v.metrics.converged) << "psi = " << degrees << " deg";
+    EXPECT_GT(farthest_turned_back(p, psi, printed), 1.0) << "psi = " << degrees << " deg";
+    EXPECT_LT(farthest_turned_back(v, psi, invariant), 1e-3) << "psi = " << degrees << " deg";
+  }
+}
+
 }  // namespace
 }  // namespace swarmbox
