@@ -52,11 +52,13 @@ void check_command(const CheckCommandOptions& options) {
                   report.time_varying ? " (time-varying; at the initial poses)" : "", report.edges,
                   yes_no(report.balanced), yes_no(report.strongly_connected));
       const RunEstimate estimate = estimate_run(scenario);
+      const RunEstimate streamed = estimate_run(scenario, /*streamed=*/true);
       std::printf(
-          "  budget: %s robot-steps, %s samples, recording %s in memory, "
-          "trajectory.csv about %s%s\n",
+          "  budget: %s robot-steps, %s samples, recording %s in memory (streamed with "
+          "--no-png: %s), %s about %s%s\n",
           significant_number(estimate.robot_steps, 3).c_str(),
           significant_number(estimate.samples, 3).c_str(), byte_text(estimate.memory_bytes).c_str(),
+          byte_text(streamed.memory_bytes).c_str(), trajectory_file_name(scenario.record.format),
           byte_text(estimate.trajectory_bytes).c_str(),
           options.allow_large ? " (--allow-large: not limited)" : "");
       for (const std::string& warning : scenario.warnings)

@@ -1,4 +1,5 @@
-// swarmbox render: redraw a finished run from its folder (trajectory.csv + scenario.yaml).
+// swarmbox render: redraw a finished run from its folder (trajectory.csv or trajectory.h5, and
+// scenario.yaml).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "render/png.hpp"
 #include "render/render.hpp"
 #include "sim/base/errors.hpp"
+#include "sim/recording/recording_sink.hpp"
 #include "sim/run/formation_metrics.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
 
@@ -76,18 +78,28 @@ void render_command(const RenderCommandOptions& options) {
   if (!fs::is_directory(dir))
     throw InputError(options.run_dir +
                      ": no such run folder (expected the output folder of "
-                     "`swarmbox run`, with trajectory.csv and scenario.yaml)");
-  for (const char* file : {"trajectory.csv", "scenario.yaml"})
-    if (!fs::is_regular_file(dir / file))
-      throw InputError((dir / file).string() + ": missing; is " + options.run_dir +
+                     "`swarmbox run`, with trajectory.csv or trajectory.h5 and scenario.yaml)");
+  // trajectory.h5 (record.format: hdf5) when there is one, else trajectory.csv.
+  const fs::path h5 = dir / trajectory_file_name(RecordFormat::hdf5);
+  const fs::path trajectory =
+      fs::is_regular_file(h5) ? h5 : dir / trajectory_file_name(RecordFormat::csv);
+  for (const fs::path& file : {trajectory, dir / "scenario.yaml"})
+    if (!fs::is_regular_file(file))
+      throw InputError(file.string() + ": missing; is " + options.run_dir +
                        " the output folder of `swarmbox run`?");
   const Scenario scenario = load_scenario_file((dir / "scenario.yaml").string());
-  Recording recording = read_trajectory_csv((dir / "trajectory.csv").string());
-  if (recording.robot_count != scenario.robot_count())
-    throw InputError((dir / "trajectory.csv").string() + ": has " +
-                     std::to_string(recording.robot_count) + " robots but scenario.yaml has " +
-                     std::to_string(scenario.robot_count()));
-  recording.formation_error = formation_error_series(scenario, recording);
+  Recording recording = read_recording(trajectory.string());
+  const std::vector<int> expected_ids = scenario.record.robots;
+  if (recording.robot_ids != expected_ids ||
+      (expected_ids.empty() && recording.robot_count != scenario.robot_count()))
+    throw InputError(trajectory.string() + ": has " + std::to_string(recording.robot_count) +
+                     " robots but scenario.yaml records " +
+                     std::to_string(expected_ids.empty() ? scenario.robot_count()
+                                                         : static_cast<int>(expected_ids.size())));
+  // Recomputed from the poses, so that either file form draws the same; a subset's is the one
+  // the run computed over all robots (trajectory.h5 has it).
+  if (recording.robot_ids.empty() || recording.formation_error.size() != recording.time.size())
+    recording.formation_error = formation_error_series(scenario, recording);
   Metrics metrics;
   const ConvergenceCriteria criteria = convergence_criteria(scenario);
   metrics.tolerance = criteria.tolerance;

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,7 +59,8 @@ void run_command(const RunCommandOptions& options) {
   const std::vector<Override> overrides = scenario_overrides(options.sets, options.physics);
   const std::string path = resolve_scenario(options.scenario);
   const Scenario scenario = load_scenario_file(path, overrides);
-  require_budget(scenario, path, options.allow_large);
+  // With --no-png the samples are streamed to disk and never held in memory.
+  require_budget(scenario, path, options.allow_large, /*streamed=*/options.no_png);
   for (const std::string& warning : scenario.warnings) std::cerr << warning << '\n';
   const std::string dir =
       options.output_dir.empty() ? default_output_dir(scenario.name) : options.output_dir;
@@ -70,11 +72,16 @@ void run_command(const RunCommandOptions& options) {
   ProgressBar bar(scenario.name, options.quiet);
   RunOptions run_options;
   if (bar.enabled()) run_options.progress = [&](double fraction) { bar.update(fraction); };
+  // The trajectory goes to disk as the run goes; the samples stay in memory only for the figures.
+  const std::unique_ptr<RecordingSink> sink = open_trajectory_sink(dir, scenario);
+  run_options.sink = sink.get();
+  run_options.keep_recording = !options.no_png;
   const RunResult result = run_scenario(scenario, run_options);
   bar.finish();
 
   write_run_outputs(dir, scenario, result);
-  std::string files = "trajectory.csv,summary.json,scenario.yaml";
+  std::string files =
+      std::string(trajectory_file_name(scenario.record.format)) + ",summary.json,scenario.yaml";
   // Figures of an earlier run in the same folder would no longer match its CSV.
   for (const char* stale : {"trajectory.png", "formation_error.png", "headings.png"})
     std::filesystem::remove(std::filesystem::path(dir) / stale);

@@ -85,9 +85,30 @@ render::MotionScene motion_scene_of(const Scenario& scenario, const Recording& r
   auto positions = std::make_shared<std::vector<Eigen::Vector2d>>();
   auto rows = std::make_shared<std::vector<std::vector<int>>>();
   const Recording* rec = &recording;
-  motion.edges_at = [graph, positions, rows, rec](int sample, std::vector<render::GraphEdge>& out) {
+  // Scenario robot number -> recorded robot (-1: not recorded, record.robots).
+  auto local =
+      std::make_shared<std::vector<int>>(static_cast<std::size_t>(scenario.robot_count()), -1);
+  for (int i = 0; i < recording.robot_count; ++i)
+    (*local)[static_cast<std::size_t>(recording.robot_id(i))] = i;
+  if (recording.has_edges()) {
+    // Recorded per sample (trajectory.h5): drawn as recorded, between the recorded robots.
+    motion.edges_at = [rows, rec, local](int sample, std::vector<render::GraphEdge>& out) {
+      rows->assign(static_cast<std::size_t>(rec->robot_count), {});
+      for (const RecordedEdge& edge : rec->edges_of(sample)) {
+        const int from = (*local)[static_cast<std::size_t>(edge[0])];
+        const int to = (*local)[static_cast<std::size_t>(edge[1])];
+        if (from >= 0 && to >= 0) (*rows)[static_cast<std::size_t>(from)].push_back(to);
+      }
+      const std::vector<render::GraphEdge> edges = render::undirected_edges(*rows);
+      out.insert(out.end(), edges.begin(), edges.end());
+    };
+    return motion;
+  }
+  motion.edges_at = [graph, positions, rows, rec, local](int sample,
+                                                         std::vector<render::GraphEdge>& out) {
     const int n = rec->robot_count;
-    if (graph->time_varying()) {
+    // (A time-varying graph of a subset is always recorded: this recomputes it for all robots.)
+    if (graph->time_varying() && n == graph->robot_count()) {
       positions->resize(static_cast<std::size_t>(n));
       for (int i = 0; i < n; ++i) {
         const RobotSample& s = rec->at(sample, i);
@@ -97,7 +118,9 @@ render::MotionScene motion_scene_of(const Scenario& scenario, const Recording& r
     }
     rows->assign(static_cast<std::size_t>(n), {});
     for (int i = 0; i < n; ++i)
-      for (int j : graph->neighbours(i)) (*rows)[static_cast<std::size_t>(i)].push_back(j);
+      for (int j : graph->neighbours(rec->robot_id(i)))
+        if (const int to = (*local)[static_cast<std::size_t>(j)]; to >= 0)
+          (*rows)[static_cast<std::size_t>(i)].push_back(to);
     const std::vector<render::GraphEdge> edges = render::undirected_edges(*rows);
     out.insert(out.end(), edges.begin(), edges.end());
   };

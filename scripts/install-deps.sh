@@ -3,7 +3,8 @@
 # missing (python3-jsonschema is for the ctest SummaryJsonSchema; libavcodec-dev, libavformat-dev,
 # libswscale-dev and libgif-dev for `render --video`; ffmpeg (ffprobe), chromium, chromium-driver
 # and python3-selenium for the ctests VideoOutputs and ReplayPageInBrowser; python3-dev,
-# python3-pybind11, python3-numpy and python3-pytest for the Python module and its tests). Idempotent; needs
+# python3-pybind11, python3-numpy and python3-pytest for the Python module and its tests; libhdf5-dev
+# and python3-h5py for record.format: hdf5 and its Python test). Idempotent; needs
 # root (or sudo). Set SWARMBOX_WITH_SLURM=1 to also install the one-node Slurm cluster the sweep-shard
 # test uses, and SWARMBOX_WITH_FUZZ=1 the clang-14 that scripts/sanitize.sh fuzz builds with.
 set -euo pipefail
@@ -12,6 +13,7 @@ packages=(build-essential cmake ninja-build pkg-config
   libgtest-dev libbenchmark-dev fonts-dejavu-core python3-jsonschema
   libavcodec-dev libavformat-dev libswscale-dev libgif-dev
   ffmpeg chromium chromium-driver python3-selenium
+  libhdf5-dev python3-h5py
   python3-dev python3-pybind11 python3-pytest python3-numpy)
 if [ "${SWARMBOX_WITH_SLURM:-0}" = 1 ]; then packages+=(slurm-wlm munge); fi
 # scripts/sanitize.sh fuzz: clang with libFuzzer and the sanitizer runtimes.

@@ -30,29 +30,36 @@ void append_value(std::string& line, double value) {
 
 }  // namespace
 
+void append_trajectory_csv_rows(std::string& out, double t, std::span<const RobotSample> rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const RobotSample& s = rows[i];
+    append_value(out, t);
+    out += ',';
+    out += std::to_string(i);
+    for (double value : {s.x, s.y, s.theta, s.u, s.omega}) {
+      out += ',';
+      append_value(out, value);
+    }
+    out += ',';
+    out += to_string(s.mode);
+    for (double value : {s.u_cmd, s.omega_cmd, s.slip}) {
+      out += ',';
+      append_value(out, value);
+    }
+    out += '\n';
+  }
+}
+
 void write_trajectory_csv(const Recording& recording, std::ostream& out) {
   out << kTrajectoryCsvHeader << '\n';
-  std::string line;
+  std::string block;
   for (int k = 0; k < recording.sample_count(); ++k) {
-    for (int i = 0; i < recording.robot_count; ++i) {
-      const RobotSample& s = recording.at(k, i);
-      line.clear();
-      append_value(line, recording.time[k]);
-      line += ',';
-      line += std::to_string(i);
-      for (double value : {s.x, s.y, s.theta, s.u, s.omega}) {
-        line += ',';
-        append_value(line, value);
-      }
-      line += ',';
-      line += to_string(s.mode);
-      for (double value : {s.u_cmd, s.omega_cmd, s.slip}) {
-        line += ',';
-        append_value(line, value);
-      }
-      line += '\n';
-      out << line;
-    }
+    block.clear();
+    append_trajectory_csv_rows(
+        block, recording.time[k],
+        std::span<const RobotSample>(recording.samples)
+            .subspan(static_cast<std::size_t>(k) * recording.robot_count, recording.robot_count));
+    out << block;
   }
 }
 

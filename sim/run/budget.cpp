@@ -5,24 +5,29 @@
 
 namespace swarmbox {
 
-namespace {
-
-/// Bytes of one trajectory.csv row: 11 fields of about 9 characters and a mode word.
-constexpr double kCsvBytesPerRow = 100.0;
-
-}  // namespace
-
-RunEstimate estimate_run(const Scenario& scenario) {
+RunEstimate estimate_run(const Scenario& scenario, bool streamed) {
   RunEstimate estimate;
   const double robots = static_cast<double>(scenario.robot_count());
+  const double recorded =
+      scenario.record.robots.empty() ? robots : static_cast<double>(scenario.record.robots.size());
   const double steps = static_cast<double>(scenario.step_count());
   estimate.robot_steps = steps * robots;
   estimate.samples = static_cast<double>(scenario.step_count() / scenario.record_stride()) + 1.0;
-  // What Simulation reserves up front: a RobotSample per robot and sample, and two doubles per
-  // sample (time, formation error).
-  estimate.memory_bytes = estimate.samples * (robots * static_cast<double>(sizeof(RobotSample)) +
-                                              2.0 * static_cast<double>(sizeof(double)));
-  estimate.trajectory_bytes = estimate.samples * robots * kCsvBytesPerRow;
+  estimate.streamed = streamed;
+  estimate.format = scenario.record.format;
+  // Per sample, whatever is recorded: time, formation error, heading error and the centroid
+  // (over all robots), kept for the metrics.
+  const double series = estimate.samples * 5.0 * static_cast<double>(sizeof(double));
+  if (streamed) {
+    estimate.memory_bytes =
+        series + sink_buffer_bytes(scenario.record.format, static_cast<int>(recorded));
+  } else {
+    // What Simulation reserves up front: a RobotSample per recorded robot and sample.
+    estimate.memory_bytes =
+        estimate.samples * recorded * static_cast<double>(sizeof(RobotSample)) + series;
+  }
+  estimate.trajectory_bytes =
+      estimate.samples * recorded * disk_bytes_per_robot_sample(scenario.record.format);
   return estimate;
 }
 
@@ -37,13 +42,15 @@ std::vector<std::string> budget_problems(const RunEstimate& estimate, const RunL
     problems.push_back("needs about " + byte_text(estimate.memory_bytes) +
                        " of memory for its recording (" + significant_number(estimate.samples, 3) +
                        " samples; limit " + byte_text(limits.memory_bytes) +
-                       "); raise record.every, shorten duration or use fewer robots, or pass "
-                       "--allow-large");
+                       "); raise record.every, shorten duration, use fewer robots" +
+                       (estimate.streamed ? "" : ", run with --no-png (streams it to disk)") +
+                       ", or pass --allow-large");
   if (estimate.trajectory_bytes > limits.trajectory_bytes)
-    problems.push_back("would write about " + byte_text(estimate.trajectory_bytes) +
-                       " of trajectory.csv (limit " + byte_text(limits.trajectory_bytes) +
-                       "); raise record.every, shorten duration or use fewer robots, or pass "
-                       "--allow-large");
+    problems.push_back(
+        "would write about " + byte_text(estimate.trajectory_bytes) + " of " +
+        trajectory_file_name(estimate.format) + " (limit " + byte_text(limits.trajectory_bytes) +
+        "); raise record.every, shorten duration, use fewer robots or record.format: hdf5, "
+        "or pass --allow-large");
   return problems;
 }
 

@@ -14,10 +14,15 @@
 namespace swarmbox {
 
 struct RunEstimate {
-  double robot_steps = 0.0;       ///< control steps x robots: the work
-  double samples = 0.0;           ///< trajectory samples (one row per robot each)
-  double memory_bytes = 0.0;      ///< the in-memory recording, which dominates a run's memory
-  double trajectory_bytes = 0.0;  ///< trajectory.csv on disk
+  double robot_steps = 0.0;  ///< control steps x robots: the work
+  double samples = 0.0;      ///< trajectory samples (one row per recorded robot each)
+  /// The recording's memory: the whole in-memory recording, or when `streamed` (swarmbox run
+  /// --no-png writes it to disk as the run goes) only the file's block buffers and the per-sample
+  /// metric series. It dominates a run's memory either way.
+  double memory_bytes = 0.0;
+  double trajectory_bytes = 0.0;  ///< the trajectory file on disk (trajectory.csv or .h5)
+  bool streamed = false;
+  RecordFormat format = RecordFormat::csv;
 };
 
 /// The limits a run must stay within unless --allow-large.
@@ -27,8 +32,9 @@ struct RunLimits {
   double trajectory_bytes = 4.0 * (1 << 30);
 };
 
-/// What `scenario` will need, from its robots, duration, dt and record.every.
-RunEstimate estimate_run(const Scenario& scenario);
+/// What `scenario` will need, from its robots (recorded: record.robots), duration, dt,
+/// record.every and record.format; `streamed`: the samples go to disk, not to memory.
+RunEstimate estimate_run(const Scenario& scenario, bool streamed = false);
 
 /// One message per limit the estimate exceeds (empty = within the budget), each saying what to
 /// change: "needs about 15.8 GB of memory for its recording (limit 4.29 GB); ...".

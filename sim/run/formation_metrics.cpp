@@ -144,22 +144,31 @@ std::vector<double> centroid_speed_series(const Recording& recording) {
   return series;
 }
 
-std::optional<double> convergence_time(const Scenario& scenario, const Recording& recording,
+std::optional<double> convergence_time(std::span<const double> times,
+                                       std::span<const double> errors,
+                                       std::span<const double> headings,
+                                       std::span<const double> speeds,
                                        const ConvergenceCriteria& criteria) {
-  const std::span<const double> times = recording.time;
-  if (!criteria.speed)
-    return convergence_time(times, recording.formation_error, criteria.tolerance);
-  const std::vector<double> headings = heading_error_series(scenario, recording);
-  const std::vector<double> speeds = centroid_speed_series(recording);
+  if (!criteria.speed) return convergence_time(times, errors, criteria.tolerance);
   std::optional<double> since;
   for (std::size_t k = times.size(); k-- > 0;) {
-    const bool holds = recording.formation_error[k] <= criteria.tolerance &&
+    const bool holds = errors[k] <= criteria.tolerance &&
                        headings[k] <= *criteria.heading_tolerance &&
                        std::abs(speeds[k] - *criteria.speed) <= *criteria.speed_tolerance;
     if (!holds) break;  // (NaN compares false: the first sample never holds the speed)
     since = times[k];
   }
   return since;
+}
+
+std::optional<double> convergence_time(const Scenario& scenario, const Recording& recording,
+                                       const ConvergenceCriteria& criteria) {
+  const std::span<const double> times = recording.time;
+  if (!criteria.speed)
+    return convergence_time(times, recording.formation_error, criteria.tolerance);
+  return convergence_time(times, recording.formation_error,
+                          heading_error_series(scenario, recording),
+                          centroid_speed_series(recording), criteria);
 }
 
 std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording) {

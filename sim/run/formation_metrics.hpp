@@ -66,6 +66,14 @@ std::vector<double> centroid_speed_series(const Recording& recording);
 std::optional<double> convergence_time(const Scenario& scenario, const Recording& recording,
                                        const ConvergenceCriteria& criteria);
 
+/// The same from the series themselves (one entry per sample: formation_error, heading_error,
+/// centroid speed), as the record stage keeps them over all robots while it streams a subset.
+std::optional<double> convergence_time(std::span<const double> times,
+                                       std::span<const double> errors,
+                                       std::span<const double> headings,
+                                       std::span<const double> speeds,
+                                       const ConvergenceCriteria& criteria);
+
 /// formation_error at every sample of a finished run (as the run's record stage computed it),
 /// for redrawing a run from its trajectory.csv.
 std::vector<double> formation_error_series(const Scenario& scenario, const Recording& recording);

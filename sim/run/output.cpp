@@ -1,7 +1,8 @@
-// Outputs of `swarmbox run`: trajectory.csv, summary.json, scenario.yaml, each written atomically
-// (atomic_file.hpp), so an interrupted or failed write never leaves a half-written file that
-// looks finished.
+// Outputs of `swarmbox run`: trajectory.csv (or trajectory.h5), summary.json, scenario.yaml, each
+// written atomically (atomic_file.hpp), so an interrupted or failed write never leaves a
+// half-written file that looks finished.
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "sim/base/atomic_file.hpp"
@@ -41,11 +42,48 @@ std::string summary_json(const Scenario& scenario, const RunResult& result) {
   return out.str();
 }
 
+RecordingHeader recording_header(const Scenario& scenario) {
+  RecordingHeader header;
+  header.scenario = scenario.name;
+  header.scenario_robots = scenario.robot_count();
+  header.robot_ids = scenario.record.robots;
+  header.edges =
+      scenario.record.format == RecordFormat::hdf5 &&
+      (scenario.graph.kind == GraphKind::k_nearest || scenario.graph.kind == GraphKind::disk);
+  header.graph = to_string(scenario.graph.kind);
+  header.expected_samples = scenario.step_count() / scenario.record_stride() + 1;
+  return header;
+}
+
+std::unique_ptr<RecordingSink> open_trajectory_sink(const std::string& dir,
+                                                    const Scenario& scenario) {
+  create_output_folder(dir);
+  const RecordFormat format = scenario.record.format;
+  return open_sink(format, (std::filesystem::path(dir) / trajectory_file_name(format)).string(),
+                   recording_header(scenario));
+}
+
 void write_run_outputs(const std::string& dir, const Scenario& scenario, const RunResult& result) {
   const std::filesystem::path folder(dir);
   create_output_folder(dir);
-  write_file_atomically((folder / "trajectory.csv").string(),
-                        [&](std::ostream& out) { write_trajectory_csv(result.recording, out); });
+  const RecordFormat format = scenario.record.format;
+  if (result.recording_file.empty()) {
+    if (format == RecordFormat::csv) {
+      write_file_atomically((folder / "trajectory.csv").string(), [&](std::ostream& out) {
+        write_trajectory_csv(result.recording, out);
+      });
+    } else {
+      const std::unique_ptr<RecordingSink> sink = open_trajectory_sink(dir, scenario);
+      write_recording(*sink, result.recording);
+    }
+  }
+  // The other form, from an earlier run in this folder, would no longer match (and render reads
+  // trajectory.h5 first).
+  std::error_code ignored;
+  std::filesystem::remove(
+      folder / trajectory_file_name(format == RecordFormat::csv ? RecordFormat::hdf5
+                                                                : RecordFormat::csv),
+      ignored);
   write_file_atomically((folder / "summary.json").string(), summary_json(scenario, result));
   write_file_atomically((folder / "scenario.yaml").string(), write_scenario_yaml(scenario));
 }

@@ -58,7 +58,9 @@ class HeldCommands final : public ClosedLoop {
 
 class Simulation::Loop {
  public:
-  explicit Loop(const Scenario& scenario)
+  /// `sink` (may be null) receives every trajectory sample as it is taken; `keep_recording`
+  /// keeps them in memory too (recording()).
+  explicit Loop(const Scenario& scenario, RecordingSink* sink = nullptr, bool keep_recording = true)
       : scenario_(scenario),
         n_(scenario.robot_count()),
         start_(starting_scenario(scenario)),
@@ -72,7 +74,9 @@ class Simulation::Loop {
         headings_(n_),
         nearest_(n_, -1),
         readings_(n_),
-        commands_(n_) {
+        commands_(n_),
+        sink_(sink),
+        keep_samples_(keep_recording) {
     if (scenario.avoidance.enabled) {
       sensor_ = std::make_unique<RaySensor>(scenario);
       sensor_->set_thread_count(scenario.sensor.threads);
@@ -80,10 +84,23 @@ class Simulation::Loop {
                      std::numeric_limits<double>::infinity());
     }
     const std::int64_t samples = scenario.step_count() / scenario.record_stride() + 1;
-    recording_.robot_count = n_;
+    recorded_ = scenario.record.robots;
+    if (recorded_.empty())
+      for (int i = 0; i < n_; ++i) recorded_.push_back(i);
+    recording_.robot_count = static_cast<int>(recorded_.size());
+    if (!scenario.record.robots.empty()) recording_.robot_ids = scenario.record.robots;
+    // trajectory.h5 has room for the time-varying graph: its edges at every sample.
+    record_edges_ = scenario.record.format == RecordFormat::hdf5 && graph_.time_varying();
+    rows_.resize(recorded_.size());
     recording_.time.reserve(samples);
     recording_.formation_error.reserve(samples);
-    recording_.samples.reserve(static_cast<std::size_t>(samples) * n_);
+    heading_errors_.reserve(samples);
+    centroids_.reserve(samples);
+    if (keep_samples_) {
+      recording_.samples.reserve(static_cast<std::size_t>(samples) * recorded_.size());
+      if (record_edges_) recording_.edge_offsets.reserve(samples + 1);
+    }
+    if (record_edges_) recording_.edge_offsets.push_back(0);
     read_positions();
     find_nearest(/*graph_current=*/false);
     record(0.0);
@@ -131,6 +148,10 @@ class Simulation::Loop {
     result.steps = step_;
     result.wall_seconds = wall_seconds;
     result.metrics = metrics();
+    if (sink_) {
+      sink_->finish(recording_.formation_error);
+      result.recording_file = sink_->path();
+    }
     result.recording = std::move(recording_);
     return result;
   }
@@ -147,7 +168,7 @@ class Simulation::Loop {
     m.tolerance = criteria_.tolerance;
     m.heading_tolerance = criteria_.heading_tolerance;
     m.speed_tolerance = criteria_.speed_tolerance;
-    m.convergence_time = convergence_time(scenario_, recording_, criteria_);
+    m.convergence_time = convergence_time();
     m.converged = m.convergence_time.has_value();
     if (std::isfinite(min_separation_)) m.min_separation = min_separation_;
     const BackendCounters counters = backend_->counters();
@@ -164,7 +185,9 @@ class Simulation::Loop {
  private:
   /// Stage 1: the graph, the nearest robots (and min_separation) and, when due, the scan.
   void sense() {
-    graph_.update(positions_);
+    // (A graph the record stage already built from these positions is current.)
+    if (!graph_current_) graph_.update(positions_);
+    graph_current_ = false;
     find_nearest(/*graph_current=*/true);
     track_separation();  // of the state every robot senses
     // A sensor slower than the control rate (sensor.period) keeps its last scan in between.
@@ -221,12 +244,21 @@ class Simulation::Loop {
             std::min(min_separation_, (positions_[i] - positions_[nearest_[i]]).norm());
   }
 
+  /// A trajectory sample of the recorded robots (to memory and/or the sink), and over ALL robots
+  /// the per-sample series the metrics need (formation_error, heading_error, centroid), so that
+  /// a subset or a streamed recording gives the same metrics as a full one in memory.
   void record(double t) {
     const std::span<const RobotState> states = backend_->states();
     recording_.time.push_back(t);
-    for (int i = 0; i < n_; ++i) {
+    recording_.formation_error.push_back(formation_error(scenario_, graph_, positions_, nearest_));
+    heading_errors_.push_back(heading_error(scenario_, headings_).value_or(kNotObserved));
+    Eigen::Vector2d centroid(0.0, 0.0);
+    for (int i = 0; i < n_; ++i) centroid += Eigen::Vector2d(states[i].x, states[i].y);
+    centroids_.push_back(centroid);
+    for (std::size_t r = 0; r < recorded_.size(); ++r) {
+      const int i = recorded_[r];
       const RobotState& s = states[i];
-      RobotSample sample;
+      RobotSample& sample = rows_[r];
       sample.x = s.x;
       sample.y = s.y;
       sample.theta = s.theta;
@@ -236,10 +268,43 @@ class Simulation::Loop {
       sample.u_cmd = step_ == 0 ? 0.0 : commands_[i].u;
       sample.omega_cmd = step_ == 0 ? 0.0 : commands_[i].omega;
       sample.slip = s.slip;
-      recording_.samples.push_back(sample);
     }
-    recording_.formation_error.push_back(formation_error(scenario_, graph_, positions_, nearest_));
+    if (record_edges_) {
+      // The graph of these positions, which the next sense stage then uses as it is.
+      graph_.update(positions_);
+      graph_current_ = true;
+      edge_rows_.clear();
+      edge_rows_.reserve(graph_.edge_count());  // (grows only while the graph does)
+      for (const int i : recorded_)
+        for (const int j : graph_.neighbours(i)) edge_rows_.push_back({i, j});
+    }
+    if (keep_samples_) {
+      recording_.samples.insert(recording_.samples.end(), rows_.begin(), rows_.end());
+      if (record_edges_) {
+        recording_.edges.insert(recording_.edges.end(), edge_rows_.begin(), edge_rows_.end());
+        recording_.edge_offsets.push_back(static_cast<std::int64_t>(recording_.edges.size()));
+      }
+    }
+    if (sink_) sink_->append(t, rows_, edge_rows_);
   }
+
+  /// Earliest sample time from which every criterion holds (convergence_time of
+  /// formation_metrics.hpp), from the series record() keeps.
+  std::optional<double> convergence_time() const {
+    const std::vector<double>& times = recording_.time;
+    if (!criteria_.speed)
+      return swarmbox::convergence_time(times, recording_.formation_error, criteria_.tolerance);
+    std::vector<double> speeds(times.size(), kNotObserved);
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      const double dt = times[k] - times[k - 1];
+      if (dt > 0.0) speeds[k] = (centroid(k) - centroid(k - 1)).norm() / dt;
+    }
+    return swarmbox::convergence_time(times, recording_.formation_error, heading_errors_, speeds,
+                                      criteria_);
+  }
+
+  /// The centroid of all robots at sample k.
+  Eigen::Vector2d centroid(std::size_t k) const { return Eigen::Vector2d(centroids_[k] / n_); }
 
   double centroid_speed() const {
     const auto& times = recording_.time;
@@ -249,13 +314,6 @@ class Simulation::Loop {
     std::size_t start = 0;
     while (start + 1 < times.size() && times[start] < start_time - 1e-9) ++start;
     if (start + 1 >= times.size()) start = times.size() - 2;
-    auto centroid = [&](std::size_t k) {
-      Eigen::Vector2d c(0.0, 0.0);
-      for (int i = 0; i < n_; ++i)
-        c += Eigen::Vector2d(recording_.at(static_cast<int>(k), i).x,
-                             recording_.at(static_cast<int>(k), i).y);
-      return Eigen::Vector2d(c / n_);
-    };
     return (centroid(times.size() - 1) - centroid(start)).norm() / (end - times[start]);
   }
 
@@ -280,7 +338,18 @@ class Simulation::Loop {
   std::vector<UnicycleCommand> commands_;
   SpatialGrid grid_;
   double min_separation_ = std::numeric_limits<double>::infinity();
-  Recording recording_;
+
+  // The record stage.
+  RecordingSink* sink_;            // the streamed file, or null
+  bool keep_samples_;              // also keep the samples in recording_
+  std::vector<int> recorded_;      // the recorded robots (record.robots, or all)
+  bool record_edges_ = false;      // the time-varying graph's edges per sample (trajectory.h5)
+  bool graph_current_ = false;     // graph_ was built from positions_ by record()
+  std::vector<RobotSample> rows_;  // one sample of the recorded robots
+  std::vector<RecordedEdge> edge_rows_;     // its edges
+  std::vector<double> heading_errors_;      // per sample, over all robots
+  std::vector<Eigen::Vector2d> centroids_;  // per sample: sum of all positions (not yet / n)
+  Recording recording_;  // time and formation_error always; the samples when keep_samples_
 };
 
 Simulation::Simulation(const Scenario& scenario) {
@@ -352,7 +421,7 @@ RunResult Simulation::finish() {
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (scenario.robot_count() == 0) throw InputError("robots: the scenario has no robots");
-  Simulation::Loop simulation(scenario);
+  Simulation::Loop simulation(scenario, options.sink, options.keep_recording);
   const std::int64_t steps = scenario.step_count();
   const std::int64_t report_every = std::max<std::int64_t>(1, steps / 200);
   for (std::int64_t k = 0; k < steps; ++k) {

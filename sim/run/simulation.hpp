@@ -12,6 +12,7 @@
 #include "controllers/controller.hpp"
 #include "sim/physics/backend.hpp"
 #include "sim/recording/recording.hpp"
+#include "sim/recording/recording_sink.hpp"
 #include "sim/run/metrics.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -22,10 +23,18 @@ struct RunOptions {
   std::function<void(double)> progress;
   /// When set and true, the run stops at the next step and throws RuntimeFailure("cancelled").
   const std::atomic<bool>* cancel = nullptr;
+  /// When set, every trajectory sample goes to this file as the run goes (streamed), and
+  /// finish() completes it; the caller owns it. On failure the file is left unfinished (its
+  /// destructor removes the temporary file).
+  RecordingSink* sink = nullptr;
+  /// Keep the samples in RunResult::recording too (false: only time and formation_error, so
+  /// that a streamed big run's memory stays bounded).
+  bool keep_recording = true;
 };
 
 struct RunResult {
   Recording recording;
+  std::string recording_file;  ///< the streamed trajectory file (RunOptions::sink), else empty
   Metrics metrics;
   std::int64_t steps = 0;
   double wall_seconds = 0.0;

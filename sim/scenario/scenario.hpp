@@ -15,6 +15,8 @@
 
 #include "controllers/controller.hpp"
 
+#include "sim/recording/recording_sink.hpp"
+
 namespace swarmbox {
 
 enum class Physics { box2d, kinematic };
@@ -190,6 +192,8 @@ struct ArenaSpec {
 
 struct RecordSpec {
   double every = 0.05;  ///< trajectory sample period, s (rounded to a whole number of steps)
+  RecordFormat format = RecordFormat::csv;  ///< trajectory.csv or trajectory.h5
+  std::vector<int> robots;  ///< the robots recorded, ascending; empty = all (hdf5 only)
 };
 
 struct MetricsSpec {

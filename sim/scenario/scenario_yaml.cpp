@@ -56,6 +56,7 @@ constexpr double kMaxSpeed = 1000.0;              ///< m/s
 constexpr std::size_t kMaxFileBytes = 256u * 1024 * 1024;
 
 constexpr Physics kPhysics[] = {Physics::box2d, Physics::kinematic};
+constexpr RecordFormat kRecordFormats[] = {RecordFormat::csv, RecordFormat::hdf5};
 constexpr Sensing kSensings[] = {Sensing::graph, Sensing::nearest};
 constexpr Layout kLayouts[] = {Layout::random_disk, Layout::grid, Layout::circle};
 constexpr WheelSaturation kSaturations[] = {WheelSaturation::curvature, WheelSaturation::turn_first,
@@ -86,7 +87,7 @@ constexpr std::string_view kObstacleKeys[] = {"circle", "box", "polygon"};
 constexpr std::string_view kCircleKeys[] = {"center", "radius"};
 constexpr std::string_view kBoxKeys[] = {"center", "size", "angle"};
 constexpr std::string_view kArenaKeys[] = {"enabled", "min", "max", "wall_thickness"};
-constexpr std::string_view kRecordKeys[] = {"every"};
+constexpr std::string_view kRecordKeys[] = {"every", "format", "robots"};
 constexpr std::string_view kMetricsKeys[] = {"tolerance", "heading_tolerance", "speed_tolerance"};
 constexpr std::string_view kKinematicKeys[] = {"tolerance", "min_step", "locate_jumps_up_to",
                                                "saturate"};
@@ -377,6 +378,78 @@ void read_graph(Problems& problems, const Field& field, GraphSpec& graph,
     graph.kind = GraphKind::disk;
     m.number("disk", graph.radius, Limits::positive(kMaxLength));
   }
+}
+
+/// record.robots: a list of robot numbers ([0, 4, 9]) or a range "FROM:TO" / "FROM:TO:STEP" (TO
+/// excluded), into s.record.robots (ascending).
+void read_recorded_robots(Problems& problems, const Field& field, Scenario& s,
+                          std::optional<int> robot_count) {
+  std::vector<int> ids;
+  const auto check = [&](const Field& where, std::int64_t id) {
+    if (robot_count && id >= *robot_count) {
+      problems.report(where, "robot " + std::to_string(id) + " does not exist (there are " +
+                                 std::to_string(*robot_count) + " robots, ids 0 to " +
+                                 std::to_string(*robot_count - 1) + ")");
+      return false;
+    }
+    return true;
+  };
+  if (field.node.IsSequence()) {
+    for (const Field& item : yaml::items(field))
+      if (const auto id = yaml::read_integer(problems, item, 0, kMaxRobots - 1))
+        if (check(item, *id)) ids.push_back(static_cast<int>(*id));
+  } else if (field.node.IsScalar()) {
+    const std::string text = field.node.Scalar();
+    std::vector<std::int64_t> parts;
+    std::size_t start = 0;
+    bool ok = true;
+    while (ok && start <= text.size()) {
+      const std::size_t colon = std::min(text.find(':', start), text.size());
+      const std::string part = text.substr(start, colon - start);
+      std::int64_t value = 0;
+      const auto result = std::from_chars(part.data(), part.data() + part.size(), value);
+      ok = !part.empty() && result.ec == std::errc() && result.ptr == part.data() + part.size() &&
+           value >= 0 && value <= kMaxRobots;
+      parts.push_back(value);
+      start = colon + 1;
+    }
+    if (!ok || parts.size() < 2 || parts.size() > 3 || parts[1] <= parts[0] ||
+        (parts.size() == 3 && parts[2] < 1)) {
+      problems.report(field,
+                      "expected a list of robot numbers or a range \"FROM:TO\" or "
+                      "\"FROM:TO:STEP\" (TO excluded, e.g. \"0:100:10\"), got " +
+                          yaml::describe(field.node));
+      return;
+    }
+    const std::int64_t step = parts.size() == 3 ? parts[2] : 1;
+    if (robot_count && parts[1] > *robot_count) {
+      problems.report(field, "range " + text + " goes beyond the last robot (there are " +
+                                 std::to_string(*robot_count) + " robots, ids 0 to " +
+                                 std::to_string(*robot_count - 1) + ")");
+      return;
+    }
+    for (std::int64_t id = parts[0]; id < parts[1]; id += step) ids.push_back(static_cast<int>(id));
+  } else {
+    problems.report(field, "expected a list of robot numbers or a range \"FROM:TO\", got " +
+                               yaml::describe(field.node));
+    return;
+  }
+  std::sort(ids.begin(), ids.end());
+  if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end()) {
+    problems.report(field, "robot " + std::to_string(*twice) + " is listed twice");
+    return;
+  }
+  if (ids.empty()) {
+    problems.report(field, "expected at least one robot to record");
+    return;
+  }
+  if (s.record.format != RecordFormat::hdf5) {
+    problems.report(field,
+                    "record.robots needs record.format: hdf5 (trajectory.csv always "
+                    "records every robot)");
+    return;
+  }
+  s.record.robots = std::move(ids);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -708,6 +781,9 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
   if (const auto record = top.get("record")) {
     const MapReader m(problems, *record, kRecordKeys);
     m.number("every", s.record.every, Limits::positive(kMaxDuration));
+    m.choice("format", s.record.format, all(kRecordFormats));
+    if (const auto robots = m.get("robots"))
+      read_recorded_robots(problems, *robots, s, robot_count);
   }
   if (const auto metrics = top.get("metrics")) {
     const MapReader m(problems, *metrics, kMetricsKeys);

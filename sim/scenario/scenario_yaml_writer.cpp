@@ -191,6 +191,15 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "  wall_thickness: " << number_text(s.arena.wall_thickness) << "  # m\n";
   out << "record:\n";
   out << "  every: " << number_text(s.record.every) << "  # s\n";
+  // Written only when not the default, so that a csv run's scenario.yaml keeps its bytes.
+  if (s.record.format != RecordFormat::csv)
+    out << "  format: " << to_string(s.record.format) << "\n";
+  if (!s.record.robots.empty()) {
+    out << "  robots: [";
+    for (std::size_t i = 0; i < s.record.robots.size(); ++i)
+      out << (i == 0 ? "" : ", ") << s.record.robots[i];
+    out << "]\n";
+  }
   out << "metrics:\n";
   out << "  tolerance: " << optional_text(s.metrics.tolerance) << "  # m, null = default\n";
   out << "  heading_tolerance: " << number_text(s.metrics.heading_tolerance) << "  # rad\n";

@@ -1,5 +1,5 @@
 # tests of app/: end-to-end tests that run the real swarmbox binary (SWARMBOX_EXE).
-swarmbox_add_test(test_cli SOURCES test_cli.cpp test_cli_bad_input.cpp
+swarmbox_add_test(test_cli SOURCES test_cli.cpp test_cli_bad_input.cpp test_recording_formats.cpp
   LIBS util nlohmann_json::nlohmann_json)
 add_dependencies(test_cli swarmbox)
 

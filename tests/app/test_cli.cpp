@@ -251,8 +251,11 @@ TEST(CliRun, AnOverBudgetRunIsRefusedBeforeItStartsUnlessAllowed) {
   ASSERT_FALSE(refused.err_lines().empty());
   for (const std::string& line : refused.err_lines())
     EXPECT_EQ(line.rfind("big.yaml: over the resource budget: ", 0), 0u) << line;
-  EXPECT_NE(refused.err.find("needs about 16 GB of memory for its recording (1e+08 samples"),
+  // 1e8 samples x (2 robots x 72 B + 5 doubles of per-sample series).
+  EXPECT_NE(refused.err.find("needs about 18.4 GB of memory for its recording (1e+08 samples"),
             std::string::npos)
+      << refused.err;
+  EXPECT_NE(refused.err.find("run with --no-png (streams it to disk)"), std::string::npos)
       << refused.err;
   EXPECT_NE(refused.err.find("--allow-large"), std::string::npos);
   EXPECT_FALSE(fs::exists(folder.path() / "out"));
@@ -262,8 +265,9 @@ TEST(CliRun, AnOverBudgetRunIsRefusedBeforeItStartsUnlessAllowed) {
   EXPECT_EQ(check.err, refused.err);
   const CliResult allowed = run_cli({"check", "big.yaml", "--allow-large"}, folder.path());
   EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
-  EXPECT_NE(allowed.out.find("  budget: 2e+08 robot-steps, 1e+08 samples, recording 16 GB in "
-                             "memory, trajectory.csv about 20 GB (--allow-large: not limited)"),
+  EXPECT_NE(allowed.out.find("  budget: 2e+08 robot-steps, 1e+08 samples, recording 18.4 GB in "
+                             "memory (streamed with --no-png: 4 GB), trajectory.csv about "
+                             "20 GB (--allow-large: not limited)"),
             std::string::npos)
       << allowed.out;
   // A sweep is refused before its first run, naming the grid point.
