@@ -33,3 +33,10 @@ if(SWARMBOX_BUILD_PYTHON)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SWARMBOX_EXE=$<TARGET_FILE:swarmbox>;SWARMBOX_SCENARIOS=${SWARMBOX_SCENARIO_DIR}")
 endif()
 add_subdirectory(fuzz)
+
+# trajectory.h5 read in one call from Debian's Python (python3-h5py, numpy), without swarmbox.
+add_test(NAME TrajectoryHdf5Python
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+          ${PROJECT_SOURCE_DIR}/tests/python_h5/test_trajectory_h5.py)
+set_tests_properties(TrajectoryHdf5Python PROPERTIES TIMEOUT 300
+  ENVIRONMENT "SWARMBOX_EXE=$<TARGET_FILE:swarmbox>")

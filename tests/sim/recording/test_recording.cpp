@@ -7,6 +7,7 @@
 
 #include "sim/base/errors.hpp"
 #include "sim/recording/recording.hpp"
+#include "sim/recording/recording_sink.hpp"
 
 namespace swarmbox {
 namespace {
@@ -103,6 +104,161 @@ TEST(TrajectoryCsv, MessagesShowInputBoundedAndEscaped) {
   EXPECT_NE(refusal_of("t,robot,x,y,theta,u,omega,mode\n0,0,1\xc2\x85,2,3,0,0,formation\n")
                 .find("got \"1\\xc2\\x85\""),
             std::string::npos);
+}
+
+// ---------------------------------------------------------------- trajectory.h5
+
+/// Three robots, three samples, on the CSV's 1e-6 grid (as read back from trajectory.csv), with
+/// a time-varying graph's edges.
+Recording on_grid_recording() {
+  std::ostringstream out;
+  Recording r;
+  r.robot_count = 3;
+  r.time = {0.0, 0.05, 0.1};
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i)
+      r.samples.push_back({0.123457 * i - 7.5 * k, 1e-6 * k, 3.141593 * i, 0.5, -0.25 * k,
+                           (i + k) % 2 ? Mode::avoid : Mode::formation, 1.000001, -0.000001, 0.0});
+  write_trajectory_csv(r, out);
+  Recording back = read_trajectory_csv(write_temp("swarmbox_grid.csv", out.str()).string());
+  back.formation_error = {1.0 / 3.0, 0.2, 1e-9};  // full doubles: kept as they are
+  back.edge_offsets = {0, 2, 3, 6};
+  back.edges = {{0, 1}, {1, 2}, {2, 0}, {0, 2}, {1, 0}, {2, 1}};
+  return back;
+}
+
+void expect_same(const Recording& a, const Recording& b) {
+  ASSERT_EQ(a.robot_count, b.robot_count);
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(a.formation_error, b.formation_error);
+  EXPECT_EQ(a.robot_ids, b.robot_ids);
+  EXPECT_EQ(a.edge_offsets, b.edge_offsets);
+  EXPECT_EQ(a.edges, b.edges);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t e = 0; e < a.samples.size(); ++e) {
+    const RobotSample &p = a.samples[e], &q = b.samples[e];
+    EXPECT_EQ(p.x, q.x) << e;
+    EXPECT_EQ(p.y, q.y) << e;
+    EXPECT_EQ(p.theta, q.theta) << e;
+    EXPECT_EQ(p.u, q.u) << e;
+    EXPECT_EQ(p.omega, q.omega) << e;
+    EXPECT_EQ(p.mode, q.mode) << e;
+    EXPECT_EQ(p.u_cmd, q.u_cmd) << e;
+    EXPECT_EQ(p.omega_cmd, q.omega_cmd) << e;
+    EXPECT_EQ(p.slip, q.slip) << e;
+  }
+}
+
+RecordingHeader header_for(const Recording& r) {
+  RecordingHeader header;
+  header.scenario = "grid";
+  header.scenario_robots = r.robot_count;
+  header.edges = r.has_edges();
+  header.graph = "k_nearest";
+  return header;
+}
+
+TEST(TrajectoryHdf5, RoundTripsARecordingExactly) {
+  const Recording r = on_grid_recording();
+  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_rt.h5").string();
+  {
+    const auto sink = open_hdf5_sink(path, header_for(r));
+    EXPECT_FALSE(std::filesystem::exists(path));  // only the .partial until finish()
+    write_recording(*sink, r);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  RecordingHeader header;
+  const Recording back = read_trajectory_hdf5(path, &header);
+  expect_same(r, back);
+  EXPECT_EQ(header.scenario, "grid");
+  EXPECT_EQ(header.graph, "k_nearest");
+  EXPECT_EQ(header.scenario_robots, 3);
+  // The same Recording from the CSV of the same run: the h5 values sit on its 1e-6 grid.
+  std::ostringstream csv;
+  write_trajectory_csv(back, csv);
+  Recording from_csv = read_trajectory_csv(write_temp("swarmbox_rt2.csv", csv.str()).string());
+  from_csv.formation_error = back.formation_error;
+  from_csv.edge_offsets = back.edge_offsets;
+  from_csv.edges = back.edges;
+  expect_same(from_csv, back);
+  EXPECT_EQ(read_recording(path).samples.size(), 9u);
+}
+
+TEST(TrajectoryHdf5, OffGridValuesLandOnTheCsvGrid) {
+  Recording r = on_grid_recording();
+  r.samples[4].x = 0.1234565000001;  // just above a half: rounds up, as the CSV's text does
+  r.samples[5].y = -2.0000004999;
+  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_grid.h5").string();
+  write_recording(*open_hdf5_sink(path, header_for(r)), r);
+  const Recording back = read_trajectory_hdf5(path);
+  EXPECT_EQ(back.samples[4].x, 0.123457);
+  EXPECT_EQ(back.samples[5].y, -2.0);
+}
+
+TEST(TrajectoryHdf5, ASubsetKeepsItsRobotNumbers) {
+  Recording r = on_grid_recording();
+  r.robot_ids = {1, 5, 9};
+  RecordingHeader header = header_for(r);
+  header.scenario_robots = 10;
+  header.robot_ids = r.robot_ids;
+  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_sub.h5").string();
+  write_recording(*open_hdf5_sink(path, header), r);
+  const Recording back = read_trajectory_hdf5(path);
+  EXPECT_EQ(back.robot_ids, (std::vector<int>{1, 5, 9}));
+  EXPECT_EQ(back.robot_id(2), 9);
+  expect_same(r, back);
+}
+
+TEST(TrajectoryHdf5, AnUnfinishedSinkLeavesNoFile) {
+  const Recording r = on_grid_recording();
+  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_cut.h5").string();
+  std::filesystem::remove(path);
+  {
+    const auto sink = open_hdf5_sink(path, header_for(r));
+    sink->append(0.0, std::span<const RobotSample>(r.samples).subspan(0, 3), r.edges_of(0));
+    // destroyed without finish(): as when the run fails
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
+  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  {
+    const auto csv = open_csv_sink(path + ".csv");
+    csv->append(0.0, std::span<const RobotSample>(r.samples).subspan(0, 3), {});
+  }
+  EXPECT_FALSE(std::filesystem::exists(path + ".csv"));
+  EXPECT_FALSE(std::filesystem::exists(path + ".csv.partial"));
+}
+
+TEST(TrajectoryHdf5, TheStreamedCsvHasTheBytesOfTheWholeOne) {
+  const Recording r = on_grid_recording();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "swarmbox_stream.csv").string();
+  write_recording(*open_csv_sink(path), r);
+  std::ostringstream whole;
+  write_trajectory_csv(r, whole);
+  std::ifstream in(path, std::ios::binary);
+  const std::string streamed((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+  EXPECT_EQ(streamed, whole.str());
+}
+
+TEST(TrajectoryHdf5, DamagedFilesAreInputErrorsNamingTheFile) {
+  const Recording r = on_grid_recording();
+  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_bad.h5").string();
+  write_recording(*open_hdf5_sink(path, header_for(r)), r);
+  std::ifstream in(path, std::ios::binary);
+  const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::size_t keep : {whole.size() - 100, whole.size() / 2, std::size_t{8}}) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << whole.substr(0, keep);
+    try {
+      read_trajectory_hdf5(path);
+      ADD_FAILURE() << "no error at " << keep;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+  }
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << "t,robot\n";
+  EXPECT_THROW(read_trajectory_hdf5(path), InputError);
+  EXPECT_THROW(read_trajectory_hdf5("/nonexistent/trajectory.h5"), InputError);
 }
 
 }  // namespace
