@@ -193,8 +193,13 @@ void run(int robots, double scale) {
 }  // namespace
 }  // namespace swarmbox
 
+// swarmbox_box2d_bench [SCALE [ROBOTS...]]: SCALE multiplies the steps timed; ROBOTS the team
+// sizes (default 100 1000 10000 100000).
 int main(int argc, char** argv) {
   const double scale = argc > 1 ? std::atof(argv[1]) : 1.0;
-  for (int robots : {100, 1000, 10000}) swarmbox::run(robots, scale);
+  std::vector<int> sizes;
+  for (int a = 2; a < argc; ++a) sizes.push_back(std::atoi(argv[a]));
+  if (sizes.empty()) sizes = {100, 1000, 10000, 100000};
+  for (int robots : sizes) swarmbox::run(robots, scale);
   return 0;
 }

@@ -352,12 +352,13 @@ class Hdf5Sink final : public RecordingSink {
     H5Pset_chunk(dcpl.get(), 2, chunk);
     if (lossy_decimals) {
       // The values to kDecimals decimals, as trajectory.csv keeps them, in as few bits as the
-      // chunk's range needs; then deflate.
+      // chunk's range needs. (Deflate after it saves < 1 % and triples the read time: measured
+      // in docs/formats.md.)
       H5Pset_scaleoffset(dcpl.get(), H5Z_SO_FLOAT_DSCALE, kDecimals);
     } else {
       H5Pset_shuffle(dcpl.get());
+      H5Pset_deflate(dcpl.get(), 1);
     }
-    H5Pset_deflate(dcpl.get(), 1);
     H5Pset_fletcher32(dcpl.get());  // a damaged chunk is an error, not wrong numbers
     Handle set(
         H5Dcreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
