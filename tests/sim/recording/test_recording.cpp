@@ -161,6 +161,7 @@ RecordingHeader header_for(const Recording& r) {
 TEST(TrajectoryHdf5, RoundTripsARecordingExactly) {
   const Recording r = on_grid_recording();
   const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_rt.h5").string();
+  std::filesystem::remove(path);  // of an earlier run of this test
   {
     const auto sink = open_hdf5_sink(path, header_for(r));
     EXPECT_FALSE(std::filesystem::exists(path));  // only the .partial until finish()
