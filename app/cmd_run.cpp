@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -10,9 +11,11 @@
 #include "app/progress.hpp"
 #include "app/run_budget.hpp"
 #include "app/scenario_lookup.hpp"
+#include "sim/base/atomic_file.hpp"
 #include "sim/base/errors.hpp"
 #include "sim/base/folder_lock.hpp"
 #include "sim/base/folder_name.hpp"
+#include "sim/base/json.hpp"
 #include "sim/run/output.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
@@ -30,6 +33,7 @@ struct RunCommandOptions {
   bool plots = false;
   bool quiet = false;
   bool allow_large = false;
+  bool profile = false;
 };
 
 namespace {
@@ -54,6 +58,52 @@ void require_creatable_folder(const std::string& dir) {
   }
 }
 
+/// profile.json (--profile): wall seconds and share of each stage of the step, summed over the
+/// run's steps, and the robot-steps per second of the step loop.
+std::string profile_json(const Scenario& scenario, const RunResult& result) {
+  const StageProfile& p = *result.profile;
+  const double total = p.total();
+  const std::pair<const char*, double> stages[] = {{"sense", p.sense},
+                                                   {"control", p.control},
+                                                   {"act", p.act},
+                                                   {"physics", p.physics},
+                                                   {"record", p.record}};
+  std::string text = "{\n  \"robots\": " + std::to_string(scenario.robot_count()) +
+                     ",\n  \"physics\": " + json::quote(to_string(scenario.physics)) +
+                     ",\n  \"steps\": " + std::to_string(result.steps) +
+                     ",\n  \"threads\": " + std::to_string(scenario.threads) +
+                     ",\n  \"step_seconds\": " + json::number(total) +
+                     ",\n  \"robot_steps_per_second\": " +
+                     json::number(total > 0.0 ? static_cast<double>(scenario.robot_count()) *
+                                                    static_cast<double>(result.steps) / total
+                                              : 0.0);
+  for (const char* part : {"seconds", "share"}) {
+    text += ",\n  " + json::quote(part) + ": {";
+    bool first = true;
+    for (const auto& [name, seconds] : stages) {
+      const double value = part[1] == 'e' ? seconds : (total > 0.0 ? seconds / total : 0.0);
+      text += std::string(first ? "" : ", ") + json::quote(name) + ": " + json::number(value);
+      first = false;
+    }
+    text += "}";
+  }
+  return text + "\n}\n";
+}
+
+/// The stages' shares on one line (--profile without -q).
+void print_profile(const Scenario& scenario, const RunResult& result) {
+  const StageProfile& p = *result.profile;
+  const double total = p.total();
+  if (total <= 0.0) return;
+  std::printf(
+      "  profile: sense %.1f %%, control %.1f %%, act %.1f %%, physics %.1f %%, record %.1f %% of "
+      "%.3f s in the steps: %.3g M robot-steps/s\n",
+      100 * p.sense / total, 100 * p.control / total, 100 * p.act / total, 100 * p.physics / total,
+      100 * p.record / total, total,
+      static_cast<double>(scenario.robot_count()) * static_cast<double>(result.steps) / total /
+          1e6);
+}
+
 void run_command(const RunCommandOptions& options) {
   const std::vector<Override> overrides = scenario_overrides(options.sets, options.physics);
   const std::string path = resolve_scenario(options.scenario);
@@ -70,14 +120,21 @@ void run_command(const RunCommandOptions& options) {
   ProgressBar bar(scenario.name, options.quiet);
   RunOptions run_options;
   if (bar.enabled()) run_options.progress = [&](double fraction) { bar.update(fraction); };
+  run_options.profile = options.profile;
   const RunResult result = run_scenario(scenario, run_options);
   bar.finish();
 
   write_run_outputs(dir, scenario, result);
   std::string files = "trajectory.csv,summary.json,scenario.yaml";
-  // Figures of an earlier run in the same folder would no longer match its CSV.
-  for (const char* stale : {"trajectory.png", "formation_error.png", "headings.png"})
+  // Figures (and a profile) of an earlier run in the same folder would no longer match its CSV.
+  for (const char* stale :
+       {"trajectory.png", "formation_error.png", "headings.png", "profile.json"})
     std::filesystem::remove(std::filesystem::path(dir) / stale);
+  if (result.profile) {
+    write_file_atomically((fs::path(dir) / "profile.json").string(),
+                          profile_json(scenario, result));
+    files += ",profile.json";
+  }
   if (!options.no_png) {
     render::RenderOptions render_options;
     render_options.plots = options.plots;
@@ -96,7 +153,9 @@ void run_command(const RunCommandOptions& options) {
   std::printf("  formation_error %.4g m (tolerance %.3g m), %s", m.formation_error, m.tolerance,
               m.converged ? "converged" : "not converged");
   if (m.convergence_time) std::printf(" at t = %.2f s", *m.convergence_time);
-  std::printf("\n  wrote %s/{%s}\n", dir.c_str(), files.c_str());
+  std::printf("\n");
+  if (result.profile) print_profile(scenario, result);
+  std::printf("  wrote %s/{%s}\n", dir.c_str(), files.c_str());
 }
 
 }  // namespace
@@ -129,6 +188,9 @@ void setup_run(CLI::App& app) {
       ->excludes(no_png);
   run->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary on stdout");
   run->add_flag("--allow-large", options->allow_large, kAllowLargeHelp);
+  run->add_flag("--profile", options->profile,
+                "Time each stage of the step (sense, control, act, physics, record) and write "
+                "their seconds and shares to profile.json (and a line on stdout without -q)");
   run->footer("Exit codes: 0 success, 1 the run failed, 2 bad input (nothing is written then).");
   run->callback([options] { run_command(*options); });
 }

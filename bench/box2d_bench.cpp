@@ -1,7 +1,8 @@
 // Throughput of the box2d backend and the RaySensor, in robot-steps per second, for 100, 1,000
 // and 10,000 robots among a field of obstacles inside an arena (dt = 0.01 s, one core unless
-// said otherwise). Measured, never asserted. Usage: swarmbox_box2d_bench [scale], where scale
-// multiplies the number of timed steps (default 1).
+// said otherwise). Measured, never asserted. Usage: swarmbox_box2d_bench [scale [robots...]],
+// where scale multiplies the number of timed steps (default 1) and robots are the sizes
+// (default 100 1000 10000).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -171,15 +172,27 @@ void run(int robots, double scale) {
   whole.dt = kDt;
   whole.duration = steps * kDt;
   whole.record.every = 0.1;
-  const double whole_start = cpu_seconds();
-  const RunResult whole_run = run_scenario(whole);
+  // On the run's default 2 threads (the scan, the graph and the law split over both cores):
+  // its CPU time (both threads) and its wall time beside the bare step's wall time.
+  const double bare_wall = seconds_per_step(
+      steps, [&] { bare.step(kDt); }, wall_seconds);
+  const double whole_start = cpu_seconds(), whole_wall_start = wall_seconds();
+  RunOptions options;
+  options.profile = true;
+  const RunResult whole_run = run_scenario(whole, options);
   const double whole_step = (cpu_seconds() - whole_start) / static_cast<double>(whole_run.steps);
+  const double whole_wall =
+      (wall_seconds() - whole_wall_start) / static_cast<double>(whole_run.steps);
+  const StageProfile& p = *whole_run.profile;
 
   auto rate = [&](double seconds) { return n / seconds / 1e6; };
   std::printf(
-      "%6d robots | CPU: whole step (k-nearest formation law + 36-ray sensor + avoidance) "
-      "%5.2f M robot-steps/s = %.2fx the bare Step\n",
-      n, rate(whole_step), whole_step / bare_step);
+      "%6d robots | whole step (k-nearest formation law + 36-ray sensor + avoidance, 2 threads): "
+      "wall %5.2f M robot-steps/s = %.2fx the bare Step's wall (%5.2f M); CPU %5.2f M = %.2fx | "
+      "stages sense %.0f %%, control %.0f %%, act %.0f %%, physics %.0f %%, record %.0f %%\n",
+      n, rate(whole_wall), whole_wall / bare_wall, rate(bare_wall), rate(whole_step),
+      whole_step / bare_step, 100 * p.sense / p.total(), 100 * p.control / p.total(),
+      100 * p.act / p.total(), 100 * p.physics / p.total(), 100 * p.record / p.total());
   std::printf(
       "%6d robots %4zu obstacles %5d steps | CPU: bare Step %5.2f, advance %5.2f, scan36 %5.2f, "
       "advance+scan %5.2f | wall: scan36 1 thread %5.2f, 2 threads %5.2f  [M robot-steps/s] | "
@@ -195,6 +208,9 @@ void run(int robots, double scale) {
 
 int main(int argc, char** argv) {
   const double scale = argc > 1 ? std::atof(argv[1]) : 1.0;
-  for (int robots : {100, 1000, 10000}) swarmbox::run(robots, scale);
+  std::vector<int> sizes;
+  for (int a = 2; a < argc; ++a) sizes.push_back(std::atoi(argv[a]));
+  if (sizes.empty()) sizes = {100, 1000, 10000};
+  for (int robots : sizes) swarmbox::run(robots, scale);
   return 0;
 }

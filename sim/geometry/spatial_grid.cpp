@@ -71,6 +71,19 @@ int SpatialGrid::insert(const Eigen::Vector2d& point) {
   return index;
 }
 
+double SpatialGrid::unexplored_distance(const Eigen::Vector2d& p, int cx, int cy, int ring) const {
+  // A point of a column left of column c has x < origin + c cell (the border cells also hold
+  // the points beyond the grid, which are farther still); rounding is covered by the slack.
+  double reach = std::numeric_limits<double>::infinity();
+  if (cx - ring > 0) reach = std::min(reach, p.x() - (origin_.x() + (cx - ring) * cell_));
+  if (cx + ring < columns_ - 1)
+    reach = std::min(reach, origin_.x() + (cx + ring + 1) * cell_ - p.x());
+  if (cy - ring > 0) reach = std::min(reach, p.y() - (origin_.y() + (cy - ring) * cell_));
+  if (cy + ring < rows_ - 1) reach = std::min(reach, origin_.y() + (cy + ring + 1) * cell_ - p.y());
+  // Never less than the ring's own width (p may sit in a border cell but outside the grid).
+  return std::max(reach - 1e-9 * cell_, ring * cell_);
+}
+
 int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
   const int n = static_cast<int>(points_.size());
   k = std::min(k, n - 1);
@@ -105,12 +118,56 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
           if (j != index) consider(j);
       }
     }
-    // Every point outside rings 0..ring is at least ring * cell away from p.
+    // Every point outside rings 0..ring lies beyond one of the sides of the square they cover
+    // that still has cells outside it (at least ring * cell away from p, often more).
     if (found == k) {
-      const double reach = ring * cell_;
+      const double reach = unexplored_distance(p, cx, cy, ring);
       if (best_d2[k - 1] <= reach * reach) break;
     }
   }
+  return found;
+}
+
+int SpatialGrid::nearest(int index, int k, std::span<int> out, std::span<const int> hint) const {
+  const int n = static_cast<int>(points_.size());
+  constexpr int kMaxK = 64;
+  if (k <= 0 || k > n - 1 || k > kMaxK || static_cast<int>(hint.size()) != k)
+    return nearest(index, k, out);
+  const Eigen::Vector2d& p = points_[static_cast<std::size_t>(index)];
+  double reach2 = 0.0;
+  for (const int j : hint) {
+    if (j < 0 || j >= n || j == index) return nearest(index, k, out);
+    reach2 = std::max(reach2, (points_[static_cast<std::size_t>(j)] - p).squaredNorm());
+  }
+  // Slack so that rounding in the cell and distance tests can drop no point the hint's
+  // farthest ties with; points beyond it only cost a comparison.
+  const double reach = std::sqrt(reach2) * (1.0 + 1e-9) + 1e-12;
+  double best_d2[kMaxK];
+  int found = 0;
+  const double limit2 = reach * reach;
+  const int x0 = column_of(p.x() - reach), x1 = column_of(p.x() + reach);
+  const int y0 = row_of(p.y() - reach), y1 = row_of(p.y() + reach);
+  for (int cy = y0; cy <= y1; ++cy)
+    for (int cx = x0; cx <= x1; ++cx)
+      for (int j = head_[static_cast<std::size_t>(cy) * columns_ + cx]; j >= 0;
+           j = next_[static_cast<std::size_t>(j)]) {
+        if (j == index) continue;
+        const double d2 = (points_[static_cast<std::size_t>(j)] - p).squaredNorm();
+        if (d2 > limit2) continue;
+        // Best-k list sorted by (distance^2, index), as nearest() keeps it.
+        if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1])))
+          continue;
+        int slot = found < k ? found++ : k - 1;
+        while (slot > 0 &&
+               (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
+          best_d2[slot] = best_d2[slot - 1];
+          out[slot] = out[slot - 1];
+          --slot;
+        }
+        best_d2[slot] = d2;
+        out[slot] = j;
+      }
+  if (found < k) return nearest(index, k, out);  // (cannot happen: the hint's points are near)
   return found;
 }
 

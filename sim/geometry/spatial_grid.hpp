@@ -41,6 +41,11 @@ class SpatialGrid {
   /// The k nearest other points of point `index`, nearest first; ties broken by lower index.
   /// Writes min(k, n - 1) indices into `out` (which must hold k) and returns how many.
   int nearest(int index, int k, std::span<int> out) const;
+  /// The same k nearest, found from a guess: `hint` holds k distinct other points (e.g. the
+  /// k nearest of a moment ago), whose farthest bounds the search to the cells within its
+  /// distance; every point that near is tried, so the answer (ties included) is that of
+  /// nearest(index, k, out). A hint of another size falls back to nearest(index, k, out).
+  int nearest(int index, int k, std::span<int> out, std::span<const int> hint) const;
 
   /// out[i] = the nearest other point of every point i (ties: lower index), -1 with one point.
   void nearest_of_each(std::span<int> out) const;
@@ -76,6 +81,9 @@ class SpatialGrid {
   static int clamped(double index, int count) {
     return index >= 1.0 ? static_cast<int>(std::min(index, static_cast<double>(count - 1))) : 0;
   }
+  /// A lower bound on the distance from p (in cell cx, cy) to every point outside the cells
+  /// of rings 0..ring around that cell.
+  double unexplored_distance(const Eigen::Vector2d& p, int cx, int cy, int ring) const;
   void lay_cells(const Eigen::Vector2d& lo, const Eigen::Vector2d& extent, double cell);
   void link(int index);
 

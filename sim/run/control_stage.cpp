@@ -7,6 +7,11 @@
 
 namespace swarmbox {
 
+namespace {
+/// Fewer robots than this per thread have their commands evaluated on the calling thread alone.
+constexpr std::size_t kMinRobotsPerThread = 512;
+}  // namespace
+
 ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& graph,
                            bool within_period)
     : scenario_(scenario),
@@ -23,8 +28,9 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
                          scenario.avoidance.min_dwell},
       supervisors_(static_cast<std::size_t>(scenario.robot_count())),
       avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
-      views_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())),
-      info_(scenario, views_.size(), law_.frame == ObservationFrame::inertial),
+      most_neighbours_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())),
+      views_(most_neighbours_),
+      info_(scenario, most_neighbours_, law_.frame == ObservationFrame::inertial),
       actuated_(scenario.noise.wheel_std > 0.0 ? static_cast<std::size_t>(scenario.robot_count())
                                                : 0) {
   if (scenario.avoidance.enabled)  // the sensor exists (simulation.cpp)
@@ -229,13 +235,16 @@ class Observer {
 }  // namespace
 
 template <class Visit>
-void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& visit) const {
+void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& visit,
+                                  std::size_t first, std::size_t last, std::size_t scratch) const {
+  last = std::min(last, states.size());
+  NeighbourView* views = views_.data() + scratch * most_neighbours();
   const auto pass = [&]<bool kInertial, bool kNearest, bool kHold>() {
     using Builder = Observer<kInertial, kNearest, kHold>;
     const Builder observe(typename Builder::Inputs{
-        states, &graph_, nearest_.data(), &c_, &spacing_, branch_.data(), views_.data(), time_,
+        states, &graph_, nearest_.data(), &c_, &spacing_, branch_.data(), views, time_,
         scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_});
-    for (int i = 0; i < static_cast<int>(states.size()); ++i)
+    for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i)
       if (!visit(i, observe)) return;
   };
   const bool inertial = law_.frame == ObservationFrame::inertial;
@@ -252,10 +261,26 @@ void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& vi
 
 void ControlStage::law_commands(std::span<const RobotState> states,
                                 std::span<UnicycleCommand> out) const {
-  for_each_robot(states, [&](int i, const auto& observe) {
-    out[i] = avoiding_[i] ? held_[i] : controller_->command(observe(i));
-    return true;
-  });
+  // Each robot's command depends only on the states and its own inputs: split over the pool,
+  // each block with its own neighbour scratch.
+  const auto block = [&](std::size_t scratch, std::size_t first, std::size_t last) {
+    for_each_robot(
+        states,
+        [&](int i, const auto& observe) {
+          out[i] = avoiding_[i] ? held_[i] : controller_->command(observe(i));
+          return true;
+        },
+        first, last, scratch);
+  };
+  if (pool_)
+    pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
+  else
+    block(0, 0, states.size());
+}
+
+void ControlStage::use_pool(WorkerPool* pool) {
+  pool_ = pool;
+  views_.resize(most_neighbours() * static_cast<std::size_t>(pool ? pool->size() : 1));
 }
 
 void ControlStage::commands(std::span<const RobotState> states,

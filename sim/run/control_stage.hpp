@@ -12,6 +12,7 @@
 
 #include "controllers/controller.hpp"
 #include "controllers/supervisor.hpp"
+#include "sim/base/worker_pool.hpp"
 #include "sim/physics/backend.hpp"
 #include "sim/run/neighbour_information.hpp"
 #include "sim/scenario/scenario.hpp"
@@ -46,7 +47,10 @@ class ControlStage final : public ClosedLoop {
                       std::span<const int> nearest, double time, int i,
                       std::span<NeighbourView> neighbours) const;
   /// The most neighbours one robot can observe.
-  std::size_t most_neighbours() const { return views_.size(); }
+  std::size_t most_neighbours() const { return most_neighbours_; }
+  /// Splits the law's evaluation over `pool` (nullptr = the calling thread alone); the
+  /// commands are the same either way. The pool must outlive the stage's use.
+  void use_pool(WorkerPool* pool);
   /// Beam angles of the sensor, rad from the heading (Observation::ray_angles).
   std::span<const double> ray_angles() const { return ray_angles_; }
 
@@ -66,8 +70,11 @@ class ControlStage final : public ClosedLoop {
  private:
   /// visit(i, observe) for every robot i while it returns true; observe(i) is robot i's
   /// Observation at these states (its neighbours live in views_ until the next call).
+  /// Robots [first, last) only, with neighbour scratch number `scratch` (one per pool thread).
   template <class Visit>
-  void for_each_robot(std::span<const RobotState> states, Visit&& visit) const;
+  void for_each_robot(std::span<const RobotState> states, Visit&& visit, std::size_t first = 0,
+                      std::size_t last = static_cast<std::size_t>(-1),
+                      std::size_t scratch = 0) const;
   /// Every robot's command at these states: the law's, or the held one in avoidance.
   void law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out) const;
 
@@ -94,10 +101,12 @@ class ControlStage final : public ClosedLoop {
   std::int64_t avoidance_switches_ = 0;
   double time_in_avoidance_ = 0.0;
 
-  // Scratch for one robot's neighbours, sized once for the most a robot can have. The fields
-  // the law's frame does not observe are NaN from the start and never written. The stage runs
-  // on one thread; evaluating robots on several would need one scratch per thread.
+  // Scratch for one robot's neighbours, sized once for the most a robot can have, one per pool
+  // thread (use_pool). The fields the law's frame does not observe are NaN from the start and
+  // never written.
+  const std::size_t most_neighbours_;
   mutable std::vector<NeighbourView> views_;
+  WorkerPool* pool_ = nullptr;
   std::vector<double> ray_angles_;  // of the sensor's beams; empty without a sensor
 
   // `noise` and `comm`: held messages, delay line and draws (inactive when all are zero).

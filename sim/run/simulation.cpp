@@ -15,9 +15,11 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sim/base/errors.hpp"
+#include "sim/base/worker_pool.hpp"
 #include "sim/geometry/spatial_grid.hpp"
 #include "sim/physics/backend.hpp"
 #include "sim/run/control_stage.hpp"
@@ -58,9 +60,10 @@ class HeldCommands final : public ClosedLoop {
 
 class Simulation::Loop {
  public:
-  explicit Loop(const Scenario& scenario)
+  explicit Loop(const Scenario& scenario, bool profile = false)
       : scenario_(scenario),
         n_(scenario.robot_count()),
+        pool_(scenario.threads),
         start_(starting_scenario(scenario)),
         backend_(make_backend(start_)),
         graph_(scenario),
@@ -75,7 +78,7 @@ class Simulation::Loop {
         commands_(n_) {
     if (scenario.avoidance.enabled) {
       sensor_ = std::make_unique<RaySensor>(scenario);
-      sensor_->set_thread_count(scenario.sensor.threads);
+      sensor_->use_pool(&pool_);
       ranges_.assign(static_cast<std::size_t>(n_) * control_.ray_angles().size(),
                      std::numeric_limits<double>::infinity());
     }
@@ -84,6 +87,12 @@ class Simulation::Loop {
     recording_.time.reserve(samples);
     recording_.formation_error.reserve(samples);
     recording_.samples.reserve(static_cast<std::size_t>(samples) * n_);
+    graph_.use_pool(&pool_);
+    control_.use_pool(&pool_);
+    if (profile) {
+      profile_.emplace();
+      backend_->set_profiling(true);
+    }
     read_positions();
     find_nearest(/*graph_current=*/false);
     record(0.0);
@@ -91,13 +100,45 @@ class Simulation::Loop {
 
   /// One step; `external` (when not empty) replaces the law for it (ControlStage::run).
   void step(std::span<const UnicycleCommand> external = {}) {
+    if (profile_) return profiled_step(external);
     // 1. sense: neighbours over the graph, the nearest robot, the obstacle scan.
     if (!sensed_) sense();
     sensed_ = false;
 
     // 2. control: the supervisor of Section V chooses law or avoidance, then each command.
     control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
+    act_and_physics(external);
+    // 5. record: the new state; a trajectory sample every record stride and at the end.
+    record_stage();
+  }
 
+  /// step() with every stage timed into profile_ (the same calls in the same order).
+  void profiled_step(std::span<const UnicycleCommand> external) {
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double>(b - a).count();
+    };
+    const Clock::time_point start = Clock::now();
+    if (!sensed_) sense();
+    sensed_ = false;
+    const Clock::time_point sensed = Clock::now();
+    control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
+    const Clock::time_point controlled = Clock::now();
+    const double act_before = backend_->act_seconds();
+    act_and_physics(external);
+    const Clock::time_point advanced = Clock::now();
+    record_stage();
+    const Clock::time_point recorded = Clock::now();
+    const double act = backend_->act_seconds() - act_before;
+    profile_->sense += seconds(start, sensed);
+    profile_->control += seconds(sensed, controlled);
+    profile_->act += act;
+    profile_->physics += seconds(controlled, advanced) - act;
+    profile_->record += seconds(advanced, recorded);
+  }
+
+  /// Stages 3 and 4.
+  void act_and_physics(std::span<const UnicycleCommand> external) {
     // 3. act and 4. physics: the backend holds the commands for dt (one that integrates inside
     // the period evaluates the closed loop through control_; external commands are held). With
     // noise.wheel_std the backend is given the commands as the noisy wheels carry them out.
@@ -109,9 +150,6 @@ class Simulation::Loop {
       backend_->advance(scenario_.dt, actuated, held);
     }
     ++step_;
-
-    // 5. record: the new state; a trajectory sample every record stride and at the end.
-    record_stage();
   }
 
   /// Robot i's observation for the coming step (its sense stage, run now if not yet run).
@@ -132,6 +170,7 @@ class Simulation::Loop {
     result.wall_seconds = wall_seconds;
     result.metrics = metrics();
     result.recording = std::move(recording_);
+    result.profile = profile_;
     return result;
   }
 
@@ -261,6 +300,7 @@ class Simulation::Loop {
 
   const Scenario& scenario_;
   const int n_;
+  WorkerPool pool_;       // the stages' threads (the scan, the k-nearest graph, the law)
   const Scenario start_;  // the backend's start (starting_scenario); it may refer to it
   std::unique_ptr<Backend> backend_;
   CommunicationGraph graph_;
@@ -281,6 +321,7 @@ class Simulation::Loop {
   SpatialGrid grid_;
   double min_separation_ = std::numeric_limits<double>::infinity();
   Recording recording_;
+  std::optional<StageProfile> profile_;  // RunOptions::profile
 };
 
 Simulation::Simulation(const Scenario& scenario) {
@@ -352,7 +393,7 @@ RunResult Simulation::finish() {
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (scenario.robot_count() == 0) throw InputError("robots: the scenario has no robots");
-  Simulation::Loop simulation(scenario);
+  Simulation::Loop simulation(scenario, options.profile);
   const std::int64_t steps = scenario.step_count();
   const std::int64_t report_every = std::max<std::int64_t>(1, steps / 200);
   for (std::int64_t k = 0; k < steps; ++k) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -22,6 +23,20 @@ struct RunOptions {
   std::function<void(double)> progress;
   /// When set and true, the run stops at the next step and throws RuntimeFailure("cancelled").
   const std::atomic<bool>* cancel = nullptr;
+  /// Time every stage of every step (RunResult::profile); a few clock reads per step.
+  bool profile = false;
+};
+
+/// Wall seconds a run spent in each stage of its steps (RunOptions::profile), summed over the
+/// steps. act is the backend's separate act pass (box2d's wheel traction and grip, and the
+/// wheel noise); the kinematic backend's law evaluations inside the period are physics.
+struct StageProfile {
+  double sense = 0.0;
+  double control = 0.0;
+  double act = 0.0;
+  double physics = 0.0;
+  double record = 0.0;
+  double total() const { return sense + control + act + physics + record; }
 };
 
 struct RunResult {
@@ -29,6 +44,7 @@ struct RunResult {
   Metrics metrics;
   std::int64_t steps = 0;
   double wall_seconds = 0.0;
+  std::optional<StageProfile> profile;  ///< with RunOptions::profile
 };
 
 /// A run one control period at a time, for programs that drive it (the Python module): the same

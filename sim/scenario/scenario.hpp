@@ -141,9 +141,6 @@ struct SensorSpec {
   double noise_std = 0.0;          ///< Gaussian range noise, m
   bool detect_robots = false;      ///< rays also hit other robots
   double period = 0.0;             ///< update period, s; 0 = every control step
-  /// Worker threads casting one step's rays (RaySensor::set_thread_count). Not a file key:
-  /// results never depend on it (tests/sim/test_paper_box2d.cpp checks 1 against 2).
-  int threads = 2;
 };
 
 /// Measurement and actuation noise (`noise`). All zero (the default) = exact measurements and
@@ -214,6 +211,10 @@ struct KinematicSpec {
   /// within min_step (accurate, and cheap when jumps are rare); larger swarms take the jumps
   /// at internal step ends (cheap when some bearing jumps nearly every step).
   int locate_jumps_up_to = 32;
+  /// Teams of at most this many robots are integrated adaptively (the tolerance above); larger
+  /// swarms take one classic Runge-Kutta 4 step per control period, whose error against the
+  /// adaptive integration is measured in docs/reproduction.md ("Kinematic swarms").
+  int adaptive_up_to = 1000;
   /// Wheel-speed saturation as in box2d (off = the paper's unbounded model).
   bool saturate = false;
 };
@@ -227,6 +228,10 @@ struct Scenario {
   double duration = 10.0;  ///< simulated time, s
   double dt = 0.01;        ///< control period, s
   std::uint64_t seed = 1;
+  /// Threads one run splits the stages of its step over (the ray scan, the k-nearest graph, the
+  /// law evaluation; a few hundred robots a thread at least, so small teams use one). Not a file
+  /// key: results never depend on it (tests/sim/run/test_paper_box2d.cpp checks 1, 2 and 3).
+  int threads = 2;
   Physics physics = Physics::box2d;
   RobotModel model;
   std::vector<Pose> poses;  ///< explicit poses; filled from `generate` when given

@@ -13,7 +13,9 @@ namespace swarmbox {
 
 namespace {
 constexpr int kMaxNearest = 64;
-}
+/// Fewer k-nearest rows than this per thread are searched on the calling thread alone.
+constexpr std::size_t kMinRowsPerThread = 512;
+}  // namespace
 
 CommunicationGraph::CommunicationGraph(const Scenario& scenario)
     : kind_(scenario.graph.kind),
@@ -103,8 +105,27 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
   const int n = robot_count_;
   grid_.build(positions);
   if (kind_ == GraphKind::k_nearest) {
-    for (int i = 0; i < n; ++i)
-      grid_.nearest(i, k_, {targets_.data() + offsets_[i], static_cast<std::size_t>(k_)});
+    // Robots move little in a step: each row's k nearest of the last update bound the search
+    // (SpatialGrid::nearest with a hint gives the same rows as a search from scratch).
+    const bool hinted = rows_filled_;
+    const auto rows = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
+      int hint[kMaxNearest];
+      for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
+        int* row = targets_.data() + offsets_[i];
+        const std::span<int> out(row, static_cast<std::size_t>(k_));
+        if (!hinted) {
+          grid_.nearest(i, k_, out);
+          continue;
+        }
+        std::copy(row, row + k_, hint);
+        grid_.nearest(i, k_, out, {hint, static_cast<std::size_t>(k_)});
+      }
+    };
+    if (pool_)
+      pool_->for_blocks(static_cast<std::size_t>(n), kMinRowsPerThread, rows);
+    else
+      rows(0, 0, static_cast<std::size_t>(n));
+    rows_filled_ = true;
     return;
   }
   targets_.clear();

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "sim/base/worker_pool.hpp"
 #include "sim/geometry/spatial_grid.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -24,6 +25,9 @@ class CommunicationGraph {
 
   /// Recomputes a time-varying graph for these positions; a no-op for static graphs.
   void update(std::span<const Eigen::Vector2d> positions);
+  /// Splits update()'s k-nearest searches over `pool` (nullptr = the calling thread alone);
+  /// every row is the same either way. The pool must outlive the graph's updates.
+  void use_pool(WorkerPool* pool) { pool_ = pool; }
 
   int robot_count() const { return robot_count_; }
   std::span<const int> neighbours(int i) const {
@@ -59,6 +63,8 @@ class CommunicationGraph {
   std::vector<double> edge_spacing_;  // per edge
   SpatialGrid grid_;
   std::vector<int> scratch_;
+  WorkerPool* pool_ = nullptr;
+  bool rows_filled_ = false;  // k_nearest: targets_ holds the rows of an earlier update
 };
 
 /// Assumption 1 of the paper, as `check` reports it.

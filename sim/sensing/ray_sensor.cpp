@@ -7,11 +7,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <memory>
 #include <numbers>
-#include <thread>
 #include <vector>
 
 #include "sim/base/random.hpp"
+#include "sim/base/worker_pool.hpp"
 #include "sim/geometry/spatial_grid.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
 
@@ -44,11 +45,23 @@ struct RaySensor::Impl {
   double robot_radius = 0.0;
   std::vector<ConvexPiece> pieces;
   PieceGrid grid;
-  std::vector<Vector2d> directions;  ///< body-frame beam directions
-  bool full_circle = true;           ///< beams all round (else first_beam .. -first_beam)
-  double first_beam = 0.0;           ///< angle of beam 0 from the heading, rad
-  double beam_spacing = 1.0;         ///< angle between neighbouring beams, rad
-  int threads = 2;
+  std::vector<Vector2d> directions;      ///< body-frame beam directions
+  bool full_circle = true;               ///< beams all round (else first_beam .. -first_beam)
+  double first_beam = 0.0;               ///< angle of beam 0 from the heading, rad
+  double beam_spacing = 1.0;             ///< angle between neighbouring beams, rad
+  std::unique_ptr<WorkerPool> own_pool;  ///< set_thread_count's pool
+  WorkerPool* pool = nullptr;            ///< the pool scans are split over (none: one thread)
+
+  /// One thread's scratch space, kept from scan to scan (no allocation once warm).
+  struct Scratch {
+    std::vector<int> candidates;
+    std::vector<const ConvexPiece*> shapes;  // obstacle pieces within range
+    std::vector<Vector2d> others;            // other robots' centres within range
+    std::vector<Vector2d> world_directions;  // beams of the current robot
+    std::vector<double> nearest;             // per beam: nearest entry so far, m
+    std::vector<std::uint8_t> hit;           // per beam: something was hit
+  };
+  std::vector<Scratch> scratch{1};
 
   // Robots as sensed shapes (detect_robots): their centres, indexed again every scan.
   std::vector<Vector2d> robot_centres;
@@ -99,16 +112,16 @@ struct RaySensor::Impl {
     }
   }
 
-  /// Scans robots [first, last) with its own scratch space.
+  /// Scans robots [first, last) with the scratch space `space`.
   void scan_range(std::span<const RobotState> robots, std::int64_t step, std::size_t first,
-                  std::size_t last, std::span<ObstacleReading> out,
-                  std::span<double> ranges) const {
-    std::vector<int> candidates;
-    std::vector<const ConvexPiece*> shapes;  // obstacle pieces within range
-    std::vector<Vector2d> others;            // other robots' centres within range
-    std::vector<Vector2d> world_directions;  // beams of the current robot
-    std::vector<double> nearest;             // per beam: nearest entry so far, m
-    std::vector<std::uint8_t> hit;           // per beam: something was hit
+                  std::size_t last, std::span<ObstacleReading> out, std::span<double> ranges,
+                  Scratch& space) const {
+    std::vector<int>& candidates = space.candidates;
+    std::vector<const ConvexPiece*>& shapes = space.shapes;
+    std::vector<Vector2d>& others = space.others;
+    std::vector<Vector2d>& world_directions = space.world_directions;
+    std::vector<double>& nearest = space.nearest;
+    std::vector<std::uint8_t>& hit = space.hit;
     const double range = spec.range;
     for (std::size_t i = first; i < last; ++i) {
       const RobotState& robot = robots[i];
@@ -210,7 +223,13 @@ RaySensor::~RaySensor() {
 }
 
 void RaySensor::set_thread_count(int threads) {
-  impl_->threads = std::max(1, threads);
+  impl_->own_pool = std::make_unique<WorkerPool>(std::max(1, threads));
+  use_pool(impl_->own_pool.get());
+}
+
+void RaySensor::use_pool(WorkerPool* pool) {
+  impl_->pool = pool;
+  impl_->scratch.resize(pool ? static_cast<std::size_t>(pool->size()) : 1);
 }
 
 void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
@@ -220,22 +239,16 @@ void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
   Impl& impl = *impl_;
   if (impl.spec.detect_robots) impl.index_robots(robots);
   const std::size_t n = robots.size();
-  const std::size_t threads = std::min<std::size_t>(
-      static_cast<std::size_t>(impl.threads), std::max<std::size_t>(1, n / kMinRobotsPerThread));
-  if (threads <= 1) {
-    impl.scan_range(robots, step, 0, n, out, ranges);
+  if (!impl.pool) {
+    impl.scan_range(robots, step, 0, n, out, ranges, impl.scratch[0]);
     return;
   }
   // Contiguous blocks; each robot's reading depends only on the pre-step states and its own
   // random stream, so the split cannot change the results.
-  std::vector<std::thread> workers;
-  const std::size_t block = (n + threads - 1) / threads;
-  for (std::size_t t = 1; t < threads; ++t)
-    workers.emplace_back([&, t] {
-      impl.scan_range(robots, step, t * block, std::min(n, (t + 1) * block), out, ranges);
-    });
-  impl.scan_range(robots, step, 0, std::min(n, block), out, ranges);
-  for (std::thread& worker : workers) worker.join();
+  impl.pool->for_blocks(
+      n, kMinRobotsPerThread, [&](std::size_t block, std::size_t first, std::size_t last) {
+        impl.scan_range(robots, step, first, last, out, ranges, impl.scratch[block]);
+      });
 }
 
 }  // namespace swarmbox

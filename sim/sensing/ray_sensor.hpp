@@ -14,6 +14,8 @@
 
 namespace swarmbox {
 
+class WorkerPool;
+
 struct ObstacleReading {
   bool detected = false;                                      ///< some ray hit within range
   double distance = std::numeric_limits<double>::infinity();  ///< ||d_o||, m
@@ -38,8 +40,12 @@ class RaySensor {
   void scan(std::span<const RobotState> robots, std::int64_t step, std::span<ObstacleReading> out,
             std::span<double> ranges = {});
 
-  /// Worker threads for scan (default 2; results never depend on it).
+  /// Worker threads for scan, in a pool of the sensor's own (default: none, the calling thread
+  /// alone; results never depend on it).
   void set_thread_count(int threads);
+  /// Splits scans over `pool` (shared with the rest of the step; nullptr = the calling thread
+  /// alone). The pool must outlive the sensor's scans.
+  void use_pool(WorkerPool* pool);
 
  private:
   struct Impl;

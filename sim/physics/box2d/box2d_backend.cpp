@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -33,6 +34,21 @@ void Box2dBackend::advance(double dt, std::span<const UnicycleCommand> commands,
   const int n = substeps(dt);
   const double h = dt / n;
   const auto& bodies = world_.robots();
+  if (profiling_) {  // the same passes, act timed apart from physics
+    using Clock = std::chrono::steady_clock;
+    for (int s = 0; s < n; ++s) {
+      const Clock::time_point start = Clock::now();
+      drive_.apply_traction(bodies, commands, h);
+      const Clock::time_point traction = Clock::now();
+      world_.step(h);
+      const Clock::time_point stepped = Clock::now();
+      drive_.apply_grip(bodies, h);
+      act_seconds_ += std::chrono::duration<double>(traction - start).count() +
+                      std::chrono::duration<double>(Clock::now() - stepped).count();
+    }
+    refresh_states();
+    return;
+  }
   for (int s = 0; s < n; ++s) {
     drive_.apply_traction(bodies, commands, h);  // act
     world_.step(h);                              // physics

@@ -87,6 +87,7 @@ class KinematicBackend final : public Backend {
         tolerance_(scenario.kinematic.tolerance),
         min_step_(scenario.kinematic.min_step),
         locate_jumps_(scenario.robot_count() <= scenario.kinematic.locate_jumps_up_to),
+        adaptive_(scenario.robot_count() <= scenario.kinematic.adaptive_up_to),
         saturate_(scenario.kinematic.saturate),
         turn_first_(scenario.model.saturation == WheelSaturation::turn_first),
         group_(scenario.model.saturation == WheelSaturation::group),
@@ -124,6 +125,40 @@ class KinematicBackend final : public Backend {
     // k1 at the period's start is the command the step loop already computed.
     set_group_scale(commands);
     for (int i = 0; i < n_; ++i) derivative(i, commands[i], y_, k1_);
+    if (adaptive_)
+      integrate_adaptively(dt, loop);
+    else
+      runge_kutta_4(dt, loop);
+    // Publish the state; the achieved velocities are the closed-loop command at the new state.
+    for (int i = 0; i < n_; ++i) {
+      const double x = y_[3 * i], y = y_[3 * i + 1], theta = y_[3 * i + 2];
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(theta))
+        throw RuntimeFailure("robot " + std::to_string(i) + " reached a non-finite state");
+      const double u = std::cos(theta) * k1_[3 * i] + std::sin(theta) * k1_[3 * i + 1];
+      states_[i] = {x, y, theta, u, k1_[3 * i + 2], 0.0};
+    }
+    overlaps_.update(states_);
+  }
+
+ private:
+  /// One classic Runge-Kutta 4 step over the period (k1_ known); leaves k1_ the loop's
+  /// derivative at the new state, as the adaptive path does. A bearing jump inside the period
+  /// is taken at its end (the next period's control stage rebranches).
+  void runge_kutta_4(double dt, ClosedLoop& loop) {
+    const std::size_t size = y_.size();
+    for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + 0.5 * dt * k1_[s];
+    evaluate(stage_, loop, k2_);
+    for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + 0.5 * dt * k2_[s];
+    evaluate(stage_, loop, k3_);
+    for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + dt * k3_[s];
+    evaluate(stage_, loop, k4_);
+    for (std::size_t s = 0; s < size; ++s)
+      y_[s] += dt / 6.0 * (k1_[s] + 2.0 * k2_[s] + 2.0 * k3_[s] + k4_[s]);
+    evaluate(y_, loop, k1_);
+  }
+
+  /// Dormand-Prince 5(4) with step control over the period (k1_ known).
+  void integrate_adaptively(double dt, ClosedLoop& loop) {
     double t = 0.0;
     int steps = 0;
     int jumps = 0;
@@ -164,18 +199,8 @@ class KinematicBackend final : public Backend {
         h_ = std::max(next_step(h, error), min_step_);
       }
     }
-    // Publish the state; the achieved velocities are the closed-loop command at the new state.
-    for (int i = 0; i < n_; ++i) {
-      const double x = y_[3 * i], y = y_[3 * i + 1], theta = y_[3 * i + 2];
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(theta))
-        throw RuntimeFailure("robot " + std::to_string(i) + " reached a non-finite state");
-      const double u = std::cos(theta) * k1_[3 * i] + std::sin(theta) * k1_[3 * i + 1];
-      states_[i] = {x, y, theta, u, k1_[3 * i + 2], 0.0};
-    }
-    overlaps_.update(states_);
   }
 
- private:
   UnicycleCommand limited(UnicycleCommand c) const {
     if (!saturate_) return c;
     if (group_) return {group_scale_ * c.u, group_scale_ * c.omega};
@@ -257,6 +282,7 @@ class KinematicBackend final : public Backend {
   double tolerance_;
   double min_step_;
   bool locate_jumps_;
+  bool adaptive_;  // Dormand-Prince with step control; else Runge-Kutta 4, one step a period
   bool saturate_;
   bool turn_first_;  // model.saturation (with saturate_)
   bool group_;

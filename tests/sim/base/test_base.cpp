@@ -1,4 +1,5 @@
-// The plumbing of sim/base: the atomic file writer, CSV, number printing and shell quoting.
+// The plumbing of sim/base: the atomic file writer, CSV, number printing, shell quoting and the
+// worker pool.
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -24,10 +26,56 @@
 #include "sim/base/message_text.hpp"
 #include "sim/base/number_text.hpp"
 #include "sim/base/shell_quote.hpp"
+#include "sim/base/worker_pool.hpp"
 #include "tests/file_size_limit.hpp"
 
 namespace swarmbox {
 namespace {
+
+// WorkerPool: blocks cover [0, n) exactly once, contiguous, as many as threads allow and
+// min_block permits, the same for every call; exceptions reach the caller; the pool is reused.
+TEST(WorkerPool, BlocksCoverTheRangeOnceAndDependOnlyOnTheirArguments) {
+  for (int threads : {1, 2, 3, 5}) {
+    WorkerPool pool(threads);
+    for (std::size_t n : {0u, 1u, 7u, 100u, 1001u}) {
+      for (std::size_t min_block : {1u, 10u, 400u}) {
+        std::vector<int> hits(n, 0);
+        std::vector<std::size_t> owner(n, 99);
+        pool.for_blocks(n, min_block, [&](std::size_t block, std::size_t begin, std::size_t end) {
+          for (std::size_t i = begin; i < end; ++i) {
+            ++hits[i];
+            owner[i] = block;
+          }
+        });
+        const std::size_t blocks = pool.blocks(n, min_block);
+        EXPECT_LE(blocks, static_cast<std::size_t>(threads));
+        EXPECT_GE(blocks, 1u);
+        if (n >= min_block * static_cast<std::size_t>(threads))
+          EXPECT_EQ(blocks, static_cast<std::size_t>(threads));
+        for (std::size_t i = 0; i < n; ++i) {
+          EXPECT_EQ(hits[i], 1) << "threads " << threads << " n " << n << " i " << i;
+          EXPECT_LT(owner[i], blocks);
+          if (i > 0) EXPECT_LE(owner[i - 1], owner[i]);  // contiguous, in block order
+        }
+      }
+    }
+  }
+}
+
+TEST(WorkerPool, RethrowsABlocksExceptionAndStaysUsable) {
+  WorkerPool pool(2);
+  EXPECT_THROW(pool.for_blocks(1000, 1,
+                               [](std::size_t block, std::size_t, std::size_t) {
+                                 if (block == 1) throw std::runtime_error("block 1 failed");
+                               }),
+               std::runtime_error);
+  std::vector<int> hits(1000, 0);
+  for (int round = 0; round < 50; ++round)
+    pool.for_blocks(hits.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) ++hits[i];
+    });
+  EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 50; }));
+}
 
 namespace fs = std::filesystem;
 using test::FileSizeLimit;

@@ -344,6 +344,60 @@ TEST(SpatialGrid, WithinAndNearMatchBruteForceInIndexOrderPerCell) {
   }
 }
 
+// nearest(), from scratch and from a hint (the graph's rows of the step before, or any k other
+// points), against brute force ordered by (distance, index): random points, and a lattice whose
+// equal distances test the ties.
+TEST(SpatialGrid, KNearestFromScratchAndFromAHintMatchBruteForce) {
+  std::mt19937_64 rng(11);
+  std::vector<Vector2d> lattice;
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 15; ++y) lattice.emplace_back(0.5 * x, 0.5 * y);
+  for (const auto& points : {random_points(rng, 600, 15.0), lattice}) {
+    const int n = static_cast<int>(points.size());
+    SpatialGrid before, grid;
+    before.build(points);
+    std::vector<Vector2d> moved = points;  // every point moved a little
+    std::normal_distribution<double> step(0.0, 0.05);
+    for (Vector2d& p : moved) p += Vector2d(step(rng), step(rng));
+    if (&points != &lattice) grid.build(moved);
+    for (const int k : {1, 4, 9}) {
+      for (int i = 0; i < n; i += 3) {
+        for (const auto* now : {&points, &moved}) {
+          const std::vector<Vector2d>& at = *now;
+          SpatialGrid& g = now == &points ? before : grid;
+          if (now == &moved) g.build(moved);
+          std::vector<int> expected;
+          for (int j = 0; j < n; ++j)
+            if (j != i) expected.push_back(j);
+          std::sort(expected.begin(), expected.end(), [&](int a, int b) {
+            const double da = (at[a] - at[i]).squaredNorm(), db = (at[b] - at[i]).squaredNorm();
+            return da != db ? da < db : a < b;
+          });
+          expected.resize(static_cast<std::size_t>(k));
+          std::vector<int> plain(static_cast<std::size_t>(k)), hinted(plain), random(plain);
+          ASSERT_EQ(g.nearest(i, k, plain), k);
+          EXPECT_EQ(plain, expected) << "i " << i << " k " << k;
+          // Hint: the k nearest at the unmoved points; and k random other points.
+          std::vector<int> hint(static_cast<std::size_t>(k));
+          before.nearest(i, k, hint);
+          ASSERT_EQ(g.nearest(i, k, hinted, hint), k);
+          EXPECT_EQ(hinted, expected) << "i " << i << " k " << k;
+          std::vector<int> others = expected;
+          std::shuffle(others.begin(), others.end(), rng);
+          for (int& j : others) j = (j + static_cast<int>(rng() % 50)) % n == i ? j : (j + 7) % n;
+          std::sort(others.begin(), others.end());
+          others.erase(std::unique(others.begin(), others.end()), others.end());
+          others.erase(std::remove(others.begin(), others.end(), i), others.end());
+          if (static_cast<int>(others.size()) == k) {
+            ASSERT_EQ(g.nearest(i, k, random, others), k);
+            EXPECT_EQ(random, expected) << "i " << i << " k " << k;
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(SpatialGrid, InsertedPointsAreFoundAsBuiltOnesAre) {
   std::mt19937_64 rng(9);
   const auto points = random_points(rng, 400, 10.0);

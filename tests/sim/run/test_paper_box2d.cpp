@@ -141,7 +141,7 @@ TEST_F(Fig7OnBox2d, TwoRunsGiveIdenticalTrajectoryBytes) {
 
 TEST_F(Fig7OnBox2d, ResultsDoNotDependOnTheSensorThreadCount) {
   Scenario one_thread = *scenario_;
-  one_thread.sensor.threads = 1;
+  one_thread.threads = 1;
   EXPECT_EQ(trajectory_csv(*result_), trajectory_csv(run_scenario(one_thread)));
 }
 
@@ -169,12 +169,39 @@ TEST(Fig7Crowd, ResultsDoNotDependOnTheSensorThreadCount) {
               {"duration", "2.0"},
               {"sensor.noise_std", "0.02"},
               {"avoidance.r_detection", "2.0"}});
-  crowd.sensor.threads = 1;
+  crowd.threads = 1;
   const RunResult one = run_scenario(crowd);
-  crowd.sensor.threads = 2;
+  crowd.threads = 2;
   const RunResult two = run_scenario(crowd);
   EXPECT_GT(one.metrics.time_in_avoidance, 0.0);  // the sensor does steer robots
   EXPECT_EQ(trajectory_csv(one), trajectory_csv(two));
+}
+
+// The graph search and the law's evaluation split over the threads above 1,024 robots (512 a
+// thread): a k-nearest formation of 1,200 robots among fig7's obstacles, with avoidance, on both
+// backends (kinematic above kinematic.adaptive_up_to too), gives the same bytes on 1, 2 and 3.
+TEST(Crowd1200, ResultsDoNotDependOnTheThreadCount) {
+  for (const char* physics : {"box2d", "kinematic"}) {
+    Scenario crowd = load_scenario_file(
+        kFig7, {{"robots",
+                 "{model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0},"
+                 " generate: {count: 1200, layout: random_disk, radius: 40, center: [20, 28],"
+                 " min_spacing: 1.2}}"},
+                {"graph", "{k_nearest: 4}"},
+                {"controller", "{law: formation, c: 2.25}"},
+                {"physics", physics},
+                {"duration", "0.5"},
+                {"record.every", "0.05"},
+                {"avoidance.r_detection", "2.0"}});
+    crowd.threads = 1;
+    const RunResult one = run_scenario(crowd);
+    EXPECT_GT(one.metrics.time_in_avoidance, 0.0) << physics;
+    for (int threads : {2, 3}) {
+      crowd.threads = threads;
+      EXPECT_EQ(trajectory_csv(one), trajectory_csv(run_scenario(crowd)))
+          << physics << " on " << threads << " threads";
+    }
+  }
 }
 
 // docs/reproduction.md #6: the predicate's heading part turns false exactly where law (14) steers
