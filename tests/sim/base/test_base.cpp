@@ -50,12 +50,15 @@ TEST(WorkerPool, BlocksCoverTheRangeOnceAndDependOnlyOnTheirArguments) {
         const std::size_t blocks = pool.blocks(n, min_block);
         EXPECT_LE(blocks, static_cast<std::size_t>(threads));
         EXPECT_GE(blocks, 1u);
-        if (n >= min_block * static_cast<std::size_t>(threads))
+        if (n >= min_block * static_cast<std::size_t>(threads)) {
           EXPECT_EQ(blocks, static_cast<std::size_t>(threads));
+        }
         for (std::size_t i = 0; i < n; ++i) {
           EXPECT_EQ(hits[i], 1) << "threads " << threads << " n " << n << " i " << i;
           EXPECT_LT(owner[i], blocks);
-          if (i > 0) EXPECT_LE(owner[i - 1], owner[i]);  // contiguous, in block order
+          if (i > 0) {
+            EXPECT_LE(owner[i - 1], owner[i]);  // contiguous, in block order
+          }
         }
       }
     }
