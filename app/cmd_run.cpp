@@ -58,50 +58,55 @@ void require_creatable_folder(const std::string& dir) {
   }
 }
 
-/// profile.json (--profile): wall seconds and share of each stage of the step, summed over the
-/// run's steps, and the robot-steps per second of the step loop.
+/// profile.json (--profile): each stage's wall seconds and process CPU seconds, summed over the
+/// run's steps, their shares, and the robot-steps per second of the step loop.
 std::string profile_json(const Scenario& scenario, const RunResult& result) {
   const StageProfile& p = *result.profile;
-  const double total = p.total();
-  const std::pair<const char*, double> stages[] = {{"sense", p.sense},
-                                                   {"control", p.control},
-                                                   {"act", p.act},
-                                                   {"physics", p.physics},
-                                                   {"record", p.record}};
+  const double robot_steps =
+      static_cast<double>(scenario.robot_count()) * static_cast<double>(result.steps);
   std::string text = "{\n  \"robots\": " + std::to_string(scenario.robot_count()) +
                      ",\n  \"physics\": " + json::quote(to_string(scenario.physics)) +
                      ",\n  \"steps\": " + std::to_string(result.steps) +
-                     ",\n  \"threads\": " + std::to_string(scenario.threads) +
-                     ",\n  \"step_seconds\": " + json::number(total) +
-                     ",\n  \"robot_steps_per_second\": " +
-                     json::number(total > 0.0 ? static_cast<double>(scenario.robot_count()) *
-                                                    static_cast<double>(result.steps) / total
-                                              : 0.0);
-  for (const char* part : {"seconds", "share"}) {
-    text += ",\n  " + json::quote(part) + ": {";
-    bool first = true;
-    for (const auto& [name, seconds] : stages) {
-      const double value = part[1] == 'e' ? seconds : (total > 0.0 ? seconds / total : 0.0);
-      text += std::string(first ? "" : ", ") + json::quote(name) + ": " + json::number(value);
-      first = false;
+                     ",\n  \"threads\": " + std::to_string(scenario.threads);
+  for (const auto& [clock, times] : {std::pair{"wall", p.wall}, std::pair{"cpu", p.cpu}}) {
+    const double total = times.total();
+    const std::pair<const char*, double> stages[] = {{"sense", times.sense},
+                                                     {"control", times.control},
+                                                     {"act", times.act},
+                                                     {"physics", times.physics},
+                                                     {"record", times.record}};
+    text +=
+        ",\n  " + json::quote(clock) + ": {\"step_seconds\": " + json::number(total) +
+        ", \"robot_steps_per_second\": " + json::number(total > 0.0 ? robot_steps / total : 0.0);
+    for (const char* part : {"seconds", "share"}) {
+      text += ",\n    " + json::quote(part) + ": {";
+      bool first = true;
+      for (const auto& [name, seconds] : stages) {
+        const double value = part[1] == 'e' ? seconds : (total > 0.0 ? seconds / total : 0.0);
+        text += std::string(first ? "" : ", ") + json::quote(name) + ": " + json::number(value);
+        first = false;
+      }
+      text += "}";
     }
     text += "}";
   }
   return text + "\n}\n";
 }
 
-/// The stages' shares on one line (--profile without -q).
+/// The stages' shares on one line per clock (--profile without -q).
 void print_profile(const Scenario& scenario, const RunResult& result) {
-  const StageProfile& p = *result.profile;
-  const double total = p.total();
-  if (total <= 0.0) return;
-  std::printf(
-      "  profile: sense %.1f %%, control %.1f %%, act %.1f %%, physics %.1f %%, record %.1f %% of "
-      "%.3f s in the steps: %.3g M robot-steps/s\n",
-      100 * p.sense / total, 100 * p.control / total, 100 * p.act / total, 100 * p.physics / total,
-      100 * p.record / total, total,
-      static_cast<double>(scenario.robot_count()) * static_cast<double>(result.steps) / total /
-          1e6);
+  for (const auto& [clock, p] :
+       {std::pair{"wall", result.profile->wall}, std::pair{"CPU", result.profile->cpu}}) {
+    const double total = p.total();
+    if (total <= 0.0) continue;
+    std::printf(
+        "  profile (%s): sense %.1f %%, control %.1f %%, act %.1f %%, physics %.1f %%, record "
+        "%.1f %% of %.3f s in the steps: %.3g M robot-steps/s\n",
+        clock, 100 * p.sense / total, 100 * p.control / total, 100 * p.act / total,
+        100 * p.physics / total, 100 * p.record / total, total,
+        static_cast<double>(scenario.robot_count()) * static_cast<double>(result.steps) / total /
+            1e6);
+  }
 }
 
 void run_command(const RunCommandOptions& options) {

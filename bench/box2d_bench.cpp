@@ -183,13 +183,13 @@ void run(int robots, double scale) {
   const double whole_step = (cpu_seconds() - whole_start) / static_cast<double>(whole_run.steps);
   const double whole_wall =
       (wall_seconds() - whole_wall_start) / static_cast<double>(whole_run.steps);
-  const StageProfile& p = *whole_run.profile;
+  const StageTimes& p = whole_run.profile->cpu;
 
   auto rate = [&](double seconds) { return n / seconds / 1e6; };
   std::printf(
       "%6d robots | whole step (k-nearest formation law + 36-ray sensor + avoidance, 2 threads): "
       "wall %5.2f M robot-steps/s = %.2fx the bare Step's wall (%5.2f M); CPU %5.2f M = %.2fx | "
-      "stages sense %.0f %%, control %.0f %%, act %.0f %%, physics %.0f %%, record %.0f %%\n",
+      "stages (CPU) sense %.0f %%, control %.0f %%, act %.0f %%, physics %.0f %%, record %.0f %%\n",
       n, rate(whole_wall), whole_wall / bare_wall, rate(bare_wall), rate(whole_step),
       whole_step / bare_step, 100 * p.sense / p.total(), 100 * p.control / p.total(),
       100 * p.act / p.total(), 100 * p.physics / p.total(), 100 * p.record / p.total());

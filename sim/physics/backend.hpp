@@ -64,15 +64,18 @@ class Backend {
   /// The events counted since the start (including at the initial state).
   virtual BackendCounters counters() const = 0;
 
-  /// With profiling on, advance() adds the seconds it spends in act (box2d: the wheels' traction
-  /// and grip) to act_seconds(); the rest of advance() is physics. A backend whose act is not a
-  /// separate pass (kinematic: the command is the derivative it integrates) leaves it at 0.
+  /// With profiling on, advance() adds the (wall and process CPU) seconds it spends in act (box2d:
+  /// the wheels' traction and grip) to act_seconds(); the rest of advance() is physics. A backend
+  /// whose act is not a separate pass (kinematic: the command is the derivative it integrates)
+  /// leaves it at 0.
   void set_profiling(bool on) { profiling_ = on; }
   double act_seconds() const { return act_seconds_; }
+  double act_cpu_seconds() const { return act_cpu_seconds_; }  ///< of the whole process
 
  protected:
   bool profiling_ = false;
   double act_seconds_ = 0.0;
+  double act_cpu_seconds_ = 0.0;
 };
 
 /// WheelSaturation::turn_first: omega clipped to +-max_wheel_speed / half_wheel_base, then u

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -115,26 +116,43 @@ class Simulation::Loop {
   /// step() with every stage timed into profile_ (the same calls in the same order).
   void profiled_step(std::span<const UnicycleCommand> external) {
     using Clock = std::chrono::steady_clock;
-    const auto seconds = [](Clock::time_point a, Clock::time_point b) {
-      return std::chrono::duration<double>(b - a).count();
+    struct Mark {
+      Clock::time_point wall;
+      double cpu;
     };
-    const Clock::time_point start = Clock::now();
+    const auto mark = [] {
+      timespec now{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+      return Mark{Clock::now(),
+                  static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec)};
+    };
+    const auto add = [](double& wall, double& cpu, const Mark& a, const Mark& b) {
+      wall += std::chrono::duration<double>(b.wall - a.wall).count();
+      cpu += b.cpu - a.cpu;
+    };
+    const Mark start = mark();
     if (!sensed_) sense();
     sensed_ = false;
-    const Clock::time_point sensed = Clock::now();
+    const Mark sensed = mark();
     control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
-    const Clock::time_point controlled = Clock::now();
+    const Mark controlled = mark();
     const double act_before = backend_->act_seconds();
+    const double act_cpu_before = backend_->act_cpu_seconds();
     act_and_physics(external);
-    const Clock::time_point advanced = Clock::now();
+    const Mark advanced = mark();
     record_stage();
-    const Clock::time_point recorded = Clock::now();
+    const Mark recorded = mark();
+    StageProfile& p = *profile_;
+    add(p.wall.sense, p.cpu.sense, start, sensed);
+    add(p.wall.control, p.cpu.control, sensed, controlled);
     const double act = backend_->act_seconds() - act_before;
-    profile_->sense += seconds(start, sensed);
-    profile_->control += seconds(sensed, controlled);
-    profile_->act += act;
-    profile_->physics += seconds(controlled, advanced) - act;
-    profile_->record += seconds(advanced, recorded);
+    const double act_cpu = backend_->act_cpu_seconds() - act_cpu_before;
+    add(p.wall.physics, p.cpu.physics, controlled, advanced);
+    p.wall.act += act;
+    p.cpu.act += act_cpu;
+    p.wall.physics -= act;
+    p.cpu.physics -= act_cpu;
+    add(p.wall.record, p.cpu.record, advanced, recorded);
   }
 
   /// Stages 3 and 4.

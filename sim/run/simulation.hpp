@@ -27,16 +27,22 @@ struct RunOptions {
   bool profile = false;
 };
 
-/// Wall seconds a run spent in each stage of its steps (RunOptions::profile), summed over the
-/// steps. act is the backend's separate act pass (box2d's wheel traction and grip, and the
-/// wheel noise); the kinematic backend's law evaluations inside the period are physics.
-struct StageProfile {
+/// Seconds a run spent in each stage of its steps, summed over the steps.
+struct StageTimes {
   double sense = 0.0;
   double control = 0.0;
   double act = 0.0;
   double physics = 0.0;
   double record = 0.0;
   double total() const { return sense + control + act + physics + record; }
+};
+
+/// RunOptions::profile: each stage's wall seconds, and the CPU seconds of the whole process
+/// (every thread) during it, which measure the stage's work even on a machine shared with other
+/// work. act is the backend's separate act pass (box2d's wheel traction and grip); the
+/// kinematic backend's law evaluations inside the period are physics.
+struct StageProfile {
+  StageTimes wall, cpu;
 };
 
 struct RunResult {

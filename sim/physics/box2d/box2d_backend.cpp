@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "sim/physics/box2d/box2d_convert.hpp"
@@ -36,15 +37,24 @@ void Box2dBackend::advance(double dt, std::span<const UnicycleCommand> commands,
   const auto& bodies = world_.robots();
   if (profiling_) {  // the same passes, act timed apart from physics
     using Clock = std::chrono::steady_clock;
+    const auto cpu = [] {
+      timespec now{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+      return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+    };
     for (int s = 0; s < n; ++s) {
       const Clock::time_point start = Clock::now();
+      const double cpu_start = cpu();
       drive_.apply_traction(bodies, commands, h);
       const Clock::time_point traction = Clock::now();
+      const double cpu_traction = cpu();
       world_.step(h);
       const Clock::time_point stepped = Clock::now();
+      const double cpu_stepped = cpu();
       drive_.apply_grip(bodies, h);
       act_seconds_ += std::chrono::duration<double>(traction - start).count() +
                       std::chrono::duration<double>(Clock::now() - stepped).count();
+      act_cpu_seconds_ += (cpu_traction - cpu_start) + (cpu() - cpu_stepped);
     }
     refresh_states();
     return;
