@@ -352,20 +352,19 @@ TEST(SpatialGrid, KNearestFromScratchAndFromAHintMatchBruteForce) {
   std::vector<Vector2d> lattice;
   for (int x = 0; x < 20; ++x)
     for (int y = 0; y < 15; ++y) lattice.emplace_back(0.5 * x, 0.5 * y);
-  for (const auto& points : {random_points(rng, 600, 15.0), lattice}) {
+  const std::vector<std::vector<Vector2d>> sets = {random_points(rng, 600, 15.0), lattice};
+  for (const std::vector<Vector2d>& points : sets) {
     const int n = static_cast<int>(points.size());
-    SpatialGrid before, grid;
-    before.build(points);
     std::vector<Vector2d> moved = points;  // every point moved a little
     std::normal_distribution<double> step(0.0, 0.05);
     for (Vector2d& p : moved) p += Vector2d(step(rng), step(rng));
-    if (&points != &lattice) grid.build(moved);
-    for (const int k : {1, 4, 9}) {
-      for (int i = 0; i < n; i += 3) {
-        for (const auto* now : {&points, &moved}) {
-          const std::vector<Vector2d>& at = *now;
-          SpatialGrid& g = now == &points ? before : grid;
-          if (now == &moved) g.build(moved);
+    SpatialGrid before, grid;
+    before.build(points);
+    for (const bool use_moved : {false, true}) {
+      const std::vector<Vector2d>& at = use_moved ? moved : points;
+      grid.build(at);
+      for (const int k : {1, 4, 9}) {
+        for (int i = 0; i < n; i += 3) {
           std::vector<int> expected;
           for (int j = 0; j < n; ++j)
             if (j != i) expected.push_back(j);
@@ -374,24 +373,21 @@ TEST(SpatialGrid, KNearestFromScratchAndFromAHintMatchBruteForce) {
             return da != db ? da < db : a < b;
           });
           expected.resize(static_cast<std::size_t>(k));
-          std::vector<int> plain(static_cast<std::size_t>(k)), hinted(plain), random(plain);
-          ASSERT_EQ(g.nearest(i, k, plain), k);
+          std::vector<int> plain(static_cast<std::size_t>(k)), hinted(plain), far(plain);
+          ASSERT_EQ(grid.nearest(i, k, plain), k);
           EXPECT_EQ(plain, expected) << "i " << i << " k " << k;
-          // Hint: the k nearest at the unmoved points; and k random other points.
+          // Hint: the k nearest at the unmoved points (the graph's case) ...
           std::vector<int> hint(static_cast<std::size_t>(k));
           before.nearest(i, k, hint);
-          ASSERT_EQ(g.nearest(i, k, hinted, hint), k);
+          ASSERT_EQ(grid.nearest(i, k, hinted, hint), k);
           EXPECT_EQ(hinted, expected) << "i " << i << " k " << k;
-          std::vector<int> others = expected;
-          std::shuffle(others.begin(), others.end(), rng);
-          for (int& j : others) j = (j + static_cast<int>(rng() % 50)) % n == i ? j : (j + 7) % n;
-          std::sort(others.begin(), others.end());
-          others.erase(std::unique(others.begin(), others.end()), others.end());
-          others.erase(std::remove(others.begin(), others.end(), i), others.end());
-          if (static_cast<int>(others.size()) == k) {
-            ASSERT_EQ(g.nearest(i, k, random, others), k);
-            EXPECT_EQ(random, expected) << "i " << i << " k " << k;
-          }
+          // ... and k other points anywhere (a poor hint only costs time).
+          std::vector<int> others;
+          for (int j = (i + 97) % n; static_cast<int>(others.size()) < k; j = (j + 31) % n)
+            if (j != i && std::find(others.begin(), others.end(), j) == others.end())
+              others.push_back(j);
+          ASSERT_EQ(grid.nearest(i, k, far, others), k);
+          EXPECT_EQ(far, expected) << "i " << i << " k " << k;
         }
       }
     }
