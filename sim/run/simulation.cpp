@@ -13,11 +13,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sim/base/errors.hpp"
+#include "sim/base/worker_pool.hpp"
 #include "sim/geometry/spatial_grid.hpp"
 #include "sim/physics/backend.hpp"
 #include "sim/run/control_stage.hpp"
@@ -59,10 +62,12 @@ class HeldCommands final : public ClosedLoop {
 class Simulation::Loop {
  public:
   /// `sink` (may be null) receives every trajectory sample as it is taken; `keep_recording`
-  /// keeps them in memory too (recording()).
-  explicit Loop(const Scenario& scenario, RecordingSink* sink = nullptr, bool keep_recording = true)
+  /// keeps them in memory too (recording()); `profile` times each stage (RunResult::profile).
+  explicit Loop(const Scenario& scenario, RecordingSink* sink = nullptr, bool keep_recording = true,
+                bool profile = false)
       : scenario_(scenario),
         n_(scenario.robot_count()),
+        pool_(scenario.threads),
         start_(starting_scenario(scenario)),
         backend_(make_backend(start_)),
         graph_(scenario),
@@ -86,7 +91,7 @@ class Simulation::Loop {
     }
     if (scenario.avoidance.enabled) {
       sensor_ = std::make_unique<RaySensor>(scenario);
-      sensor_->set_thread_count(scenario.sensor.threads);
+      sensor_->use_pool(&pool_);
       ranges_.assign(static_cast<std::size_t>(n_) * control_.ray_angles().size(),
                      std::numeric_limits<double>::infinity());
     }
@@ -108,6 +113,12 @@ class Simulation::Loop {
       if (record_edges_) recording_.edge_offsets.reserve(samples + 1);
     }
     if (record_edges_) recording_.edge_offsets.push_back(0);
+    graph_.use_pool(&pool_);
+    control_.use_pool(&pool_);
+    if (profile) {
+      profile_.emplace();
+      backend_->set_profiling(true);
+    }
     read_positions();
     find_nearest(/*graph_current=*/false);
     record(0.0);
@@ -115,13 +126,62 @@ class Simulation::Loop {
 
   /// One step; `external` (when not empty) replaces the law for it (ControlStage::run).
   void step(std::span<const UnicycleCommand> external = {}) {
+    if (profile_) return profiled_step(external);
     // 1. sense: neighbours over the graph, the nearest robot, the obstacle scan.
     if (!sensed_) sense();
     sensed_ = false;
 
     // 2. control: the supervisor of Section V chooses law or avoidance, then each command.
     control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
+    act_and_physics(external);
+    // 5. record: the new state; a trajectory sample every record stride and at the end.
+    record_stage();
+  }
 
+  /// step() with every stage timed into profile_ (the same calls in the same order).
+  void profiled_step(std::span<const UnicycleCommand> external) {
+    using Clock = std::chrono::steady_clock;
+    struct Mark {
+      Clock::time_point wall;
+      double cpu;
+    };
+    const auto mark = [] {
+      timespec now{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+      return Mark{Clock::now(),
+                  static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec)};
+    };
+    const auto add = [](double& wall, double& cpu, const Mark& a, const Mark& b) {
+      wall += std::chrono::duration<double>(b.wall - a.wall).count();
+      cpu += b.cpu - a.cpu;
+    };
+    const Mark start = mark();
+    if (!sensed_) sense();
+    sensed_ = false;
+    const Mark sensed = mark();
+    control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
+    const Mark controlled = mark();
+    const double act_before = backend_->act_seconds();
+    const double act_cpu_before = backend_->act_cpu_seconds();
+    act_and_physics(external);
+    const Mark advanced = mark();
+    record_stage();
+    const Mark recorded = mark();
+    StageProfile& p = *profile_;
+    add(p.wall.sense, p.cpu.sense, start, sensed);
+    add(p.wall.control, p.cpu.control, sensed, controlled);
+    const double act = backend_->act_seconds() - act_before;
+    const double act_cpu = backend_->act_cpu_seconds() - act_cpu_before;
+    add(p.wall.physics, p.cpu.physics, controlled, advanced);
+    p.wall.act += act;
+    p.cpu.act += act_cpu;
+    p.wall.physics -= act;
+    p.cpu.physics -= act_cpu;
+    add(p.wall.record, p.cpu.record, advanced, recorded);
+  }
+
+  /// Stages 3 and 4.
+  void act_and_physics(std::span<const UnicycleCommand> external) {
     // 3. act and 4. physics: the backend holds the commands for dt (one that integrates inside
     // the period evaluates the closed loop through control_; external commands are held). With
     // noise.wheel_std the backend is given the commands as the noisy wheels carry them out.
@@ -133,9 +193,6 @@ class Simulation::Loop {
       backend_->advance(scenario_.dt, actuated, held);
     }
     ++step_;
-
-    // 5. record: the new state; a trajectory sample every record stride and at the end.
-    record_stage();
   }
 
   /// Robot i's observation for the coming step (its sense stage, run now if not yet run).
@@ -160,6 +217,7 @@ class Simulation::Loop {
       result.recording_file = sink_->path();
     }
     result.recording = std::move(recording_);
+    result.profile = profile_;
     return result;
   }
 
@@ -339,6 +397,7 @@ class Simulation::Loop {
 
   const Scenario& scenario_;
   const int n_;
+  WorkerPool pool_;       // the stages' threads (the scan, the k-nearest graph, the law)
   const Scenario start_;  // the backend's start (starting_scenario); it may refer to it
   std::unique_ptr<Backend> backend_;
   CommunicationGraph graph_;
@@ -374,6 +433,7 @@ class Simulation::Loop {
   std::vector<double> heading_errors_;      // per sample, over all robots
   std::vector<Eigen::Vector2d> centroids_;  // per sample: sum of all positions (not yet / n)
   Recording recording_;  // time and formation_error always; the samples when keep_samples_
+  std::optional<StageProfile> profile_;  // RunOptions::profile
 };
 
 Simulation::Simulation(const Scenario& scenario) {
@@ -445,7 +505,7 @@ RunResult Simulation::finish() {
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (scenario.robot_count() == 0) throw InputError("robots: the scenario has no robots");
-  Simulation::Loop simulation(scenario, options.sink, options.keep_recording);
+  Simulation::Loop simulation(scenario, options.sink, options.keep_recording, options.profile);
   const std::int64_t steps = scenario.step_count();
   const std::int64_t report_every = std::max<std::int64_t>(1, steps / 200);
   for (std::int64_t k = 0; k < steps; ++k) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -30,6 +31,26 @@ struct RunOptions {
   /// Keep the samples in RunResult::recording too (false: only time and formation_error, so
   /// that a streamed big run's memory stays bounded).
   bool keep_recording = true;
+  /// Time every stage of every step (RunResult::profile); a few clock reads per step.
+  bool profile = false;
+};
+
+/// Seconds a run spent in each stage of its steps, summed over the steps.
+struct StageTimes {
+  double sense = 0.0;
+  double control = 0.0;
+  double act = 0.0;
+  double physics = 0.0;
+  double record = 0.0;
+  double total() const { return sense + control + act + physics + record; }
+};
+
+/// RunOptions::profile: each stage's wall seconds, and the CPU seconds of the whole process
+/// (every thread) during it, which measure the stage's work even on a machine shared with other
+/// work. act is the backend's separate act pass (box2d's wheel traction and grip); the
+/// kinematic backend's law evaluations inside the period are physics.
+struct StageProfile {
+  StageTimes wall, cpu;
 };
 
 struct RunResult {
@@ -38,6 +59,7 @@ struct RunResult {
   Metrics metrics;
   std::int64_t steps = 0;
   double wall_seconds = 0.0;
+  std::optional<StageProfile> profile;  ///< with RunOptions::profile
 };
 
 /// A run one control period at a time, for programs that drive it (the Python module): the same
