@@ -22,7 +22,7 @@ controller:
   turn_gain: 2.0
   gather_radius: 1.0
   stop_distance: 1.0
-avoidance: {r_detection: 0.5, k_u: 0.3}
+avoidance: {strategy: paper, r_detection: 0.5, k_u: 0.3}
 sensor: {rays: 36, range: 3.0, detect_robots: true}
 obstacles:
   - {circle: {center: [3, 0], radius: 1.0}}

@@ -28,6 +28,7 @@ controller:
   bearing: atan2
   theta_d_sign: corrected
 avoidance:
+  strategy: paper        # Section V's switch (14), as printed; the default is cbf (docs/avoidance.md)
   r_detection: 0.8       # m; the default 2.0 stalls the group in front of the circle
   k_u: 0.5
 sensor: {rays: 36, range: 3.0}

@@ -7,6 +7,17 @@
 
 namespace swarmbox {
 
+namespace {
+
+/// The radius of the robot's footprint: its circle, or the circumradius of its polygon.
+double body_radius(const RobotModel& model) {
+  double r = model.footprint.empty() ? model.radius : 0.0;
+  for (const Eigen::Vector2d& v : model.footprint) r = std::max(r, v.norm());
+  return r;
+}
+
+}  // namespace
+
 ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& graph,
                            bool within_period)
     : scenario_(scenario),
@@ -21,6 +32,10 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
       supervisor_params_{scenario.avoidance.r_detection,
                          scenario.avoidance.r_exit.value_or(scenario.avoidance.r_detection),
                          scenario.avoidance.min_dwell},
+      cbf_(scenario.avoidance.enabled && scenario.avoidance.strategy == AvoidanceStrategy::cbf),
+      filter_params_{body_radius(scenario.model), scenario.avoidance.clearance,
+                     scenario.avoidance.look_ahead, scenario.avoidance.decay,
+                     scenario.avoidance.influence},
       supervisors_(static_cast<std::size_t>(scenario.robot_count())),
       avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
       views_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())),
@@ -30,6 +45,9 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
   if (scenario.avoidance.enabled)  // the sensor exists (simulation.cpp)
     for (int k = 0; k < std::max(0, scenario.sensor.rays); ++k)
       ray_angles_.push_back(ray_angle(scenario.sensor, k));
+  if (cbf_) {
+    filters_.resize(static_cast<std::size_t>(scenario.robot_count()));
+  }
 }
 
 void ControlStage::run(std::span<const RobotState> states,
@@ -40,7 +58,7 @@ void ControlStage::run(std::span<const RobotState> states,
   const double dt = scenario_.dt;
   const int n = static_cast<int>(states.size());
   // Section V's supervisor: a robot in avoidance holds law (14)'s command for the period.
-  if (!readings.empty()) {
+  if (!readings.empty() && !cbf_) {
     for (int i = 0; i < n; ++i) {
       const ObstacleReading& reading = readings[i];
       double alpha_o = alpha_o_of(reading.d_o, states[i].theta);
@@ -62,13 +80,34 @@ void ControlStage::run(std::span<const RobotState> states,
                   nearest_sensing_ ? nearest : std::span<const int>());
   ranges_ = ranges;
   held_ = commands;
+  if (cbf_) std::fill(avoiding_.begin(), avoiding_.end(), 0);  // the law first, then the filter
   if (!external.empty()) {  // a controller outside swarmbox: no law, no branch to hold
     for (int i = 0; i < n; ++i)
       if (!avoiding_[i]) commands[i] = external[i];
-    return;
+  } else {
+    rebranch(states);                // the branches at the period's start
+    law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
   }
-  rebranch(states);                // the branches at the period's start
-  law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
+  if (cbf_ && !ranges.empty()) filter(states, commands);
+}
+
+void ControlStage::filter(std::span<const RobotState> states, std::span<UnicycleCommand> commands) {
+  // Strategy cbf: each robot's command at the period's start through the safety filter on its
+  // own scan; a robot whose command it changed holds the filtered one for the period (a mode
+  // `avoid` sample), the others follow their law inside the period.
+  const std::size_t beams = ray_angles_.size();
+  const double dt = scenario_.dt;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    bool active = false;
+    commands[i] = safety_filter(commands[i], ranges_.subspan(i * beams, beams), ray_angles_,
+                                filter_params_, dt, filters_[i], &active);
+    if (active != (supervisors_[i].avoiding)) {
+      supervisors_[i].avoiding = active;
+      ++avoidance_switches_;
+    }
+    avoiding_[i] = active ? 1 : 0;
+    if (active) time_in_avoidance_ += dt;
+  }
 }
 
 namespace {

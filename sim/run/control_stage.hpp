@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "controllers/avoidance.hpp"
 #include "controllers/controller.hpp"
 #include "controllers/supervisor.hpp"
 #include "sim/physics/backend.hpp"
@@ -68,6 +69,8 @@ class ControlStage final : public ClosedLoop {
   /// Observation at these states (its neighbours live in views_ until the next call).
   template <class Visit>
   void for_each_robot(std::span<const RobotState> states, Visit&& visit) const;
+  /// Strategy cbf: every robot's command through the safety filter (controllers/avoidance.hpp).
+  void filter(std::span<const RobotState> states, std::span<UnicycleCommand> commands);
   /// Every robot's command at these states: the law's, or the held one in avoidance.
   void law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out) const;
 
@@ -80,6 +83,8 @@ class ControlStage final : public ClosedLoop {
   const bool hold_branches_;    // the backend integrates inside a period and the law jumps
   const double c_, spacing_;    // of `sensing: nearest` (controller.c and its square root)
   const SupervisorParameters supervisor_params_;
+  const bool cbf_;  // avoidance.strategy cbf: the safety filter on every robot's command
+  const SafetyFilterParameters filter_params_;
 
   // This period's inputs.
   double time_ = 0.0;
@@ -91,6 +96,7 @@ class ControlStage final : public ClosedLoop {
   // Per-robot state of the supervisor.
   std::vector<SupervisorState> supervisors_;
   std::vector<char> avoiding_;
+  std::vector<AvoidanceState> filters_;  // strategy cbf: per robot
   std::int64_t avoidance_switches_ = 0;
   double time_in_avoidance_ = 0.0;
 

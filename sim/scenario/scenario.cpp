@@ -110,4 +110,13 @@ const char* to_string(AlphaConvention value) {
                                                        : "obstacle_to_heading";
 }
 
+const char* to_string(AvoidanceStrategy value) {
+  return value == AvoidanceStrategy::paper ? "paper" : "cbf";
+}
+
+bool scan_detects_robots(const Scenario& scenario) {
+  return scenario.sensor.detect_robots ||
+         (scenario.avoidance.enabled && scenario.avoidance.strategy != AvoidanceStrategy::paper);
+}
+
 }  // namespace swarmbox

@@ -120,9 +120,30 @@ enum class AlphaConvention {
   obstacle_to_heading,
 };
 
-/// Section V, eq. (14). Absent in the file = disabled.
+/// How a robot keeps clear of obstacles and of other robots (`avoidance.strategy`).
+enum class AvoidanceStrategy {
+  /// Section V as printed: the switch (14) hands the robot to law (14) while an obstacle is in
+  /// detection. Robots see only obstacles (unless sensor.detect_robots), neighbours keep apart
+  /// only through the law's repulsion along graph edges.
+  paper,
+  /// A control-barrier-function safety filter on the law's command (default): the law runs
+  /// always; a robot's (u, omega) is changed, minimally, only when its look-ahead point would
+  /// close on a scanned obstacle or robot faster than the barrier allows, and the blocked part of
+  /// the command is turned along the surface so the robot slides past instead of stalling
+  /// (controllers/avoidance.hpp, docs/avoidance.md). The scan then sees robots too.
+  cbf,
+};
+
+/// Obstacle and robot avoidance (`avoidance`). Absent in the file = disabled.
 struct AvoidanceSpec {
   bool enabled = false;
+  AvoidanceStrategy strategy = AvoidanceStrategy::cbf;
+  // strategy cbf (controllers/avoidance.hpp):
+  double clearance = 0.1;   ///< m kept between a robot's body and any scanned surface
+  double look_ahead = 0.2;  ///< m ahead of the centre: the point the filter steers, > 0
+  double decay = 2.0;       ///< 1/s, barrier rate gamma: the clearance may close at gamma * h
+  double influence = 1.0;   ///< m of margin within which a blocked command is turned to slide
+  // strategy paper (Section V):
   double r_detection = 2.0;  ///< enter avoidance when ||d_o|| <= r_detection (and u cos a_o > 0), m
   double k_u = 0.5;          ///< eq. (14) speed, m/s
   /// Leave avoidance only once ||d_o|| > r_exit or the predicate's heading part fails for
@@ -263,6 +284,11 @@ const char* to_string(GraphKind);
 const char* to_string(Layout);
 const char* to_string(ObstacleShape);
 const char* to_string(AlphaConvention);
+const char* to_string(AvoidanceStrategy);
+
+/// Whether the ray scan also hits robots: sensor.detect_robots, or an avoidance strategy other
+/// than paper (those keep robots clear of every robot they scan).
+bool scan_detects_robots(const Scenario& scenario);
 const char* to_string(WheelSaturation);
 
 }  // namespace swarmbox

@@ -62,6 +62,7 @@ constexpr WheelSaturation kSaturations[] = {WheelSaturation::curvature, WheelSat
                                             WheelSaturation::group};
 constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
                                        AlphaConvention::obstacle_to_heading};
+constexpr AvoidanceStrategy kStrategies[] = {AvoidanceStrategy::cbf, AvoidanceStrategy::paper};
 
 // The keys of each map of the schema (scenarios/README.md has the table).
 constexpr std::string_view kTopKeys[] = {
@@ -76,8 +77,12 @@ constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
                                               "min_spacing", "center", "heading"};
 constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
 // The controller's keys depend on its law (controller_keys below): the law table says them.
-constexpr std::string_view kAvoidanceKeys[] = {"enabled", "r_detection", "k_u",
-                                               "r_exit",  "min_dwell",   "alpha"};
+constexpr std::string_view kAvoidanceKeys[] = {"enabled", "strategy",  "clearance",   "look_ahead",
+                                               "decay",   "influence", "r_detection", "k_u",
+                                               "r_exit",  "min_dwell", "alpha"};
+/// The keys only one strategy reads: given with the other, they are an error (not ignored).
+constexpr std::string_view kCbfKeys[] = {"clearance", "look_ahead", "decay", "influence"};
+constexpr std::string_view kPaperKeys[] = {"r_detection", "k_u", "r_exit", "min_dwell", "alpha"};
 constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
                                             "noise_std", "detect_robots", "period"};
 constexpr std::string_view kNoiseKeys[] = {"range_std", "bearing_std", "heading_std", "wheel_std"};
@@ -535,6 +540,18 @@ void read_controller(Problems& problems, const Field& field, ControllerSpec& con
 void read_avoidance(const MapReader& m, AvoidanceSpec& avoidance) {
   avoidance.enabled = true;  // present = on
   m.boolean("enabled", avoidance.enabled);
+  m.choice("strategy", avoidance.strategy, all(kStrategies));
+  const bool paper = avoidance.strategy == AvoidanceStrategy::paper;
+  for (const std::string_view key : paper ? std::span<const std::string_view>(kCbfKeys)
+                                          : std::span<const std::string_view>(kPaperKeys))
+    if (const auto field = m.get(key))
+      m.problems().report(*field, std::string(key) + " is read only by strategy " +
+                                      (paper ? "cbf" : "paper") + ", not by strategy " +
+                                      to_string(avoidance.strategy));
+  m.number("clearance", avoidance.clearance, Limits::non_negative(kMaxLength));
+  m.number("look_ahead", avoidance.look_ahead, Limits::positive(kMaxLength));
+  m.number("decay", avoidance.decay, Limits::positive(1000.0));
+  m.number("influence", avoidance.influence, Limits::positive(kMaxLength));
   m.number("r_detection", avoidance.r_detection, Limits::positive(kMaxLength));
   m.number("k_u", avoidance.k_u, Limits::positive(kMaxSpeed));
   m.optional_number("r_exit", avoidance.r_exit, Limits::positive(kMaxLength));
@@ -691,8 +708,17 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
     read_controller(problems, *controller, s.controller);
   if (const auto avoidance = top.get("avoidance"))
     read_avoidance(MapReader(problems, *avoidance, kAvoidanceKeys), s.avoidance);
-  if (const auto sensor = top.get("sensor"))
-    read_sensor(MapReader(problems, *sensor, kSensorKeys), s.sensor);
+  if (const auto sensor = top.get("sensor")) {
+    const MapReader m(problems, *sensor, kSensorKeys);
+    read_sensor(m, s.sensor);
+    if (s.avoidance.enabled && s.avoidance.strategy != AvoidanceStrategy::paper &&
+        !s.sensor.detect_robots)
+      if (const auto field = m.get("detect_robots"))
+        problems.report(*field, std::string("avoidance strategy ") +
+                                    to_string(s.avoidance.strategy) +
+                                    " keeps robots clear of the robots it scans: detect_robots "
+                                    "cannot be false (use strategy: paper for obstacles only)");
+  }
   if (const auto noise = top.get("noise")) {
     const MapReader m(problems, *noise, kNoiseKeys);
     m.number("range_std", s.noise.range_std, Limits::non_negative(kMaxLength));

@@ -147,11 +147,19 @@ std::string write_scenario_yaml(const Scenario& s) {
   const AvoidanceSpec& a = s.avoidance;
   out << "avoidance:\n";
   out << "  enabled: " << bool_text(a.enabled) << "\n";
-  out << "  r_detection: " << number_text(a.r_detection) << "  # m\n";
-  out << "  k_u: " << number_text(a.k_u) << "  # m/s\n";
-  out << "  r_exit: " << optional_text(a.r_exit) << "  # m, null = r_detection\n";
-  out << "  min_dwell: " << number_text(a.min_dwell) << "  # s\n";
-  out << "  alpha: " << to_string(a.alpha) << "\n";
+  out << "  strategy: " << to_string(a.strategy) << "\n";
+  if (a.strategy == AvoidanceStrategy::cbf) {
+    out << "  clearance: " << number_text(a.clearance) << "  # m\n";
+    out << "  look_ahead: " << number_text(a.look_ahead) << "  # m\n";
+    out << "  decay: " << number_text(a.decay) << "  # 1/s\n";
+    out << "  influence: " << number_text(a.influence) << "  # m\n";
+  } else {
+    out << "  r_detection: " << number_text(a.r_detection) << "  # m\n";
+    out << "  k_u: " << number_text(a.k_u) << "  # m/s\n";
+    out << "  r_exit: " << optional_text(a.r_exit) << "  # m, null = r_detection\n";
+    out << "  min_dwell: " << number_text(a.min_dwell) << "  # s\n";
+    out << "  alpha: " << to_string(a.alpha) << "\n";
+  }
   const SensorSpec& r = s.sensor;
   out << "sensor:\n";
   out << "  rays: " << r.rays << "\n";

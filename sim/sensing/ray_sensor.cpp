@@ -189,6 +189,7 @@ struct RaySensor::Impl {
 RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
   Impl& impl = *impl_;
   impl.spec = scenario.sensor;
+  impl.spec.detect_robots = scan_detects_robots(scenario);  // avoidance strategies need robots
   impl.seed = scenario.seed;
   impl.robot_radius = scenario.model.radius;
   impl.pieces = scenario_pieces(scenario);

@@ -9,3 +9,5 @@ swarmbox_add_test(test_noise SOURCES test_noise.cpp LIBS swarmbox_run)
 swarmbox_add_test(test_stepped_simulation SOURCES test_stepped_simulation.cpp LIBS swarmbox_run)
 # docs/reproduction.md #9 and #10: turned scenes, wheel limits, what `converged` asks.
 swarmbox_add_test(test_frame_rotation SOURCES test_frame_rotation.cpp LIBS swarmbox_run)
+# avoidance.strategy cbf (docs/avoidance.md): a small course without contacts, a crowd without any.
+swarmbox_add_test(test_avoidance_course SOURCES test_avoidance_course.cpp LIBS swarmbox_run)

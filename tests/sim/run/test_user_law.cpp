@@ -274,7 +274,8 @@ obstacles:
   - {box: {center: [2.5, 0], size: [1, 4]}}
 )";
   const Scenario with_sensor = load_scenario_text(
-      robot + "avoidance: {r_detection: 0.1}\nsensor: {rays: 4, range: 3.0}\n", "user.yaml");
+      robot + "avoidance: {strategy: paper, r_detection: 0.1}\nsensor: {rays: 4, range: 3.0}\n",
+      "user.yaml");
   const RobotSample first = run_scenario(with_sensor).recording.at(1, 0);
   EXPECT_NEAR(first.u_cmd, 2.0, 1e-12);
   EXPECT_NEAR(first.omega_cmd, pi / 2, 1e-12);  // beam 1's angle; it hit nothing

@@ -78,6 +78,7 @@ controller:
   sensing: nearest
   gain_limit: 2.5
 avoidance:
+  strategy: paper
   r_detection: 2.5
   k_u: 0.4
   r_exit: 3.0
@@ -225,7 +226,8 @@ TEST(ScenarioYaml, EmptySectionsEnableAvoidanceAndArenaWithDefaults) {
   EXPECT_EQ(s.avoidance.r_detection, AvoidanceSpec{}.r_detection);
   EXPECT_TRUE(s.arena.enabled);
   const Scenario off = load_scenario_text(
-      std::string(kTwoRobots) + "avoidance: {enabled: false, k_u: 0.25}\n", "t.yaml");
+      std::string(kTwoRobots) + "avoidance: {enabled: false, strategy: paper, k_u: 0.25}\n",
+      "t.yaml");
   EXPECT_FALSE(off.avoidance.enabled);
   EXPECT_EQ(off.avoidance.k_u, 0.25);
 }
@@ -450,8 +452,35 @@ TEST(ScenarioYamlErrors, CAndSpacingAreAlternatives) {
 
 TEST(ScenarioYamlErrors, AvoidanceExitRadiusBelowDetection) {
   expect_single_error(
-      std::string(kTwoRobots) + "avoidance: {r_detection: 2, r_exit: 1.5}\n",
-      "test.yaml:5:37: avoidance.r_exit: expected r_exit >= r_detection = 2, got 1.5");
+      std::string(kTwoRobots) + "avoidance: {strategy: paper, r_detection: 2, r_exit: 1.5}\n",
+      "test.yaml:5:54: avoidance.r_exit: expected r_exit >= r_detection = 2, got 1.5");
+}
+
+TEST(ScenarioYamlErrors, AvoidanceStrategyAndItsKeys) {
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {strategy: papr}\n",
+                      "test.yaml:5:23: avoidance.strategy: expected one of cbf, paper, got "
+                      "\"papr\", did you mean `paper`?");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {k_u: 0.5}\n",
+                      "test.yaml:5:18: avoidance.k_u: k_u is read only by strategy paper, not by "
+                      "strategy cbf");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {strategy: paper, decay: 1}\n",
+                      "test.yaml:5:37: avoidance.decay: decay is read only by strategy cbf, not "
+                      "by strategy paper");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {clearence: 0.2}\n",
+                      "test.yaml:5:13: avoidance.clearence: unknown key, did you mean "
+                      "`clearance`?");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {look_ahead: 0}\n",
+                      "test.yaml:5:25: avoidance.look_ahead: expected a number > 0");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {}\nsensor: {detect_robots: false}\n",
+                      "test.yaml:6:25: sensor.detect_robots: avoidance strategy cbf keeps robots "
+                      "clear of the robots it scans: detect_robots cannot be false (use "
+                      "strategy: paper for obstacles only)");
+  const Scenario s = load_scenario_text(std::string(kTwoRobots) + "avoidance: {}\n", "t.yaml");
+  EXPECT_EQ(s.avoidance.strategy, AvoidanceStrategy::cbf);
+  EXPECT_TRUE(scan_detects_robots(s));
+  const Scenario p =
+      load_scenario_text(std::string(kTwoRobots) + "avoidance: {strategy: paper}\n", "t.yaml");
+  EXPECT_FALSE(scan_detects_robots(p));
 }
 
 TEST(ScenarioYamlErrors, BadObstacles) {
@@ -826,7 +855,8 @@ TEST(ScenarioYamlOverrides, ScalarsSequenceItemsAndMaps) {
 
 TEST(ScenarioYamlOverrides, CreateMissingMapsAndReplaceScalarsInTheWay) {
   const Scenario s = load_scenario_text(std::string(kTwoRobots) + "graph: ring\n", "t.yaml",
-                                        {{"avoidance.k_u", "0.3"},
+                                        {{"avoidance.strategy", "paper"},
+                                         {"avoidance.k_u", "0.3"},
                                          {"graph.k_nearest", "1"},
                                          {"robots.poses.2", "[4, 0, 0]"},
                                          {"arena.max", "[10, 10]"},
@@ -1157,7 +1187,8 @@ TEST(ScenarioYamlRoundTrip, OtherGraphsAndOptionalValues) {
     SCOPED_TRACE(graph);
     expect_round_trip(load_scenario_text(
         std::string("robots: {poses: [[0, 0, 0], [1, 1, 1], [2, 2, 2]]}\ngraph: ") + graph +
-            "\navoidance: {enabled: false, r_exit: 4}\narena: {enabled: false, min: [-1, -2]}\n",
+            "\navoidance: {enabled: false, strategy: paper, r_exit: 4}\narena: {enabled: false, "
+            "min: [-1, -2]}\n",
         "t.yaml"));
   }
 }

@@ -1,0 +1,80 @@
+#include "controllers/avoidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace swarmbox {
+
+UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const double> ranges,
+                              std::span<const double> ray_angles,
+                              const SafetyFilterParameters& params, double dt,
+                              AvoidanceState& state, bool* active) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double d_s = params.radius + params.clearance;
+  const std::size_t beams = std::min(ranges.size(), ray_angles.size());
+  // The interval of forward speeds every barrier allows: u cos(a_k) <= decay * h_k for a hit at
+  // range r_k, bearing a_k (the barrier h_k = r_k - d_s of the centre; d/dt r_k = -u cos a_k).
+  double u_max = inf, u_min = -inf;
+  // The nearest hit (smallest barrier) and its bearing.
+  double nearest_h = inf, nearest_a = 0.0;
+  // Held for a period dt, the command turns the heading by up to |omega| dt: each bound takes the
+  // worst bearing of that sweep (a law turning fast cannot carry u round onto a hit).
+  // (The filter's own turn, below, is at most 1.5 pi / look_ahead.)
+  const double sweep =
+      std::max(std::abs(reference.omega), 1.5 * std::numbers::pi / params.look_ahead) * dt;
+  for (std::size_t k = 0; k < beams; ++k) {
+    const double r = ranges[k];
+    if (!std::isfinite(r)) continue;
+    const double a = std::abs(std::remainder(ray_angles[k], 2.0 * std::numbers::pi));
+    const double h = r - d_s;
+    const double ahead = std::cos(std::max(0.0, a - sweep));  // most of u along the hit
+    const double behind = -std::cos(std::max(0.0, std::numbers::pi - a - sweep));  // least
+    if (h < nearest_h) {
+      nearest_h = h;
+      nearest_a = ray_angles[k];
+    }
+    if (ahead > 1e-9) u_max = std::min(u_max, params.decay * h / ahead);
+    if (behind < -1e-9) u_min = std::max(u_min, params.decay * h / behind);
+  }
+  if (!std::isfinite(nearest_h)) {
+    state.side = 0;
+    if (active) *active = false;
+    return reference;
+  }
+  UnicycleCommand out = reference;
+  // The speed closest to the law's within [u_min, u_max] (inside the margin the interval may be
+  // empty: then stand still, which closes on nothing).
+  out.u = u_min <= u_max ? std::clamp(reference.u, u_min, u_max) : 0.0;
+  const double blocked = std::abs(reference.u - out.u);
+  // The nearest hit's bearing from the direction the law drives in, and how fast the law drives
+  // at it (the part of u along it).
+  const double motion = reference.u >= 0.0 ? 0.0 : std::numbers::pi;
+  const double beta = std::remainder(nearest_a - motion, 2.0 * std::numbers::pi);
+  const double approach = std::max(0.0, std::abs(reference.u) * std::cos(beta));
+  const double w = std::clamp(1.0 - nearest_h / params.influence, 0.0, 1.0);
+  if (w > 0.0 && (approach > 0.0 || blocked > 0.0)) {
+    // Away from the hit when it is off to one side; square on, the side kept from before, else
+    // the way the law turns, else right.
+    if (std::abs(beta) > 0.15)
+      state.side = beta > 0.0 ? -1 : 1;
+    else if (state.side == 0)
+      state.side = std::abs(reference.omega) > 0.05 ? (reference.omega > 0.0 ? 1 : -1) : -1;
+    // Boundary following: turn until the hit is abeam (beta = -side pi/2), blended with the
+    // law's turn by how deep in the band the robot is; the law may always turn away faster.
+    const double follow = (beta + state.side * std::numbers::pi / 2.0) / params.look_ahead;
+    const double blend = (1.0 - w) * reference.omega + w * follow;
+    out.omega =
+        state.side < 0 ? std::min(reference.omega, blend) : std::max(reference.omega, blend);
+  } else if (nearest_h >= params.influence) {
+    state.side = 0;  // out of every band: the next surface chooses afresh
+  }
+  const bool changed = out.u != reference.u || out.omega != reference.omega;
+  // Within `influence` of something the robot is in avoidance: the control stage holds its
+  // command for the period (the barrier bound holds for the command at the period's start).
+  if (active) *active = changed || nearest_h < params.influence;
+  return changed ? out : reference;
+}
+
+}  // namespace swarmbox

@@ -1,0 +1,58 @@
+// Avoidance strategy `cbf`: a control-barrier-function safety filter on a unicycle's forward
+// speed, with the blocked part of the command turned into a turn away from what blocks it.
+//
+// Every beam k of the robot's scan that hits something (an obstacle, a wall, another robot) at
+// range r_k and bearing a_k (from the heading, in the robot's own frame) gives a barrier
+//     h_k = r_k - (radius + clearance),
+// which is >= 0 while the body keeps `clearance` from the hit point. For a still point,
+// dh_k/dt = -u cos a_k: the turn rate omega does not enter (a round body turning in place touches
+// nothing), so the barrier condition dh_k/dt >= -gamma h_k of a control barrier function (Ames,
+// Xu, Grizzle and Tabuada, "Control barrier function based quadratic programs for safety critical
+// systems", IEEE TAC 2017) is the bound u cos a_k <= gamma h_k, and the quadratic programme
+// "closest u to the law's under every bound" is a clamp of u to an interval that always holds 0
+// while every h_k >= 0. A robot treats another as a still point; both filter, so the pair's
+// barrier decays at most at 2 gamma.
+//
+// A pure filter stalls where the law drives straight at a surface (the known deadlock of CBF
+// quadratic programmes). Here the speed the law drives at the nearest hit with, from nothing
+// `influence` beyond the barrier to all of it at the barrier (and at least the speed the clamp
+// took away), is turned into a turn rate speed / look_ahead away from the hit, on top of the law's
+// own: the robot steers along the surface and slides round it (the modulation idea of
+// Khansari-Zadeh and Billard, "A dynamical system approach to realtime obstacle avoidance",
+// Autonomous Robots 2012, applied to the heading). The side is away from the hit when it is off
+// to one side, else the way the law turns, else right, and is kept while anything is within
+// `influence` (AvoidanceState): two robots meeting head-on both turn right and pass.
+//
+// Allocation-free and a function of the robot's own-frame scan only, so it is the same in every
+// world frame and works for local-frame laws.
+#pragma once
+
+#include <span>
+
+#include "controllers/controller.hpp"
+
+namespace swarmbox {
+
+struct SafetyFilterParameters {
+  double radius = 0.2;      ///< robot body radius (circumradius of a polygon footprint), m
+  double clearance = 0.1;   ///< m kept between the body and any scanned point
+  double look_ahead = 0.2;  ///< steering arm, m (> 0): a blocked speed v turns at v / look_ahead
+  double decay = 2.0;       ///< gamma, 1/s
+  double influence = 1.0;   ///< m of barrier margin within which the robot starts to turn away
+};
+
+/// Per-robot memory of the filter: the side it turns to (+1 left, -1 right, 0 none yet).
+struct AvoidanceState {
+  int side = 0;
+};
+
+/// The filtered command, to be held for `dt`, s. `ranges` / `ray_angles` are the robot's scan in
+/// its own frame (Observation::ranges, ray_angles; +infinity = no hit). `active`, when given, is
+/// set to whether the robot is in avoidance: the command was changed, or something is within
+/// `influence` of the barrier (a sampled robot then holds the filtered command for the period).
+UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const double> ranges,
+                              std::span<const double> ray_angles,
+                              const SafetyFilterParameters& params, double dt,
+                              AvoidanceState& state, bool* active = nullptr);
+
+}  // namespace swarmbox

@@ -1,0 +1,151 @@
+// The cbf safety filter (controllers/avoidance.hpp) on unicycles integrated here, with a ray
+// scan cast here against circles and a wall: a robot driven at a wall never enters it and does
+// not stall; two robots driven head-on keep apart and get past each other; a robot past an
+// obstacle gets its law's command back unchanged.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "controllers/avoidance.hpp"
+
+namespace swarmbox {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr int kRays = 36;
+constexpr double kRange = 3.0;
+
+struct Pose {
+  double x, y, theta;
+};
+struct Circle {
+  double x, y, r;
+};
+
+/// 36 beams over the full circle, as the default sensor.
+std::vector<double> beam_angles() {
+  std::vector<double> a;
+  for (int k = 0; k < kRays; ++k) a.push_back(2.0 * pi * k / kRays);
+  return a;
+}
+
+/// Range along a world direction from (x, y) to the circle, or inf.
+double hit_circle(double x, double y, double dx, double dy, const Circle& c) {
+  const double fx = x - c.x, fy = y - c.y;
+  const double b = fx * dx + fy * dy, cc = fx * fx + fy * fy - c.r * c.r;
+  const double disc = b * b - cc;
+  if (disc < 0.0) return inf;
+  const double t = -b - std::sqrt(disc);
+  return t >= 0.0 ? t : inf;
+}
+
+/// The scan of robot `me` among circles and, if wall_x is finite, the wall x >= wall_x.
+std::vector<double> scan(const Pose& me, const std::vector<Circle>& circles, double wall_x) {
+  std::vector<double> ranges;
+  for (const double a : beam_angles()) {
+    const double dx = std::cos(me.theta + a), dy = std::sin(me.theta + a);
+    double best = inf;
+    for (const Circle& c : circles) best = std::min(best, hit_circle(me.x, me.y, dx, dy, c));
+    if (std::isfinite(wall_x) && dx > 1e-12) best = std::min(best, (wall_x - me.x) / dx);
+    ranges.push_back(best <= kRange ? best : inf);
+  }
+  return ranges;
+}
+
+void step(Pose& p, const UnicycleCommand& c, double dt) {
+  p.x += c.u * std::cos(p.theta) * dt;
+  p.y += c.u * std::sin(p.theta) * dt;
+  p.theta += c.omega * dt;
+}
+
+SafetyFilterParameters params() {
+  SafetyFilterParameters p;
+  p.radius = 0.2;
+  p.clearance = 0.1;
+  return p;
+}
+
+TEST(SafetyFilter, NothingScannedLeavesTheCommandAlone) {
+  const std::vector<double> ranges(kRays, inf);
+  AvoidanceState state;
+  bool active = true;
+  const UnicycleCommand c =
+      safety_filter({0.7, -0.3}, ranges, beam_angles(), params(), 0.01, state, &active);
+  EXPECT_FALSE(active);
+  EXPECT_EQ(c.u, 0.7);
+  EXPECT_EQ(c.omega, -0.3);
+}
+
+TEST(SafetyFilter, RobotDrivenAtAWallNeverEntersItAndSlidesAlong) {
+  // The law asks 0.5 m/s straight at the wall x = 3, nearly square on.
+  const double wall = 3.0;
+  Pose p{0.0, 0.0, 0.02};
+  AvoidanceState state;
+  double closest = inf;
+  for (int k = 0; k < 4000; ++k) {                                  // 40 s
+    const UnicycleCommand reference{0.5, -0.5 * (p.theta - 0.02)};  // keep heading 0.02
+    const auto ranges = scan(p, {}, wall);
+    step(p, safety_filter(reference, ranges, beam_angles(), params(), 0.01, state), 0.01);
+    closest = std::min(closest, wall - p.x);
+  }
+  const SafetyFilterParameters q = params();
+  EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+  EXPECT_GT(std::abs(p.y), 5.0) << "the robot stalled in front of the wall";
+}
+
+TEST(SafetyFilter, TwoRobotsHeadOnKeepApartAndPass) {
+  // Each one's law drives it at the other's start; each scans the other as a circle.
+  Pose a{-4.0, 0.0, 0.0}, b{4.0, 0.0, pi};
+  const SafetyFilterParameters q = params();
+  AvoidanceState sa, sb;
+  const auto towards = [](const Pose& p, double gx, double gy) {
+    const double bearing = std::atan2(gy - p.y, gx - p.x);
+    return UnicycleCommand{0.5, 2.0 * std::remainder(bearing - p.theta, 2.0 * pi)};
+  };
+  double closest = inf;
+  for (int k = 0; k < 4000; ++k) {
+    const auto ra = scan(a, {{b.x, b.y, q.radius}}, inf);
+    const auto rb = scan(b, {{a.x, a.y, q.radius}}, inf);
+    const UnicycleCommand ca = safety_filter(towards(a, 4.0, 0.0), ra, beam_angles(), q, 0.01, sa);
+    const UnicycleCommand cb = safety_filter(towards(b, -4.0, 0.0), rb, beam_angles(), q, 0.01, sb);
+    step(a, ca, 0.01);
+    step(b, cb, 0.01);
+    closest = std::min(closest, std::hypot(a.x - b.x, a.y - b.y));
+  }
+  EXPECT_GE(closest, 2.0 * q.radius + q.clearance) << "the robots came within the clearance";
+  EXPECT_GT(a.x, 3.0) << "robot a did not get past";
+  EXPECT_LT(b.x, -3.0) << "robot b did not get past";
+}
+
+TEST(SafetyFilter, RobotPastAnObstacleGetsItsLawBack) {
+  // A circle on the line to the goal: the filter acts near it, then hands back the law.
+  const Circle obstacle{4.0, 0.0, 0.8};
+  Pose p{0.0, 0.0, 0.0};
+  AvoidanceState state;
+  bool was_active = false, active = false;
+  double closest = inf;
+  UnicycleCommand reference, command;
+  for (int k = 0; k < 4000; ++k) {
+    reference = {0.5, 2.0 * std::remainder(0.0 - p.theta, 2.0 * pi)};  // heading 0, along y = 0
+    command = safety_filter(reference, scan(p, {obstacle}, inf), beam_angles(), params(), 0.01,
+                            state, &active);
+    was_active = was_active || active;
+    step(p, command, 0.01);
+    closest = std::min(closest, std::hypot(p.x - obstacle.x, p.y - obstacle.y) - obstacle.r);
+  }
+  EXPECT_TRUE(was_active);
+  EXPECT_GE(closest, params().radius + 0.5 * params().clearance);
+  EXPECT_GT(p.x, 15.0);
+  EXPECT_FALSE(active) << "still avoiding after the obstacle";
+  EXPECT_EQ(command.u, reference.u);
+  EXPECT_EQ(command.omega, reference.omega);
+  EXPECT_EQ(state.side, 0);
+}
+
+}  // namespace
+}  // namespace swarmbox

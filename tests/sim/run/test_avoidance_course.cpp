@@ -1,0 +1,79 @@
+// Strategy cbf (docs/avoidance.md) on a small course: the Fig. 3 group travels through three
+// convex obstacles on box2d and comes out the other side re-formed, on heading, with no contact
+// with an obstacle or another robot; in a crowd of generated robots nobody touches anybody.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sim/run/simulation.hpp"
+#include "sim/scenario/scenario_yaml.hpp"
+
+namespace swarmbox {
+namespace {
+
+constexpr const char* kCourse = R"(name: small-course
+duration: 90
+dt: 0.01
+physics: box2d
+robots:
+  poses:
+    - [-1.4, -1.4, 0.1]
+    - [1.4, -1.4, -0.1]
+    - [1.5, 1.3, 0.0]
+    - [-1.3, 1.4, 0.2]
+graph: ring
+controller: {law: formation_travel, c: 8.0, u_d: 0.5, theta_d: 0}
+avoidance: {}
+sensor: {rays: 36, range: 3.0}
+obstacles:
+  - {circle: {center: [8, 0.2], radius: 0.8}}
+  - {box: {center: [13, 1.8], size: [1.6, 1.0], angle: 20deg}}
+  - {polygon: [[17, -2.5], [18.5, -2], [18, -0.6], [16.8, -1]]}
+record: {every: 0.1}
+)";
+
+TEST(AvoidanceCourse, Fig3GroupPassesThreeObstaclesWithoutContact) {
+  const Scenario scenario = load_scenario_text(kCourse, "course.yaml");
+  ASSERT_EQ(scenario.avoidance.strategy, AvoidanceStrategy::cbf);
+  Simulation sim(scenario);
+  while (!sim.done()) sim.step();
+  double centroid_x = 0.0;
+  for (const RobotState& r : sim.states()) centroid_x += r.x / sim.robot_count();
+  const RunResult result = sim.finish();
+  EXPECT_EQ(result.metrics.obstacle_contacts, 0);
+  EXPECT_EQ(result.metrics.robot_contacts, 0);
+  EXPECT_GT(result.metrics.time_in_avoidance, 0.0) << "the filter never acted: no test";
+  EXPECT_TRUE(result.metrics.converged) << "formation error " << result.metrics.formation_error
+                                        << ", heading error " << *result.metrics.heading_error;
+  EXPECT_GT(centroid_x, 19.0) << "the group did not get past the field";
+}
+
+TEST(AvoidanceCourse, GeneratedCrowdHasNoRobotContacts) {
+  // 200 robots packed on a disk, 2-nearest graphs: robots that are not neighbours cross paths.
+  const std::string text = R"(name: crowd
+duration: 20
+dt: 0.01
+seed: 4
+physics: kinematic
+robots:
+  generate: {count: 200, layout: random_disk, radius: 10, min_spacing: 0.5}
+graph: {k_nearest: 2}
+controller: {law: rendezvous}
+avoidance: {}
+sensor: {rays: 36, range: 3.0}
+record: {every: 0.5}
+)";
+  Scenario scenario = load_scenario_text(text, "crowd.yaml");
+  EXPECT_EQ(run_scenario(scenario).metrics.robot_contacts, 0);
+  scenario.avoidance.enabled = false;  // the same crowd without the filter does collide
+  EXPECT_GT(run_scenario(scenario).metrics.robot_contacts, 0);
+  scenario.avoidance.enabled = true;  // and a travelling formation (c = 9 m^2) does not
+  scenario.controller.set_law("formation_travel");
+  scenario.controller.c = 9.0;
+  scenario.controller.parameters.set("u_d", 0.5);
+  EXPECT_EQ(run_scenario(scenario).metrics.robot_contacts, 0);
+}
+
+}  // namespace
+}  // namespace swarmbox
