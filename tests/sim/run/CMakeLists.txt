@@ -11,3 +11,5 @@ swarmbox_add_test(test_stepped_simulation SOURCES test_stepped_simulation.cpp LI
 swarmbox_add_test(test_frame_rotation SOURCES test_frame_rotation.cpp LIBS swarmbox_run)
 # robots.groups: each backend, the ray sensor, min_clearance and summary.json per robot's model.
 swarmbox_add_test(test_mixed_robots SOURCES test_mixed_robots.cpp LIBS swarmbox_run box2d::box2d)
+# avoidance.strategy cbf (docs/avoidance.md): a small course without contacts, a crowd without any.
+swarmbox_add_test(test_avoidance_course SOURCES test_avoidance_course.cpp LIBS swarmbox_run)
