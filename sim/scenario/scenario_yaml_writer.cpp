@@ -193,7 +193,8 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "  range: " << number_text(r.range) << "  # m\n";
   out << "  fov: " << number_text(r.fov) << "  # rad\n";
   out << "  noise_std: " << number_text(r.noise_std) << "  # m\n";
-  out << "  detect_robots: " << bool_text(r.detect_robots) << "\n";
+  // What the scan does: strategy cbf always sees robots, so its file must not say false.
+  out << "  detect_robots: " << bool_text(scan_detects_robots(s)) << "\n";
   out << "  period: " << number_text(r.period) << "  # s, 0 = every step\n";
   out << "noise:\n";
   out << "  range_std: " << number_text(s.noise.range_std) << "  # m\n";
