@@ -15,16 +15,21 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-/// Fig. 3 in the given form, turned by psi about the origin: poses (x, y turned, theta + psi)
-/// and theta_d + psi.
-Scenario turned_fig3(const char* form, double psi, Physics physics = Physics::kinematic) {
-  Scenario s = testing::fig3();
+/// `s` in the given form on `physics`, turned by psi about the origin: poses (x, y turned,
+/// theta + psi) and, for a law that has one, theta_d + psi.
+Scenario turned(Scenario s, const char* form, double psi, Physics physics) {
   s.physics = physics;
   s.controller.parameters.set_choice("form", form);
   const double c = std::cos(psi), sn = std::sin(psi);
   for (Pose& p : s.poses) p = {c * p.x - sn * p.y, sn * p.x + c * p.y, p.theta + psi};
-  s.controller.parameters.set("theta_d", s.controller.parameters.number("theta_d") + psi);
+  if (s.controller.parameters.has("theta_d"))
+    s.controller.parameters.set("theta_d", s.controller.parameters.number("theta_d") + psi);
   return s;
+}
+
+/// Fig. 3 (law (11)) turned by psi.
+Scenario turned_fig3(const char* form, double psi, Physics physics = Physics::kinematic) {
+  return turned(testing::fig3(), form, psi, physics);
 }
 
 /// The run's final positions turned back by -psi.
@@ -103,14 +108,9 @@ TEST(FrameRotation, InvariantFormReachesTheFormationOnBox2dFromTurnedScenes) {
   }
 }
 
-/// Fig. 2 (rendezvous (6), no theta_d) in the given form, turned by psi about the origin.
+/// Fig. 2 (rendezvous (6), no theta_d) turned by psi.
 Scenario turned_fig2(const char* form, double psi, Physics physics = Physics::kinematic) {
-  Scenario s = testing::fig2();
-  s.physics = physics;
-  s.controller.parameters.set_choice("form", form);
-  const double c = std::cos(psi), sn = std::sin(psi);
-  for (Pose& p : s.poses) p = {c * p.x - sn * p.y, sn * p.x + c * p.y, p.theta + psi};
-  return s;
+  return turned(testing::fig2(), form, psi, physics);
 }
 
 double farthest_turned_back(const RunResult& turned, double psi, const RunResult& reference) {
