@@ -8,7 +8,6 @@
 #include <iostream>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -124,12 +123,6 @@ class StopSignals {
   void (*previous_term_)(int) = nullptr;
 };
 
-/// The sweep's plots are drawn on as many threads as its runs were (-j; 0 = all cores).
-unsigned plot_threads(const SweepOptions& options) {
-  return options.jobs > 0 ? static_cast<unsigned>(options.jobs)
-                          : std::max(1u, std::thread::hardware_concurrency());
-}
-
 /// ", plot_formation_error.png, plot_convergence_time.png" for the summary line.
 std::string plot_list(const std::vector<std::string>& paths) {
   std::string list;
@@ -174,8 +167,7 @@ void run_merge(const SweepOptions& options) {
     const auto manifest = read_sweep_manifest((fs::path(options.output) / "sweep.json").string());
     const SweepPlan plan = make_sweep_plan(manifest.request);
     const auto summary = summarize_sweep(plan, read_sweep_rows(options.output, plan));
-    const auto plots =
-        write_sweep_plots(options.output, plan, summary, options.plots, {}, plot_threads(options));
+    const auto plots = write_sweep_plots(options.output, plan, summary, options.plots);
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
     if (!options.quiet) print_pass_fractions(summary);
@@ -304,8 +296,7 @@ void run_sweep_command(const SweepOptions& options) {
   if (shard && shard->count > 1) {
     if (!options.quiet) std::cerr << "sweep: no plots for a shard; --merge draws them\n";
   } else if (!outcome.interrupted) {
-    const auto plots =
-        write_sweep_plots(settings.dir, plan, summary, options.plots, {}, plot_threads(options));
+    const auto plots = write_sweep_plots(settings.dir, plan, summary, options.plots);
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
   }

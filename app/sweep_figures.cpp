@@ -1,12 +1,9 @@
 #include "app/sweep_figures.hpp"
 
-#include <algorithm>
 #include <cstdlib>
-#include <exception>
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <thread>
 
 #include "render/font.hpp"
 #include "render/png.hpp"
@@ -135,7 +132,7 @@ render::LineData sweep_line_plot(const SweepPlan& plan, const SweepSummary& summ
 SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
                                  const SweepSummary& summary,
                                  const std::vector<std::string>& metrics,
-                                 const render::RenderOptions& options, unsigned threads) {
+                                 const render::RenderOptions& options) {
   SweepPlotFiles files;
   const auto kind = sweep_plot_kind(plan);
   const auto& params = plan.request.params;
@@ -158,58 +155,24 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
     }
     return files;
   }
-  struct Plot {
-    std::size_t index;  ///< into summary.metric_names
-    std::string metric;
-    std::string path;
-  };
-  std::vector<Plot> plots;
+  // What render_heatmap_png / render_line_plot_png do, with one font and one GL context for all
+  // the plots (they have one size): making an off-screen context is most of a plot's cost.
+  std::optional<render::Font> font;
+  render::Rasterizer rasterize;
   for (const auto& metric : metrics) {
     const auto index = metric_index(metric);
     if (!index) continue;  // the command line checks --plot
-    plots.push_back(
-        {*index, metric, (std::filesystem::path(dir) / ("plot_" + metric + ".png")).string()});
+    const std::string path = (std::filesystem::path(dir) / ("plot_" + metric + ".png")).string();
+    const std::string title = sweep_plot_title(plan, metric);
+    if (!font) font.emplace(render::find_font(options.font_path));
+    const render::DrawList list =
+        kind == SweepPlotKind::heatmap
+            ? render::build_heatmap(sweep_heatmap(plan, summary, *index, title), options, *font)
+            : render::build_line_plot(sweep_line_plot(plan, summary, *index, title), options,
+                                      *font);
+    render::write_png(rasterize(list, *font, options.supersample), path);
+    files.written.push_back(path);
   }
-  // What render_heatmap_png / render_line_plot_png do, with one font and one GL context per
-  // thread for all its plots (they have one size): making an off-screen context is most of a
-  // plot's cost. Thread w draws plots w, w + workers, ...; each has its own context.
-  const std::size_t workers =
-      std::max<std::size_t>(1, std::min<std::size_t>(plots.size(), threads > 0 ? threads : 1));
-  auto draw = [&](std::size_t first) {
-    std::optional<render::Font> font;
-    render::Rasterizer rasterize;
-    for (std::size_t k = first; k < plots.size(); k += workers) {
-      const Plot& plot = plots[k];
-      const std::string title = sweep_plot_title(plan, plot.metric);
-      if (!font) font.emplace(render::find_font(options.font_path));
-      const render::DrawList list =
-          kind == SweepPlotKind::heatmap
-              ? render::build_heatmap(sweep_heatmap(plan, summary, plot.index, title), options,
-                                      *font)
-              : render::build_line_plot(sweep_line_plot(plan, summary, plot.index, title), options,
-                                        *font);
-      render::write_png(rasterize(list, *font, options.supersample), plot.path);
-    }
-  };
-  std::vector<std::exception_ptr> errors(workers);
-  std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      try {
-        draw(w);
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  try {
-    draw(0);
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
-  for (auto& thread : pool) thread.join();
-  for (const auto& error : errors)
-    if (error) std::rethrow_exception(error);
-  for (const auto& plot : plots) files.written.push_back(plot.path);
   return files;
 }
 

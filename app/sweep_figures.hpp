@@ -31,12 +31,11 @@ struct SweepPlotFiles {
 };
 
 /// Writes DIR/plot_<metric>.png for each of `metrics` (names from metric_names()) as the plan's
-/// sweep_plot_kind() says, titled by sweep_plot_title(), drawing on up to `threads` threads at
-/// once (the same pixels whatever the count). Throws RenderError.
+/// sweep_plot_kind() says, titled by sweep_plot_title(). Throws RenderError.
 SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
                                  const SweepSummary& summary,
                                  const std::vector<std::string>& metrics,
-                                 const render::RenderOptions& options = {}, unsigned threads = 1);
+                                 const render::RenderOptions& options = {});
 
 /// "paper/fig3 (physics=kinematic) — formation_error, mean over 2 seeds": the scenario as given
 /// (a file by its stem), the --set overrides shared by every run, the metric and the seeds
