@@ -15,28 +15,15 @@
 #include "sim/geometry/geometry.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
+#include "tests/sim/scenario/scenario_errors.hpp"
 
 namespace swarmbox {
 namespace {
 
 using Eigen::Vector2d;
 
-std::vector<std::string> errors_of(const std::string& text,
-                                   const std::vector<Override>& overrides = {}) {
-  try {
-    load_scenario_text(text, "test.yaml", overrides);
-  } catch (const InputError& error) {
-    return error.messages();
-  }
-  ADD_FAILURE() << "expected an InputError for:\n" << text;
-  return {};
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string text;
-  for (const auto& line : lines) text += line + "\n";
-  return text;
-}
+using testing::errors_of;
+using testing::joined;
 
 void expect_single_error(const std::string& text, const std::string& prefix) {
   const auto messages = errors_of(text);

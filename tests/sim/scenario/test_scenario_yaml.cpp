@@ -13,6 +13,7 @@
 #include "sim/base/errors.hpp"
 #include "sim/scenario/layout.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
+#include "tests/sim/scenario/scenario_errors.hpp"
 
 namespace swarmbox {
 namespace {
@@ -22,25 +23,8 @@ double deg(double degrees) {
   return degrees * (kPi / 180.0);
 }
 
-/// Every message of the InputError the load throws (a test failure if it does not throw).
-std::vector<std::string> errors_of(const std::string& text,
-                                   const std::vector<Override>& overrides = {}) {
-  try {
-    load_scenario_text(text, "test.yaml", overrides);
-  } catch (const InputError& error) {
-    EXPECT_FALSE(error.messages().empty());
-    EXPECT_EQ(std::string(error.what()), error.messages().front());
-    return error.messages();
-  }
-  ADD_FAILURE() << "expected an InputError for:\n" << text;
-  return {};
-}
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string text;
-  for (const auto& line : lines) text += line + "\n";
-  return text;
-}
+using testing::errors_of;
+using testing::joined;
 
 /// The load fails with exactly one message, which starts with `prefix`.
 void expect_single_error(const std::string& text, const std::string& prefix,
