@@ -1,5 +1,6 @@
 # Issue 13's 10,000-robot benchmark: a random disk, formation law (9) over a time-varying
-# 4-nearest graph, 36-ray sensors with avoidance (14), 24 obstacles, 5 s at dt 0.01, box2d.
+# 4-nearest graph, 36-ray sensors with Section V's avoidance (14, `strategy: paper`, the pipeline
+# issue 13 measured), 24 obstacles, 5 s at dt 0.01, box2d.
 #   swarmbox run bench/swarm10k.yaml --no-png -q                      # box2d
 #   swarmbox run bench/swarm10k.yaml --no-png -q --physics kinematic  # the ideal model
 #   swarmbox run bench/swarm10k.yaml --no-png -q --set robots.generate.count=1000 --set robots.generate.radius=27
@@ -13,7 +14,7 @@ robots:
   generate: {count: 10000, layout: random_disk, radius: 85, min_spacing: 1.0}
 graph: {k_nearest: 4}
 controller: {law: formation, c: 2.25}
-avoidance: {r_detection: 1.0}
+avoidance: {strategy: paper, r_detection: 1.0}
 sensor: {rays: 36, range: 2.0}
 record: {every: 0.1}
 obstacles:

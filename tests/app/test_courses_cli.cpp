@@ -101,6 +101,27 @@ TEST(CliCourses, SweepFieldsDependOnTheSeedNotOnJobs) {
   EXPECT_EQ(fields.size(), 3u);
 }
 
+// Every scenario the repository ships (scenarios/, bench/) still loads: a default that changed
+// under a shipped file (bench/swarm10k.yaml kept r_detection after cbf became the default
+// strategy) must fail here, not in a user's first command.
+TEST(CliCourses, EveryShippedScenarioFilePassesCheck) {
+  TempFolder folder("shipped_check");
+  std::vector<std::string> args = {"check"};
+  const fs::path root = SWARMBOX_SOURCE_DIR;
+  std::size_t files = 0;
+  for (const char* dir : {"scenarios", "bench"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(root / dir)) {
+      if (entry.path().extension() != ".yaml") continue;
+      args.push_back(entry.path().string());
+      ++files;
+    }
+  }
+  ASSERT_GE(files, 9u);
+  const CliResult result = run_cli(args, folder.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err << result.out;
+  EXPECT_TRUE(fs::is_empty(folder.path())) << "check must write nothing";
+}
+
 TEST(CliCourses, AnImpossibleFieldIsBadInputNamingTheKey) {
   TempFolder folder("courses_bad");
   const CliResult result = run_cli({"run", "courses/fig3-course", "--set",
