@@ -34,7 +34,9 @@ render::RenderScene render_scene_of(const Scenario& scenario, const Metrics& met
   render::RenderScene scene;
   scene.title = scenario.name + " \xe2\x80\x94 " + law_label(scenario.controller.law()) + ", " +
                 to_string(scenario.physics) +
-                (scenario.avoidance.enabled ? ", avoidance (14)" : "");
+                (!scenario.avoidance.enabled                               ? ""
+                 : scenario.avoidance.strategy == AvoidanceStrategy::paper ? ", avoidance (14)"
+                                                                           : ", cbf avoidance");
   scene.robot_radius = scenario.model.radius;
   for (const Eigen::Vector2d& v : scenario.model.footprint) scene.footprint.push_back(point(v));
   if (scenario.mixed())  // each robot drawn at its own size

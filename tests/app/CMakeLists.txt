@@ -22,3 +22,6 @@ set_tests_properties(SlurmShardedSweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
 # The shipped obstacle courses and generated obstacle fields through the real binary.
 swarmbox_add_test(test_courses_cli SOURCES test_courses_cli.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_courses_cli swarmbox)
+
+# The figures' title and scene of a run (app/figures.cpp).
+swarmbox_add_test(test_figures SOURCES test_figures.cpp LIBS swarmbox_app)
