@@ -113,13 +113,13 @@ CANDIDATES = {
     "f32 szip": ({"*": "f32"}, "szip", "rows", "KN", False),
     "f32 lzf (h5py only)": ({"*": "f32"}, "lzf", "rows", "KN", False),
     "f32 b20 shuffle+deflate1": ({"*": "f32b20"}, "sd1", "rows", "KN", False),
-    "xy f64b20, rest f32b20, shuffle+deflate1": (
+    "xy f64b20 rest f32b20 shuffle+deflate1": (
         {"x": "f64b20", "y": "f64b20", "*": "f32b20"}, "sd1", "rows", "KN", False),
-    "xy f64b20 rest f32b20, NK, shuffle+deflate1": (
+    "xy f64b20 rest f32b20 NK shuffle+deflate1": (
         {"x": "f64b20", "y": "f64b20", "*": "f32b20"}, "sd1", "rows", "NK", False),
     "f32 NK shuffle+deflate1": ({"*": "f32"}, "sd1", "rows", "NK", False),
     "f32 NK szip": ({"*": "f32"}, "szip", "rows", "NK", False),
-    "f32 NK shuffle+deflate1, v2 chunks": ({"*": "f32"}, "sd1", "v2", "NK", False),
+    "f32 NK shuffle+deflate1 v2 chunks": ({"*": "f32"}, "sd1", "v2", "NK", False),
 }
 
 
@@ -189,9 +189,10 @@ def main():
                    ", ".join(READERS))
     p.add_argument("--only", default="", help="comma-separated candidate names")
     p.add_argument("--time-file", help="time loading one existing .h5")
+    p.add_argument("--runs", type=int, default=3, help="fresh processes per figure (median)")
     a = p.parse_args()
     if a.time_file:
-        load, proc = timed(H5_LOAD.format(path=a.time_file))
+        load, proc = timed(H5_LOAD.format(path=a.time_file), a.runs)
         print(f"{os.path.getsize(a.time_file) / 1e6:9.1f} MB  load {load:6.3f} s  "
               f"process {proc:6.3f} s  {a.time_file}")
         return
@@ -202,7 +203,7 @@ def main():
         for name, code in READERS.items():
             if a.readers != "all" and name not in a.readers.split(","):
                 continue
-            load, proc = timed(code.format(path=a.csv))
+            load, proc = timed(code.format(path=a.csv), a.runs)
             print(f"  {name:14s} load {load:7.2f} s  process {proc:7.2f} s", flush=True)
     data = load_csv(a.csv, os.path.join(a.work, "csv.npz"))
     k, n = data["x"].shape
@@ -215,7 +216,7 @@ def main():
             continue
         path = os.path.join(a.work, name.replace(" ", "_").replace("/", "") + ".h5")
         write(path, data, spec)
-        load, proc = timed(H5_LOAD.format(path=path))
+        load, proc = timed(H5_LOAD.format(path=path), a.runs)
         mb = os.path.getsize(path) / 1e6
         err = max_error(path, data)
         worst = ", ".join(f"{c} {e:.2g}" for c, e in err.items() if e > 0) or "exact"

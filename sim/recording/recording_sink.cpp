@@ -143,7 +143,7 @@ class Handle {
   herr_t (*close_)(hid_t) = nullptr;
 };
 
-// The columns of RobotSample as [K, N] datasets, in file order.
+// The columns of RobotSample as [N, K] datasets (schema 2; [K, N] in schema 1), in file order.
 struct Column {
   const char* name;
   double RobotSample::*field;
@@ -158,10 +158,12 @@ constexpr Column kColumns[] = {{"x", &RobotSample::x},
                                {"slip", &RobotSample::slip}};
 constexpr int kColumnCount = static_cast<int>(std::size(kColumns));
 
-/// Decimal digits kept by the scale-offset filter: 1 um, 1 urad, 1 um/s, as trajectory.csv.
+/// Decimal digits of trajectory.csv's grid: 1 um, 1 urad, 1 um/s.
 constexpr int kDecimals = 6;
-/// Elements per chunk of a [K, N] dataset (1 MiB of doubles): also the streaming block.
+/// Values per chunk of a [N, K] dataset (512 KiB of float32).
 constexpr std::size_t kChunkElements = 1 << 17;
+/// Robot-samples per streaming block: the block holds block_samples(N) samples of every robot.
+constexpr std::size_t kBlockElements = 1 << 20;
 constexpr hsize_t kEdgeChunk = 1 << 16;
 
 /// `value` on trajectory.csv's grid (kDecimals decimals, rounded as std::to_chars rounds the
@@ -183,24 +185,31 @@ double on_grid(double value) {
   return q / 1e6;
 }
 
-/// Undoes the scale-offset filter's last-bit noise: back to the exact grid value.
+/// Back to the exact grid value: undoes the scale-offset filter's last-bit noise (schema 1) and
+/// float32's rounding (schema 2; exact while |value| < 16, where half a float32 step is below
+/// half the grid's 1e-6).
 double snap_to_grid(double value) {
   return std::nearbyint(value * 1e6) / 1e6;
 }
 
-hsize_t chunk_rows(int robots) {
-  return std::max<hsize_t>(1, kChunkElements / static_cast<hsize_t>(std::max(1, robots)));
+/// Samples per streaming block and per chunk along K: 2^20 / N, 16 to 4096 (each robot's series
+/// in runs of at least 16 samples, which is what deflate finds to compress).
+hsize_t block_samples(int robots) {
+  const hsize_t n = static_cast<hsize_t>(std::max(1, robots));
+  return std::clamp<hsize_t>(kBlockElements / n, 16, 4096);
 }
-hsize_t chunk_columns(int robots) {
-  return static_cast<hsize_t>(std::clamp<int>(robots, 1, static_cast<int>(kChunkElements)));
+/// Robots per chunk: as many as make kChunkElements values with block_samples(N) samples each.
+hsize_t chunk_robots(int robots) {
+  return std::clamp<hsize_t>(kChunkElements / block_samples(robots), 1,
+                             static_cast<hsize_t>(std::max(1, robots)));
 }
 
 }  // namespace
 
 double sink_buffer_bytes(RecordFormat format, int robots) {
   if (format == RecordFormat::csv) return static_cast<double>(kCsvBlockBytes) + 100.0 * robots;
-  const double rows = static_cast<double>(chunk_rows(robots));
-  return rows * robots * (kColumnCount * 8.0 + 1.0) + static_cast<double>(kEdgeChunk) * 8.0;
+  const double rows = static_cast<double>(block_samples(robots));
+  return rows * robots * (kColumnCount * 4.0 + 1.0) + static_cast<double>(kEdgeChunk) * 8.0;
 }
 
 namespace {
@@ -213,7 +222,7 @@ class Hdf5Sink final : public RecordingSink {
         n_(header.robot_ids.empty() ? header.scenario_robots
                                     : static_cast<int>(header.robot_ids.size())),
         edges_(header.edges),
-        block_rows_(chunk_rows(n_)) {
+        block_rows_(block_samples(n_)) {
     silence_hdf5();
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
     file_ = Handle(H5Fcreate(partial_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
@@ -228,15 +237,14 @@ class Hdf5Sink final : public RecordingSink {
       for (int i = 0; i < n_; ++i) ids.push_back(i);
     write_whole_1d("robot_ids", H5T_NATIVE_INT32, H5T_STD_I32LE, ids.data(), ids.size());
 
-    const hsize_t cols = static_cast<hsize_t>(n_);
     for (const Column& column : kColumns)
-      columns_.push_back(create_2d(column.name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, cols, true));
-    mode_ = create_2d("mode", H5T_NATIVE_UINT8, H5T_STD_U8LE, cols, false);
+      columns_.push_back(create_2d(column.name, H5T_IEEE_F32LE));
+    mode_ = create_2d("mode", H5T_STD_U8LE);
     time_ = create_1d("time", H5T_IEEE_F64LE, 1024);
     if (edges_) edge_set_ = create_edges();
 
     buffers_.assign(static_cast<std::size_t>(kColumnCount),
-                    std::vector<double>(block_rows_ * static_cast<std::size_t>(n_)));
+                    std::vector<float>(block_rows_ * static_cast<std::size_t>(n_)));
     mode_buffer_.assign(block_rows_ * static_cast<std::size_t>(n_), 0);
     time_buffer_.reserve(block_rows_);
     edge_buffer_.reserve(kEdgeChunk);
@@ -256,15 +264,18 @@ class Hdf5Sink final : public RecordingSink {
 
   void append(double t, std::span<const RobotSample> rows,
               std::span<const RecordedEdge> edges) override {
+    // The block is robot-major, as the [N, K] datasets: robot i's sample `row` at i * rows + row.
     const std::size_t row = time_buffer_.size();
-    const std::size_t base = row * static_cast<std::size_t>(n_);
+    const std::size_t stride = block_rows_;
     for (int c = 0; c < kColumnCount; ++c) {
-      double* out = buffers_[static_cast<std::size_t>(c)].data() + base;
+      float* out = buffers_[static_cast<std::size_t>(c)].data() + row;
       const auto field = kColumns[c].field;
-      for (int i = 0; i < n_; ++i) out[i] = on_grid(rows[static_cast<std::size_t>(i)].*field);
+      for (int i = 0; i < n_; ++i)
+        out[static_cast<std::size_t>(i) * stride] =
+            static_cast<float>(on_grid(rows[static_cast<std::size_t>(i)].*field));
     }
     for (int i = 0; i < n_; ++i)
-      mode_buffer_[base + static_cast<std::size_t>(i)] =
+      mode_buffer_[static_cast<std::size_t>(i) * stride + row] =
           static_cast<std::uint8_t>(rows[static_cast<std::size_t>(i)].mode);
     time_buffer_.push_back(on_grid(t));
     if (edges_) {
@@ -343,22 +354,17 @@ class Hdf5Sink final : public RecordingSink {
       fail(std::string("cannot write ") + name);
   }
 
-  Handle create_2d(const char* name, hid_t /*memory_type*/, hid_t file_type, hsize_t cols,
-                   bool lossy_decimals) {
-    const hsize_t dims[2] = {0, cols}, max_dims[2] = {H5S_UNLIMITED, cols};
+  /// A [N, K] dataset, K extendible: each robot's series is contiguous inside a chunk, which is
+  /// what lets shuffle + deflate compress it (docs/formats.md measures the layouts).
+  Handle create_2d(const char* name, hid_t file_type) {
+    const hsize_t n = static_cast<hsize_t>(n_);
+    const hsize_t dims[2] = {n, 0}, max_dims[2] = {n, H5S_UNLIMITED};
     Handle space(H5Screate_simple(2, dims, max_dims), H5Sclose);
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    const hsize_t chunk[2] = {block_rows_, chunk_columns(n_)};
+    const hsize_t chunk[2] = {chunk_robots(n_), block_rows_};
     H5Pset_chunk(dcpl.get(), 2, chunk);
-    if (lossy_decimals) {
-      // The values to kDecimals decimals, as trajectory.csv keeps them, in as few bits as the
-      // chunk's range needs. (Deflate after it saves < 1 % and triples the read time: measured
-      // in docs/formats.md.)
-      H5Pset_scaleoffset(dcpl.get(), H5Z_SO_FLOAT_DSCALE, kDecimals);
-    } else {
-      H5Pset_shuffle(dcpl.get());
-      H5Pset_deflate(dcpl.get(), 1);
-    }
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), 1);
     H5Pset_fletcher32(dcpl.get());  // a damaged chunk is an error, not wrong numbers
     Handle set(
         H5Dcreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
@@ -412,19 +418,32 @@ class Hdf5Sink final : public RecordingSink {
     length += rows;
   }
 
+  /// Appends the block's first `rows` samples (of block_rows_, robot-major) to the [N, K]
+  /// dataset `set`.
+  void append_samples(const Handle& set, hid_t memory_type, const void* data, hsize_t rows,
+                      const char* name) {
+    const hsize_t n = static_cast<hsize_t>(n_);
+    const hsize_t new_dims[2] = {n, samples_written_ + rows};
+    if (H5Dset_extent(set.get(), new_dims) < 0) fail(std::string("cannot extend ") + name);
+    Handle file_space(H5Dget_space(set.get()), H5Sclose);
+    const hsize_t start[2] = {0, samples_written_}, count[2] = {n, rows};
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+    const hsize_t block[2] = {n, block_rows_}, origin[2] = {0, 0};
+    Handle memory_space(H5Screate_simple(2, block, nullptr), H5Sclose);
+    H5Sselect_hyperslab(memory_space.get(), H5S_SELECT_SET, origin, nullptr, count, nullptr);
+    if (H5Dwrite(set.get(), memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT, data) <
+        0)
+      fail(std::string("cannot write ") + name);
+  }
+
   void flush_samples() {
     const hsize_t rows = time_buffer_.size();
     if (rows == 0) return;
-    const hsize_t cols = static_cast<hsize_t>(n_);
-    for (int c = 0; c < kColumnCount; ++c) {
-      hsize_t length = samples_written_;
-      append_rows(columns_[static_cast<std::size_t>(c)], H5T_NATIVE_DOUBLE,
-                  buffers_[static_cast<std::size_t>(c)].data(), rows, cols, 2, length,
-                  kColumns[c].name);
-    }
+    for (int c = 0; c < kColumnCount; ++c)
+      append_samples(columns_[static_cast<std::size_t>(c)], H5T_NATIVE_FLOAT,
+                     buffers_[static_cast<std::size_t>(c)].data(), rows, kColumns[c].name);
+    append_samples(mode_, H5T_NATIVE_UINT8, mode_buffer_.data(), rows, "mode");
     hsize_t length = samples_written_;
-    append_rows(mode_, H5T_NATIVE_UINT8, mode_buffer_.data(), rows, cols, 2, length, "mode");
-    length = samples_written_;
     append_rows(time_, H5T_NATIVE_DOUBLE, time_buffer_.data(), rows, 1, 1, length, "time");
     samples_written_ += rows;
     time_buffer_.clear();
@@ -446,7 +465,7 @@ class Hdf5Sink final : public RecordingSink {
   Handle file_;
   std::vector<Handle> columns_;
   Handle mode_, time_, edge_set_;
-  std::vector<std::vector<double>> buffers_;
+  std::vector<std::vector<float>> buffers_;
   std::vector<std::uint8_t> mode_buffer_;
   std::vector<double> time_buffer_;
   std::vector<RecordedEdge> edge_buffer_;
@@ -603,21 +622,31 @@ Recording read_trajectory_hdf5(const std::string& path, RecordingHeader* header)
       ids.front() != 0)
     r.robot_ids.assign(ids.begin(), ids.end());
   r.samples.resize(static_cast<std::size_t>(k * n));
+  // Schema 1: [K, N] float64 (sample-major, as r.samples); schema 2: [N, K] float32.
+  const bool robot_major = schema >= 2;
+  const std::vector<hsize_t> shape =
+      robot_major ? std::vector<hsize_t>{n, k} : std::vector<hsize_t>{k, n};
+  // Entry e of a dataset is sample (e / n, e % n) [K, N] or (e % k, e / k) [N, K].
+  const auto sample_of = [&](std::size_t e) -> std::size_t {
+    return robot_major ? (e % k) * n + e / k : e;
+  };
   for (const Column& column : kColumns) {
-    const std::vector<double> values = file.read<double>(column.name, H5T_NATIVE_DOUBLE, {k, n});
+    const std::vector<double> values = file.read<double>(column.name, H5T_NATIVE_DOUBLE, shape);
     for (std::size_t e = 0; e < values.size(); ++e) {
+      const std::size_t at = sample_of(e);
       if (!std::isfinite(values[e]))
         file.bad(std::string(column.name) + " has a non-finite value at sample " +
-                 std::to_string(e / n) + ", robot " + std::to_string(e % n));
-      r.samples[e].*column.field = snap_to_grid(values[e]);
+                 std::to_string(at / n) + ", robot " + std::to_string(at % n));
+      r.samples[at].*column.field = snap_to_grid(values[e]);
     }
   }
-  const std::vector<std::uint8_t> modes = file.read<std::uint8_t>("mode", H5T_NATIVE_UINT8, {k, n});
+  const std::vector<std::uint8_t> modes = file.read<std::uint8_t>("mode", H5T_NATIVE_UINT8, shape);
   for (std::size_t e = 0; e < modes.size(); ++e) {
+    const std::size_t at = sample_of(e);
     if (modes[e] > 1)
       file.bad("mode must be 0 (formation) or 1 (avoid), got " + std::to_string(modes[e]) +
-               " at sample " + std::to_string(e / n));
-    r.samples[e].mode = static_cast<Mode>(modes[e]);
+               " at sample " + std::to_string(at / n));
+    r.samples[at].mode = static_cast<Mode>(modes[e]);
   }
   if (file.has("formation_error"))
     r.formation_error = file.read<double>("formation_error", H5T_NATIVE_DOUBLE, {k});

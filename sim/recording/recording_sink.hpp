@@ -1,7 +1,7 @@
 // Where a run's record stage puts its samples: a file written as the run goes (streamed), so that
 // the whole Recording never has to sit in memory. Two file forms (docs/formats.md):
 //   trajectory.csv - long format, one row per robot per sample (the default);
-//   trajectory.h5  - HDF5, columnar: time[K], x[K,N], ..., mode[K,N], formation_error[K], the
+//   trajectory.h5  - HDF5, columnar: time[K], x[N,K], ..., mode[N,K], formation_error[K], the
 //                    time-varying graph's edges per sample, chunked and compressed.
 // Either is written under a temporary name (<file>.partial) and renamed into place by finish(),
 // so a run that fails or is interrupted never leaves a file that looks complete; a sink destroyed
@@ -23,7 +23,8 @@ const char* to_string(RecordFormat);
 const char* trajectory_file_name(RecordFormat);
 
 /// The version of trajectory.h5's layout (attribute schema_version); readers refuse newer ones.
-inline constexpr int kTrajectoryHdf5Schema = 1;
+/// 1: [K, N] float64 on the CSV's 1e-6 grid (scale-offset); 2: [N, K] float32, shuffle + deflate.
+inline constexpr int kTrajectoryHdf5Schema = 2;
 
 /// What a recording file says about its run besides the samples (trajectory.h5's attributes).
 struct RecordingHeader {
@@ -73,7 +74,7 @@ Recording read_trajectory_hdf5(const std::string& path, RecordingHeader* header 
 Recording read_recording(const std::string& path);
 
 /// Bytes per robot per sample on disk, for the resource budget: about 100 for trajectory.csv,
-/// about 20 for trajectory.h5 (compressed; measured in docs/formats.md).
+/// about 20 for trajectory.h5 (compressed; measured in docs/formats.md: 19.5 without the edges).
 double disk_bytes_per_robot_sample(RecordFormat format);
 
 /// Bytes a streaming sink holds in memory for `robots` recorded robots (its block buffers).

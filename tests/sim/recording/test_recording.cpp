@@ -196,6 +196,58 @@ TEST(TrajectoryHdf5, OffGridValuesLandOnTheCsvGrid) {
   EXPECT_EQ(back.samples[5].y, -2.0);
 }
 
+TEST(TrajectoryHdf5, BeyondSixteenFloat32KeepsHalfAStep) {
+  // Schema 2 stores float32: exact on the CSV's grid below 16 (half a float32 step < 5e-7);
+  // beyond, within half a float32 step of it (3.8e-6 at 64-128 m), and exactly the CSV's value
+  // when the simulator's own value was a float32 (box2d's positions).
+  Recording r = on_grid_recording();
+  r.samples[0].x = 100.123457;
+  r.samples[1].x = -90.123457;
+  r.samples[2].x = static_cast<double>(90.902992f);  // as box2d keeps it
+  r.samples[3].omega_cmd = 34.654321;
+  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_f32.h5").string();
+  write_recording(*open_hdf5_sink(path, header_for(r)), r);
+  const Recording back = read_trajectory_hdf5(path);
+  EXPECT_NEAR(back.samples[0].x, 100.123457, 3.9e-6);
+  EXPECT_NE(back.samples[0].x, 100.123457);  // not the CSV's: float32 cannot hold it
+  EXPECT_NEAR(back.samples[1].x, -90.123457, 3.9e-6);
+  std::ostringstream csv;
+  write_trajectory_csv(r, csv);
+  const Recording from_csv =
+      read_trajectory_csv(write_temp("swarmbox_f32.csv", csv.str()).string());
+  EXPECT_EQ(back.samples[2].x, from_csv.samples[2].x);
+  EXPECT_NEAR(back.samples[3].omega_cmd, 34.654321, 1.9e-6);
+  for (std::size_t e = 4; e < r.samples.size(); ++e) EXPECT_EQ(back.samples[e].x, r.samples[e].x);
+}
+
+TEST(TrajectoryHdf5, ManyBlocksAndAPartialLastOneComeBackInOrder) {
+  // 16 robots: 4096 samples a block (the most); 9000 samples = two whole blocks and a part.
+  Recording r;
+  r.robot_count = 16;
+  const int samples = 9000;
+  for (int k = 0; k < samples; ++k) {
+    r.time.push_back(k / 100.0);  // on the 1e-6 grid, as the reader gives it back
+    r.formation_error.push_back(1.0 / (k + 1));
+    for (int i = 0; i < r.robot_count; ++i)
+      r.samples.push_back({i * 0.01 + k * 1e-6, -i * 0.02, (k % 7) * 0.5, 0.25, -0.125 * (i % 3),
+                           (i + k) % 5 ? Mode::formation : Mode::avoid, 0.5, -0.5, 0.0});
+  }
+  RecordingHeader header = header_for(r);
+  header.edges = false;
+  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_blocks.h5").string();
+  write_recording(*open_hdf5_sink(path, header), r);
+  const Recording back = read_trajectory_hdf5(path);
+  ASSERT_EQ(back.sample_count(), samples);
+  for (std::size_t e = 0; e < r.samples.size(); e += 97) {
+    EXPECT_NEAR(back.samples[e].x, r.samples[e].x, 1e-6) << e;
+    EXPECT_NEAR(back.samples[e].y, r.samples[e].y, 1e-12) << e;
+    EXPECT_EQ(back.samples[e].theta, r.samples[e].theta) << e;
+    EXPECT_EQ(back.samples[e].mode, r.samples[e].mode) << e;
+    EXPECT_EQ(back.samples[e].omega, r.samples[e].omega) << e;
+  }
+  EXPECT_EQ(back.time, r.time);
+}
+
 TEST(TrajectoryHdf5, ASubsetKeepsItsRobotNumbers) {
   Recording r = on_grid_recording();
   r.robot_ids = {1, 5, 9};
