@@ -47,7 +47,7 @@ def test_one_call_reads_every_column_as_the_csv_has_it(tmp_path):
         assert data[column].dtype == np.float32
         np.testing.assert_allclose(data[column], table[:, c].reshape(k, n).T, rtol=0, atol=5e-7)
         # ... and exactly the CSV's value once put back on its 1e-6 grid.
-        np.testing.assert_array_equal(np.round(data[column] * 1e6) / 1e6,
+        np.testing.assert_array_equal(np.round(data[column].astype(float) * 1e6) / 1e6,
                                       table[:, c].reshape(k, n).T)
     modes = np.genfromtxt(csv / "trajectory.csv", delimiter=",", skip_header=1, usecols=(7,),
                           dtype=str)
