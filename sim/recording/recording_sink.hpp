@@ -74,7 +74,8 @@ Recording read_trajectory_hdf5(const std::string& path, RecordingHeader* header 
 Recording read_recording(const std::string& path);
 
 /// Bytes per robot per sample on disk, for the resource budget: about 100 for trajectory.csv,
-/// about 20 for trajectory.h5 (compressed; measured in docs/formats.md: 19.5 without the edges).
+/// about 20 for trajectory.h5 (compressed; docs/formats.md measured 19 without the edges, 31 with
+/// a 4-nearest graph's).
 double disk_bytes_per_robot_sample(RecordFormat format);
 
 /// Bytes a streaming sink holds in memory for `robots` recorded robots (its block buffers).
