@@ -29,7 +29,7 @@ struct Angles {
 Angles angles_of(const Observation& robot, const NeighbourView& neighbour,
                  const LawParameters& params) {
   const double phi = phi_of(robot, neighbour, params);
-  if (params.form == AngleForm::printed) return {robot.theta, phi};
+  if (params.form == AngleForm::printed) return {robot.theta, phi};  // bounded: as invariant
   return {robot.theta - params.theta_d, phi - params.theta_d};
 }
 
@@ -108,6 +108,7 @@ UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& par
 }
 
 UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParameters& params) {
+  if (bounded_travel(params)) return formation_travel_bounded(robot, params);
   const Eigen::Vector2d t_i = heading_vector(robot.theta);
   const double sign = params.theta_d_sign == ThetaDSign::corrected ? 1.0 : -1.0;
   UnicycleCommand command;
@@ -128,6 +129,30 @@ UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParamet
     }
   }
   return command;
+}
+
+UnicycleCommand formation_travel_bounded(const Observation& robot, const LawParameters& params) {
+  // The formation correction: law (9)'s u-term as a vector, -sum_j k_d d_i (the negative
+  // gradient of the potentials (5) + (8) along every heard edge), bounded in length.
+  Eigen::Vector2d correction = Eigen::Vector2d::Zero();
+  for (const NeighbourView& neighbour : robot.neighbours) {
+    const Eigen::Vector2d d_i = robot.position - neighbour.position;
+    correction -= k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit) * d_i;
+  }
+  correction *= params.correction_gain;
+  const double bound = params.correction_bound * std::abs(params.u_d);
+  const double length = correction.norm();
+  if (length > bound) correction *= bound / length;  // length > bound > 0
+  // |v| >= (1 - correction_bound) |u_d| > 0: there is always a direction to go.
+  const Eigen::Vector2d v = params.u_d * heading_vector(params.theta_d) + correction;
+  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  const Eigen::Vector2d n_i(-t_i.y(), t_i.x());
+  const double s = params.u_d < 0.0 ? -1.0 : 1.0;  // u_d < 0: travel backwards, facing theta_d
+  // The heading loop: 2/s per heard neighbour, as the stiffness of the correction grows with
+  // the number of edges summed (docs/reproduction.md #14).
+  const double gain = 2.0 * static_cast<double>(std::max<std::size_t>(1, robot.neighbours.size()));
+  // The angle from t_i to s v in (-pi, pi]: zero only when facing along s v.
+  return {v.dot(t_i), gain * std::atan2(s * v.dot(n_i), s * v.dot(t_i))};
 }
 
 UnicycleCommand invariant_eq13(const Observation& robot, const LawParameters& params) {

@@ -41,6 +41,14 @@ enum class AngleForm {
   /// pi of it (Controller::start_heading). Turning the scene and the reference together turns
   /// the run: nothing depends on where the world's x axis points.
   invariant,
+  /// Law (11) only, with u_d != 0 (docs/reproduction.md #14): no angle differences at all. Each
+  /// robot tracks the velocity v_i = u_d t_d + sat(-correction_gain sum_j k_d d_i), the
+  /// formation correction bounded to correction_bound |u_d|, so v_i is never zero and lies within
+  /// asin(correction_bound) of theta_d: u_i = v_i . t_i, omega_i = 2 N_i atan2(v_i . n_i,
+  /// v_i . t_i) (N_i heard neighbours, at least 1). No robot stops outside the formation, and a
+  /// robot facing its v_i moves. Rotation-invariant (dot products only). With u_d = 0 the law is
+  /// the invariant form.
+  bounded,
 };
 
 /// The parameters of the paper's laws; each law's row lists those it reads (paper_laws.cpp).
@@ -52,7 +60,18 @@ struct LawParameters {
   double theta_d = 0.0;  ///< eq. (11) desired heading, rad
   /// Clamp |k_d| to this (docs/reproduction.md #7); absent = the law as printed.
   std::optional<double> gain_limit;
+  /// AngleForm::bounded: the formation correction's bound as a fraction of |u_d|, in (0, 1).
+  double correction_bound = 0.8;
+  /// AngleForm::bounded: the factor on -sum_j k_d d_i (1/s): the formation loop's stiffness,
+  /// kept below the heading loop's (2 N_i / s) so the pair does not oscillate.
+  double correction_gain = 0.1;
 };
+
+/// True when law (11) runs the bounded form (AngleForm::bounded and u_d != 0): it has no bearing
+/// and so no branch to hold.
+inline bool bounded_travel(const LawParameters& params) {
+  return params.form == AngleForm::bounded && params.u_d != 0.0;
+}
 
 /// Eq. (4): bearing of neighbour j seen from robot i. arctan(0/0) := 0 as in the paper's [3];
 /// for Bearing::arctan a vertical line (x_j = x_i, y_j != y_i) gives +-pi/2.
@@ -106,6 +125,12 @@ UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& par
 /// ring, where each robot hears one neighbour; with several neighbours the term is summed with the
 /// rest of omega's sum so that theta_i -> theta_d at the formation.
 UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParameters& params);
+
+/// Law (11) in AngleForm::bounded (what formation_travel_eq11 computes for it): track
+/// v_i = u_d t_d + sat(-correction_gain sum_j k_d (r_i - r_j)), |sat(.)| <= correction_bound
+/// |u_d|, with u_i = v_i . t_i and omega_i = 2 max(1, N_i) atan2(s v_i . n_i, s v_i . t_i),
+/// s = sign(u_d).
+UnicycleCommand formation_travel_bounded(const Observation& robot, const LawParameters& params);
 
 /// Eq. (13), invariant local law, with phi_i made concrete (docs/reproduction.md #5): for each
 /// sensed neighbour e = unit vector from i to j in i's frame, u_i += k_d (e . t_i), omega_i += e .

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "controllers/controller.hpp"
 #include "controllers/laws.hpp"
@@ -38,6 +39,46 @@ ParameterSpec form_parameter() {
       "invariant: every angle relative to theta_d (0 without it), so a turned scene runs turned; "
       "printed: theta_i and the bearing as printed, whose outcome depends on the world frame "
       "(docs/reproduction.md #9)";
+  return p;
+}
+
+/// Law (11)'s form: the bounded form besides the two angle forms, and its default.
+ParameterSpec travel_form_parameter() {
+  ParameterSpec p = form_parameter();
+  p.choices = {"invariant", "bounded", "printed"};  // the default first
+  p.description =
+      "bounded: track u_d along theta_d plus a bounded formation correction, so no robot stops "
+      "outside the formation (docs/reproduction.md #14); invariant: every angle relative to "
+      "theta_d, so a turned scene runs turned; printed: theta_i and the bearing as printed, whose "
+      "outcome depends on the world frame (docs/reproduction.md #9)";
+  return p;
+}
+
+ParameterSpec correction_bound_parameter() {
+  ParameterSpec p;
+  p.name = "correction_bound";
+  p.default_value = 0.8;
+  p.min = 0.0;
+  p.min_open = true;
+  p.max = 1.0;
+  p.max_open = true;
+  p.description =
+      "form bounded: the formation correction's largest speed as a fraction of |u_d| "
+      "(docs/reproduction.md #14)";
+  return p;
+}
+
+ParameterSpec correction_gain_parameter() {
+  ParameterSpec p;
+  p.name = "correction_gain";
+  p.default_value = 0.1;
+  p.min = 0.0;
+  p.min_open = true;
+  p.max = 1000.0;
+  p.unit = "1/s";
+  p.description =
+      "form bounded: the factor on law (9)'s formation term -sum_j k_d d_i before the bound "
+      "(docs/reproduction.md #14)";
   return p;
 }
 
@@ -88,7 +129,13 @@ ParameterSpec theta_d_sign_parameter() {
 /// The values of a paper law's parameters; those its row does not list keep their defaults.
 LawParameters paper_parameters(const ParameterValues& values) {
   LawParameters p;
-  if (values.has("form") && values.choice_name("form") == "printed") p.form = AngleForm::printed;
+  if (values.has("form")) {
+    const std::string& form = values.choice_name("form");
+    if (form == "printed") p.form = AngleForm::printed;
+    if (form == "bounded") p.form = AngleForm::bounded;
+  }
+  if (values.has("correction_bound")) p.correction_bound = values.number("correction_bound");
+  if (values.has("correction_gain")) p.correction_gain = values.number("correction_gain");
   if (values.has("bearing") && values.choice_name("bearing") == "arctan")
     p.bearing = Bearing::arctan;
   if (values.has("theta_d_sign") && values.choice_name("theta_d_sign") == "printed")
@@ -109,7 +156,9 @@ class BearingLaw final : public Controller {
   UnicycleCommand command(const Observation& observation) const override {
     return Equation(observation, params_);
   }
-  double branch_period() const override { return bearing_period(params_.bearing); }
+  double branch_period() const override {
+    return bounded_travel(params_) ? 0.0 : bearing_period(params_.bearing);  // bounded: no bearing
+  }
   double branch_angle(const Observation& observation,
                       const NeighbourView& neighbour) const override {
     return law_bearing(observation.position, neighbour.position, params_);
@@ -191,8 +240,14 @@ void register_paper_laws() {
   travel.heading_reference = HeadingReference{HeadingReference::Kind::parameter, 0.0, "theta_d"};
   travel.default_tolerance = spacing_tolerance;
   travel.travel_speed_parameter = "u_d";  // converged: shape, heading and speed
-  travel.parameters = {u_d_parameter(),     theta_d_parameter(),      form_parameter(),
-                       bearing_parameter(), theta_d_sign_parameter(), gain_limit_parameter()};
+  travel.parameters = {u_d_parameter(),
+                       theta_d_parameter(),
+                       travel_form_parameter(),
+                       bearing_parameter(),
+                       theta_d_sign_parameter(),
+                       gain_limit_parameter(),
+                       correction_bound_parameter(),
+                       correction_gain_parameter()};
   travel.make = make<BearingLaw<formation_travel_eq11>>;
   register_law(std::move(travel));
 

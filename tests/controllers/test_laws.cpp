@@ -1,5 +1,6 @@
 // The laws on hand-built observations: no simulator, no Box2D.
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -208,6 +209,139 @@ TEST(FormationTravelEq11, InvariantFormIsThePrintedAlgebraOnRelativeAngles) {
   const UnicycleCommand invariant = formation_travel_eq11(observe({0, 0}, 0.3, views), params);
   EXPECT_NEAR(invariant.u, printed.u, 1e-12);
   EXPECT_NEAR(invariant.omega, printed.omega, 1e-12);
+}
+
+/// A robot standing still 0.48 rad off theta_d = 0 with its one neighbour 3 % inside the
+/// spacing: a stationary equilibrium of the invariant form of (11) (docs/reproduction.md #14).
+/// With k = k_d(r): u = u_d + k r cos(phi - theta) = 0 and omega = -(theta - k phi) = 0, solved
+/// for phi and theta = k phi.
+struct StalledRobot {
+  double c = 8.0;
+  double u_d = 0.5;
+  double r = 0.97 * std::sqrt(8.0);
+  double k = k_d_eq10(r * r, c);
+  double phi = std::acos(-u_d / (k * r)) / (1.0 - k);
+  double theta = k * phi;
+  std::vector<NeighbourView> views{at({r * std::cos(phi), r* std::sin(phi)}, c)};
+};
+
+TEST(FormationTravelBounded, AStalledStateOfTheInvariantFormIsNoEquilibriumOfTheBoundedForm) {
+  const StalledRobot s;
+  ASSERT_LT(s.k, -0.5);  // a 3 % short edge already gives k_d = -0.6: the steep k_d of #13
+  ASSERT_GT(std::abs(s.theta), 0.4);
+  LawParameters params;
+  params.u_d = s.u_d;
+  params.form = AngleForm::invariant;
+  const UnicycleCommand invariant =
+      formation_travel_eq11(observe({0, 0}, s.theta, s.views), params);
+  EXPECT_NEAR(invariant.u, 0.0, 1e-12);      // stopped
+  EXPECT_NEAR(invariant.omega, 0.0, 1e-12);  // and not turning: held there
+  params.form = AngleForm::bounded;
+  const UnicycleCommand bounded = formation_travel_eq11(observe({0, 0}, s.theta, s.views), params);
+  EXPECT_GT(bounded.u, 0.1);                                     // moving on
+  EXPECT_GT(bounded.omega * -s.theta, 0.1 * std::abs(s.theta));  // turning towards theta_d
+  // Facing its target direction it moves at >= (1 - correction_bound) u_d along theta_d.
+  const double target = s.theta + bounded.omega / 2;  // gain 2: one neighbour
+  EXPECT_LT(std::abs(target), std::asin(params.correction_bound) + 1e-9);
+  const UnicycleCommand facing = formation_travel_eq11(observe({0, 0}, target, s.views), params);
+  EXPECT_NEAR(facing.omega, 0.0, 1e-12);
+  EXPECT_GE(facing.u * std::cos(target), (1.0 - params.correction_bound) * s.u_d - 1e-12);
+}
+
+TEST(FormationTravelBounded, EveryStateHasATargetWithinTheBoundOfThetaDAndNoStop) {
+  // Random robots, neighbours and headings (any whole turn): the target direction theta + omega
+  // / 2N lies within asin(correction_bound) of theta_d, and facing it the robot moves at
+  // |v| >= (1 - correction_bound) u_d: the bounded form has no stationary state at all.
+  const double c = 8.0;
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = 2.0;
+  params.form = AngleForm::bounded;
+  std::uint64_t state = 12345;
+  auto uniform = [&state](double lo, double hi) {  // a small LCG: deterministic, no <random> state
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<NeighbourView> views;
+    const int n = 1 + trial % 3;
+    for (int j = 0; j < n; ++j) views.push_back(at({uniform(-5, 5), uniform(-5, 5)}, c));
+    const Eigen::Vector2d position(uniform(-5, 5), uniform(-5, 5));
+    const double theta = uniform(-20, 20);
+    const UnicycleCommand command = formation_travel_eq11(observe(position, theta, views), params);
+    const double target = theta + command.omega / (2 * n);
+    EXPECT_LE(std::abs(wrap_angle(target - params.theta_d)),
+              std::asin(params.correction_bound) + 1e-9)
+        << "trial " << trial;
+    EXPECT_LE(std::abs(command.omega), 2 * n * pi + 1e-9);
+    const UnicycleCommand facing = formation_travel_eq11(observe(position, target, views), params);
+    EXPECT_NEAR(facing.omega, 0.0, 1e-9) << "trial " << trial;
+    EXPECT_GE(facing.u, (1.0 - params.correction_bound) * params.u_d - 1e-9) << "trial " << trial;
+  }
+}
+
+TEST(FormationTravelBounded, AtTheFormationItTurnsTowardsThetaDAndMovesAtUd) {
+  // Every edge at sqrt(c): no correction, so u = u_d cos(theta - theta_d) and omega pulls theta
+  // to theta_d the short way, whichever whole turn theta is on (0.9 rad left or right, or off by
+  // 3 rad).
+  const double c = 8.0;
+  const std::vector<NeighbourView> views{at({std::sqrt(c), 0.0}, c), at({0.0, std::sqrt(c)}, c)};
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = 0.7;
+  params.form = AngleForm::bounded;
+  for (double off : {0.9, -0.9, 3.0, -3.0}) {
+    for (int turns = -2; turns <= 2; ++turns) {
+      const double theta = params.theta_d + off + 2 * pi * turns;
+      const UnicycleCommand command = formation_travel_eq11(observe({0, 0}, theta, views), params);
+      EXPECT_NEAR(command.omega, -4.0 * off, 1e-9);  // gain 4: two neighbours
+      EXPECT_NEAR(command.u, 0.5 * std::cos(off), 1e-12);
+    }
+  }
+  const UnicycleCommand on = formation_travel_eq11(observe({0, 0}, 0.7, views), params);
+  EXPECT_NEAR(on.u, 0.5, 1e-12);
+  EXPECT_NEAR(on.omega, 0.0, 1e-12);
+}
+
+TEST(FormationTravelBounded, TheCommandDoesNotChangeWhenTheSceneTurns) {
+  // Turning the scene (positions, heading and theta_d) by any psi, also by whole turns of theta,
+  // presents the same command: the bounded form has no branch cut at all.
+  const double c = 8.0;
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = 0.3;
+  params.form = AngleForm::bounded;
+  const Eigen::Vector2d r_i(0.4, -0.2);
+  const std::vector<Eigen::Vector2d> r_j{{-2.0, 1.5}, {1.0, 2.6}};
+  const double theta = 2.9;
+  auto command_turned = [&](double psi) {
+    const Eigen::Rotation2Dd turn(psi);
+    std::vector<NeighbourView> views;
+    for (const Eigen::Vector2d& r : r_j) views.push_back(at(turn * r, c));
+    LawParameters p = params;
+    p.theta_d += psi;
+    return formation_travel_eq11(observe(turn * r_i, theta + psi, views), p);
+  };
+  const UnicycleCommand reference = command_turned(0.0);
+  for (double psi = -7.0; psi < 7.0; psi += 0.25) {
+    const UnicycleCommand turned = command_turned(psi);
+    EXPECT_NEAR(turned.u, reference.u, 1e-12) << "psi = " << psi;
+    EXPECT_NEAR(turned.omega, reference.omega, 1e-12) << "psi = " << psi;
+  }
+}
+
+TEST(FormationTravelBounded, WithoutTravelSpeedItIsTheInvariantForm) {
+  const double c = 8.0;
+  const std::vector<NeighbourView> views{at({1.0, 2.0}, c)};
+  LawParameters params;
+  params.theta_d = 0.4;
+  params.form = AngleForm::invariant;
+  const UnicycleCommand invariant = formation_travel_eq11(observe({0, 0}, 0.3, views), params);
+  params.form = AngleForm::bounded;
+  EXPECT_FALSE(bounded_travel(params));
+  const UnicycleCommand bounded = formation_travel_eq11(observe({0, 0}, 0.3, views), params);
+  EXPECT_DOUBLE_EQ(bounded.u, invariant.u);
+  EXPECT_DOUBLE_EQ(bounded.omega, invariant.omega);
 }
 
 TEST(LawBearing, InvariantFormTakesTheBearingWithinHalfAPeriodOfThetaD) {
