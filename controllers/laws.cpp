@@ -140,14 +140,22 @@ UnicycleCommand formation_travel_bounded(const Observation& robot, const LawPara
     correction -= k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit) * d_i;
   }
   correction *= params.correction_gain;
-  const double bound = params.correction_bound * std::abs(params.u_d);
+  // Bounded: at most kCorrectionCap |u_d| long, and its part against t_d at most
+  // correction_bound |u_d|, so v . t_d >= (1 - correction_bound) |u_d| > 0 (for u_d > 0; the
+  // mirror image for u_d < 0): every robot always has somewhere to go along theta_d. Sideways
+  // and forwards it may be larger, so a group far from its shape still gathers quickly.
+  const double speed = std::abs(params.u_d);
   const double length = correction.norm();
-  if (length > bound) correction *= bound / length;  // length > bound > 0
-  // |v| >= (1 - correction_bound) |u_d| > 0: there is always a direction to go.
-  const Eigen::Vector2d v = params.u_d * heading_vector(params.theta_d) + correction;
+  const double cap = kCorrectionCap * speed;
+  if (length > cap) correction *= cap / length;    // length > cap > 0
+  const double s = params.u_d < 0.0 ? -1.0 : 1.0;  // u_d < 0: travel backwards, facing theta_d
+  const Eigen::Vector2d t_d = heading_vector(params.theta_d);
+  const double along = s * correction.dot(t_d);  // + along the direction of travel
+  const double floor = -params.correction_bound * speed;
+  if (along < floor) correction += s * (floor - along) * t_d;
+  const Eigen::Vector2d v = params.u_d * t_d + correction;
   const Eigen::Vector2d t_i = heading_vector(robot.theta);
   const Eigen::Vector2d n_i(-t_i.y(), t_i.x());
-  const double s = params.u_d < 0.0 ? -1.0 : 1.0;  // u_d < 0: travel backwards, facing theta_d
   // The heading loop: 2/s per heard neighbour, as the stiffness of the correction grows with
   // the number of edges summed (docs/reproduction.md #14).
   const double gain = 2.0 * static_cast<double>(std::max<std::size_t>(1, robot.neighbours.size()));

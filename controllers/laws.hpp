@@ -43,11 +43,11 @@ enum class AngleForm {
   invariant,
   /// Law (11) only, with u_d != 0 (docs/reproduction.md #14): no angle differences at all. Each
   /// robot tracks the velocity v_i = u_d t_d + sat(-correction_gain sum_j k_d d_i), the
-  /// formation correction bounded to correction_bound |u_d|, so v_i is never zero and lies within
-  /// asin(correction_bound) of theta_d: u_i = v_i . t_i, omega_i = 2 N_i atan2(v_i . n_i,
-  /// v_i . t_i) (N_i heard neighbours, at least 1). No robot stops outside the formation, and a
-  /// robot facing its v_i moves. Rotation-invariant (dot products only). With u_d = 0 the law is
-  /// the invariant form.
+  /// formation correction at most kCorrectionCap |u_d| long and its part against the direction
+  /// of travel at most correction_bound |u_d|, so v_i . t_d >= (1 - correction_bound) u_d: v_i
+  /// is never zero and always leads along theta_d. u_i = v_i . t_i, omega_i = 2 N_i
+  /// atan2(v_i . n_i, v_i . t_i) (N_i heard neighbours, at least 1). No robot stops outside the
+  /// formation. Rotation-invariant (dot products only). With u_d = 0 it is the invariant form.
   bounded,
 };
 
@@ -60,12 +60,16 @@ struct LawParameters {
   double theta_d = 0.0;  ///< eq. (11) desired heading, rad
   /// Clamp |k_d| to this (docs/reproduction.md #7); absent = the law as printed.
   std::optional<double> gain_limit;
-  /// AngleForm::bounded: the formation correction's bound as a fraction of |u_d|, in (0, 1).
+  /// AngleForm::bounded: the largest part of the formation correction against the direction of
+  /// travel, as a fraction of |u_d|, in (0, 1): no robot slows below (1 - it) |u_d| along t_d.
   double correction_bound = 0.8;
   /// AngleForm::bounded: the factor on -sum_j k_d d_i (1/s): the formation loop's stiffness,
   /// kept below the heading loop's (2 N_i / s) so the pair does not oscillate.
-  double correction_gain = 0.1;
+  double correction_gain = 0.15;
 };
+
+/// AngleForm::bounded: the formation correction's largest length, in units of |u_d|.
+inline constexpr double kCorrectionCap = 4.0;
 
 /// True when law (11) runs the bounded form (AngleForm::bounded and u_d != 0): it has no bearing
 /// and so no branch to hold.
@@ -127,9 +131,9 @@ UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& par
 UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParameters& params);
 
 /// Law (11) in AngleForm::bounded (what formation_travel_eq11 computes for it): track
-/// v_i = u_d t_d + sat(-correction_gain sum_j k_d (r_i - r_j)), |sat(.)| <= correction_bound
-/// |u_d|, with u_i = v_i . t_i and omega_i = 2 max(1, N_i) atan2(s v_i . n_i, s v_i . t_i),
-/// s = sign(u_d).
+/// v_i = u_d t_d + sat(-correction_gain sum_j k_d (r_i - r_j)) (|sat(.)| <= kCorrectionCap |u_d|,
+/// s sat(.) . t_d >= -correction_bound |u_d|), with u_i = v_i . t_i and omega_i = 2 max(1, N_i)
+/// atan2(s v_i . n_i, s v_i . t_i), s = sign(u_d).
 UnicycleCommand formation_travel_bounded(const Observation& robot, const LawParameters& params);
 
 /// Eq. (13), invariant local law, with phi_i made concrete (docs/reproduction.md #5): for each

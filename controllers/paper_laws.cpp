@@ -45,7 +45,7 @@ ParameterSpec form_parameter() {
 /// Law (11)'s form: the bounded form besides the two angle forms, and its default.
 ParameterSpec travel_form_parameter() {
   ParameterSpec p = form_parameter();
-  p.choices = {"invariant", "bounded", "printed"};  // the default first
+  p.choices = {"bounded", "invariant", "printed"};  // the default first
   p.description =
       "bounded: track u_d along theta_d plus a bounded formation correction, so no robot stops "
       "outside the formation (docs/reproduction.md #14); invariant: every angle relative to "
@@ -63,7 +63,8 @@ ParameterSpec correction_bound_parameter() {
   p.max = 1.0;
   p.max_open = true;
   p.description =
-      "form bounded: the formation correction's largest speed as a fraction of |u_d| "
+      "form bounded: the formation correction's largest part against the direction of travel, "
+      "as a fraction of |u_d|: no robot slows below (1 - it) u_d along theta_d "
       "(docs/reproduction.md #14)";
   return p;
 }
@@ -71,7 +72,7 @@ ParameterSpec correction_bound_parameter() {
 ParameterSpec correction_gain_parameter() {
   ParameterSpec p;
   p.name = "correction_gain";
-  p.default_value = 0.1;
+  p.default_value = 0.15;
   p.min = 0.0;
   p.min_open = true;
   p.max = 1000.0;

@@ -82,10 +82,13 @@ def main():
     parser.add_argument("--set", action="append", default=[], help="extra --set for every run")
     parser.add_argument("-j", type=int, default=2)
     parser.add_argument("--quiet", action="store_true", help="totals only")
+    parser.add_argument("--keep", help="write the scenarios and runs into this folder (else a temporary one)")
     args = parser.parse_args()
     exe = os.path.realpath(args.swarmbox)
     forms = args.forms.split(",")
-    with tempfile.TemporaryDirectory() as work:
+    with tempfile.TemporaryDirectory() as temporary:
+        work = args.keep or temporary
+        os.makedirs(work, exist_ok=True)
         jobs = []
         for k in range(args.count):
             rng = random.Random(args.seed_base + k)

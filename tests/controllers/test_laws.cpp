@@ -242,16 +242,16 @@ TEST(FormationTravelBounded, AStalledStateOfTheInvariantFormIsNoEquilibriumOfThe
   EXPECT_GT(bounded.omega * -s.theta, 0.1 * std::abs(s.theta));  // turning towards theta_d
   // Facing its target direction it moves at >= (1 - correction_bound) u_d along theta_d.
   const double target = s.theta + bounded.omega / 2;  // gain 2: one neighbour
-  EXPECT_LT(std::abs(target), std::asin(params.correction_bound) + 1e-9);
+  EXPECT_LT(std::abs(target), pi / 2);
   const UnicycleCommand facing = formation_travel_eq11(observe({0, 0}, target, s.views), params);
   EXPECT_NEAR(facing.omega, 0.0, 1e-12);
   EXPECT_GE(facing.u * std::cos(target), (1.0 - params.correction_bound) * s.u_d - 1e-12);
 }
 
-TEST(FormationTravelBounded, EveryStateHasATargetWithinTheBoundOfThetaDAndNoStop) {
-  // Random robots, neighbours and headings (any whole turn): the target direction theta + omega
-  // / 2N lies within asin(correction_bound) of theta_d, and facing it the robot moves at
-  // |v| >= (1 - correction_bound) u_d: the bounded form has no stationary state at all.
+TEST(FormationTravelBounded, EveryStateHasATargetAlongThetaDAndNoStop) {
+  // Random robots, neighbours and headings (any whole turn): facing its target direction
+  // theta + omega / 2N, a robot moves along theta_d at >= (1 - correction_bound) u_d and at most
+  // (1 + kCorrectionCap) u_d fast: the bounded form has no stationary state at all.
   const double c = 8.0;
   LawParameters params;
   params.u_d = 0.5;
@@ -270,13 +270,13 @@ TEST(FormationTravelBounded, EveryStateHasATargetWithinTheBoundOfThetaDAndNoStop
     const double theta = uniform(-20, 20);
     const UnicycleCommand command = formation_travel_eq11(observe(position, theta, views), params);
     const double target = theta + command.omega / (2 * n);
-    EXPECT_LE(std::abs(wrap_angle(target - params.theta_d)),
-              std::asin(params.correction_bound) + 1e-9)
-        << "trial " << trial;
     EXPECT_LE(std::abs(command.omega), 2 * n * pi + 1e-9);
     const UnicycleCommand facing = formation_travel_eq11(observe(position, target, views), params);
     EXPECT_NEAR(facing.omega, 0.0, 1e-9) << "trial " << trial;
-    EXPECT_GE(facing.u, (1.0 - params.correction_bound) * params.u_d - 1e-9) << "trial " << trial;
+    EXPECT_GE(facing.u * std::cos(target - params.theta_d),
+              (1.0 - params.correction_bound) * params.u_d - 1e-9)
+        << "trial " << trial;
+    EXPECT_LE(facing.u, (1.0 + kCorrectionCap) * params.u_d + 1e-9) << "trial " << trial;
   }
 }
 

@@ -9,6 +9,8 @@ swarmbox_add_test(test_noise SOURCES test_noise.cpp LIBS swarmbox_run)
 swarmbox_add_test(test_stepped_simulation SOURCES test_stepped_simulation.cpp LIBS swarmbox_run)
 # docs/reproduction.md #9 and #10: turned scenes, wheel limits, what `converged` asks.
 swarmbox_add_test(test_frame_rotation SOURCES test_frame_rotation.cpp LIBS swarmbox_run)
+# docs/reproduction.md #14: law (11) from a disturbed start, invariant against bounded form.
+swarmbox_add_test(test_travel_disturbed SOURCES test_travel_disturbed.cpp LIBS swarmbox_run)
 # robots.groups: each backend, the ray sensor, min_clearance and summary.json per robot's model.
 swarmbox_add_test(test_mixed_robots SOURCES test_mixed_robots.cpp LIBS swarmbox_run box2d::box2d)
 # avoidance.strategy cbf (docs/avoidance.md): a small course without contacts, a crowd without any.

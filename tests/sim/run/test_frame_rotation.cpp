@@ -78,9 +78,14 @@ TEST(FrameRotation, InvariantFormTurnsWithTheSceneOnKinematic) {
   }
 }
 
-TEST(FrameRotation, InvariantFormIsTheDefault) {
+TEST(FrameRotation, BoundedFormIsTheTravelDefaultInvariantTheOthers) {
+  // Law (11) defaults to the bounded form (docs/reproduction.md #14), (6) and (9) to invariant.
   Scenario s = testing::fig3();
   s.controller.set_law("formation_travel");
+  EXPECT_EQ(s.controller.parameters.choice_name("form"), "bounded");
+  s.controller.set_law("formation");
+  EXPECT_EQ(s.controller.parameters.choice_name("form"), "invariant");
+  s.controller.set_law("rendezvous");
   EXPECT_EQ(s.controller.parameters.choice_name("form"), "invariant");
 }
 
