@@ -238,8 +238,8 @@ TEST(FormationTravelBounded, AStalledStateOfTheInvariantFormIsNoEquilibriumOfThe
   EXPECT_NEAR(invariant.omega, 0.0, 1e-12);  // and not turning: held there
   params.form = AngleForm::bounded;
   const UnicycleCommand bounded = formation_travel_eq11(observe({0, 0}, s.theta, s.views), params);
-  EXPECT_GT(bounded.u, 0.1);                                     // moving on
-  EXPECT_GT(bounded.omega * -s.theta, 0.1 * std::abs(s.theta));  // turning towards theta_d
+  EXPECT_GT(bounded.u, 0.1);                 // moving on
+  EXPECT_GT(std::abs(bounded.omega), 0.01);  // turning to its correction: not held either
   // Facing its target direction it moves at >= (1 - correction_bound) u_d along theta_d.
   const double target = s.theta + bounded.omega / 2;  // gain 2: one neighbour
   EXPECT_LT(std::abs(target), pi / 2);

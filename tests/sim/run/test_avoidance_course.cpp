@@ -23,7 +23,7 @@ robots:
     - [1.5, 1.3, 0.0]
     - [-1.3, 1.4, 0.2]
 graph: ring
-controller: {law: formation_travel, c: 8.0, u_d: 0.5, theta_d: 0}
+controller: {law: formation_travel, form: invariant, c: 8.0, u_d: 0.5, theta_d: 0}  # the form this course was tuned with (docs/reproduction.md #14)
 avoidance: {}
 sensor: {rays: 36, range: 3.0}
 obstacles:
