@@ -77,4 +77,39 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   return changed ? out : reference;
 }
 
+bool occluded(std::span<const double> ranges, std::span<const double> ray_angles, double bearing,
+              double distance, double body, double margin) {
+  const std::size_t beams = std::min(ranges.size(), ray_angles.size());
+  if (beams == 0) return false;
+  // The beam whose direction is nearest the bearing (angles compared on the circle).
+  std::size_t best = 0;
+  double best_gap = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < beams; ++k) {
+    const double gap = std::abs(std::remainder(ray_angles[k] - bearing, 2.0 * std::numbers::pi));
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = k;
+    }
+  }
+  const double r = ranges[best];
+  return std::isfinite(r) && r < distance - body - margin;
+}
+
+bool update_escape(EscapeState& state, bool avoiding, double speed, const EscapeParameters& params,
+                   double dt) {
+  if (params.after <= 0.0) return false;
+  if (!state.escaping) {
+    state.slow = avoiding && std::abs(speed) < params.stall_speed ? state.slow + dt : 0.0;
+    if (state.slow >= params.after) {
+      state.escaping = true;
+      state.slow = 0.0;
+      state.clear = 0.0;
+    }
+  } else {
+    state.clear = avoiding ? 0.0 : state.clear + dt;
+    if (state.clear >= params.leave_after) state.escaping = false;
+  }
+  return state.escaping;
+}
+
 }  // namespace swarmbox

@@ -55,4 +55,32 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
                               const SafetyFilterParameters& params, double dt,
                               AvoidanceState& state, bool* active = nullptr);
 
+/// Whether the robot's scan says its line of sight to a neighbour at own-frame `bearing`, rad,
+/// and `distance`, m, is blocked: the beam nearest that bearing hits something more than
+/// `body` (the neighbour's radius) + `margin` nearer than the neighbour. A neighbour beyond the
+/// last hit of that beam, or beyond the scan's reach (an infinite range), is not occluded: the
+/// scan cannot tell. `ray_angles` must be sorted (the sensor's beams are).
+bool occluded(std::span<const double> ranges, std::span<const double> ray_angles, double bearing,
+              double distance, double body, double margin = 0.1);
+
+/// Deadlock escape of strategy cbf (per robot): a robot in avoidance that stays slower than
+/// `stall_speed` for `after` s escapes; it leaves once nothing has been within the filter's
+/// `influence` for `leave_after` s (the way along its travel is clear).
+struct EscapeParameters {
+  double after = 2.0;        ///< s slow in avoidance before escaping; 0 = never
+  double stall_speed = 0.1;  ///< m/s
+  double leave_after = 1.0;  ///< s out of avoidance before leaving the escape
+};
+
+struct EscapeState {
+  double slow = 0.0;   ///< s in avoidance below stall_speed
+  double clear = 0.0;  ///< s out of avoidance while escaping
+  bool escaping = false;
+};
+
+/// Advances one control period of `dt`, s: `avoiding` is whether the filter was active last
+/// period, `speed` the robot's forward speed, m/s. Returns whether the robot escapes this period.
+bool update_escape(EscapeState& state, bool avoiding, double speed, const EscapeParameters& params,
+                   double dt);
+
 }  // namespace swarmbox

@@ -40,6 +40,8 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
                      scenario.avoidance.influence},
       supervisors_(static_cast<std::size_t>(scenario.robot_count())),
       avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
+      occlusion_(cbf_ && scenario.avoidance.occlusion),
+      escape_params_{cbf_ ? scenario.avoidance.escape_after : 0.0},
       most_neighbours_(std::max<std::size_t>(1, nearest_sensing_ ? 1 : graph.most_neighbours())),
       views_(most_neighbours_),
       info_(scenario, most_neighbours_, law_.frame == ObservationFrame::inertial),
@@ -55,6 +57,9 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
       ray_angles_.push_back(ray_angle(scenario.sensor, k));
   if (cbf_) {
     filters_.resize(static_cast<std::size_t>(scenario.robot_count()));
+    escapes_.resize(filters_.size());
+    if (occlusion_ || escape_params_.after > 0.0)
+      relaxed_.resize(filters_.size() * most_neighbours_, 0);
   }
 }
 
@@ -94,9 +99,45 @@ void ControlStage::run(std::span<const RobotState> states,
       if (!avoiding_[i]) commands[i] = external[i];
   } else {
     rebranch(states);                // the branches at the period's start
+    relax_edges(states);             // (cbf) the edges the law sees at rest this period
     law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
   }
   if (cbf_ && !ranges.empty()) filter(states, commands);
+}
+
+void ControlStage::relax_edges(std::span<const RobotState> states) {
+  if (relaxed_.empty()) return;
+  const double dt = scenario_.dt;
+  const std::size_t beams = ray_angles_.size();
+  for_each_robot(states, [&](int i, const auto& observe) {
+    const std::size_t robot = static_cast<std::size_t>(i);
+    // The filter was active last period (supervisors_ holds it) and the robot is slow: stalled.
+    const bool escaping = update_escape(escapes_[robot], supervisors_[robot].avoiding,
+                                        states[robot].u, escape_params_, dt);
+    char* flags = relaxed_.data() + robot * most_neighbours_;
+    const Observation o = observe(i);
+    const bool scan = occlusion_ && !ranges_.empty();
+    const std::span<const double> ranges =
+        scan ? ranges_.subspan(robot * beams, beams) : std::span<const double>();
+    const double cos_t = std::cos(states[robot].theta), sin_t = std::sin(states[robot].theta);
+    for (std::size_t e = 0; e < o.neighbours.size(); ++e) {
+      const NeighbourView& view = o.neighbours[e];
+      bool relax = escaping;
+      if (!relax && scan) {
+        // The neighbour in the robot's own frame (as its scan is).
+        Eigen::Vector2d d = view.relative;
+        if (std::isnan(d.x())) {
+          const Eigen::Vector2d w = view.position - o.position;
+          d = {cos_t * w.x() + sin_t * w.y(), -sin_t * w.x() + cos_t * w.y()};
+        }
+        const double body = body_radii_.empty() ? filter_params_.radius
+                                                : body_radii_[static_cast<std::size_t>(view.id)];
+        relax = occluded(ranges, ray_angles_, std::atan2(d.y(), d.x()), d.norm(), body);
+      }
+      flags[e] = relax ? 1 : 0;
+    }
+    return true;
+  });
 }
 
 void ControlStage::filter(std::span<const RobotState> states, std::span<UnicycleCommand> commands) {
@@ -307,10 +348,32 @@ void ControlStage::law_commands(std::span<const RobotState> states,
   // Each robot's command depends only on the states and its own inputs: split over the pool,
   // each block with its own neighbour scratch.
   const auto block = [&](std::size_t scratch, std::size_t first, std::size_t last) {
+    NeighbourView* views = views_.data() + scratch * most_neighbours();
     for_each_robot(
         states,
         [&](int i, const auto& observe) {
-          out[i] = avoiding_[i] ? held_[i] : controller_->command(observe(i));
+          if (avoiding_[i]) {
+            out[i] = held_[i];
+            return true;
+          }
+          const Observation o = observe(i);
+          if (!relaxed_.empty()) {
+            // An edge at rest: the neighbour where it is seen, at the edge's spacing (k_d = 0).
+            const char* flags = relaxed_.data() + static_cast<std::size_t>(i) * most_neighbours_;
+            for (std::size_t e = 0; e < o.neighbours.size(); ++e) {
+              if (!flags[e]) continue;
+              NeighbourView& view = views[e];
+              if (!std::isnan(view.relative.x())) {
+                const double d = view.relative.norm();
+                if (d > 0.0) view.relative *= view.spacing / d;
+              } else {
+                const Eigen::Vector2d w = view.position - o.position;
+                const double d = w.norm();
+                if (d > 0.0) view.position = o.position + w * (view.spacing / d);
+              }
+            }
+          }
+          out[i] = controller_->command(o);
           return true;
         },
         first, last, scratch);

@@ -78,6 +78,9 @@ class ControlStage final : public ClosedLoop {
                       std::size_t scratch = 0) const;
   /// Strategy cbf: every robot's command through the safety filter (controllers/avoidance.hpp).
   void filter(std::span<const RobotState> states, std::span<UnicycleCommand> commands);
+  /// Strategy cbf: which of each robot's edges its law sees at rest this period (relaxed_): the
+  /// occluded ones (avoidance.occlusion), and all of an escaping robot's (avoidance.escape_after).
+  void relax_edges(std::span<const RobotState> states);
   /// Every robot's command at these states: the law's, or the held one in avoidance.
   void law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out) const;
 
@@ -104,7 +107,13 @@ class ControlStage final : public ClosedLoop {
   // Per-robot state of the supervisor.
   std::vector<SupervisorState> supervisors_;
   std::vector<char> avoiding_;
-  std::vector<AvoidanceState> filters_;  // strategy cbf: per robot
+  std::vector<AvoidanceState> filters_;   // strategy cbf: per robot
+  const bool occlusion_;                  // strategy cbf: occluded edges at rest
+  const EscapeParameters escape_params_;  // strategy cbf: deadlock escape
+  std::vector<EscapeState> escapes_;      // strategy cbf: per robot
+  // Strategy cbf: per robot, most_neighbours() flags, 1 = that neighbour (in observation order)
+  // is seen at its spacing this period; empty when nothing is ever relaxed.
+  std::vector<char> relaxed_;
   std::int64_t avoidance_switches_ = 0;
   double time_in_avoidance_ = 0.0;
 

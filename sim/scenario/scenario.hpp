@@ -156,6 +156,14 @@ struct AvoidanceSpec {
   double look_ahead = 0.2;  ///< m ahead of the centre: the point the filter steers, > 0
   double decay = 2.0;       ///< 1/s, barrier rate gamma: the clearance may close at gamma * h
   double influence = 1.0;   ///< m of margin within which a blocked command is turned to slide
+  /// A neighbour the robot's scan sees something in front of (line of sight blocked) is treated
+  /// as at its spacing: that edge neither pulls nor pushes, so the group may split round an
+  /// obstacle and re-form after it.
+  bool occlusion = true;
+  /// s a robot in avoidance may stay slower than 0.1 m/s before it escapes: it
+  /// then drives its law with every edge at rest (the travel term alone) through the filter,
+  /// until nothing has been within `influence` for 1 s. 0 = never.
+  double escape_after = 2.0;
   // strategy paper (Section V):
   double r_detection = 2.0;  ///< enter avoidance when ||d_o|| <= r_detection (and u cos a_o > 0), m
   double k_u = 0.5;          ///< eq. (14) speed, m/s

@@ -80,11 +80,12 @@ constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
                                               "min_spacing", "center", "heading"};
 constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
 // The controller's keys depend on its law (controller_keys below): the law table says them.
-constexpr std::string_view kAvoidanceKeys[] = {"enabled", "strategy",  "clearance",   "look_ahead",
-                                               "decay",   "influence", "r_detection", "k_u",
-                                               "r_exit",  "min_dwell", "alpha"};
+constexpr std::string_view kAvoidanceKeys[] = {
+    "enabled",      "strategy",    "clearance", "look_ahead", "decay",     "influence", "occlusion",
+    "escape_after", "r_detection", "k_u",       "r_exit",     "min_dwell", "alpha"};
 /// The keys only one strategy reads: given with the other, they are an error (not ignored).
-constexpr std::string_view kCbfKeys[] = {"clearance", "look_ahead", "decay", "influence"};
+constexpr std::string_view kCbfKeys[] = {"clearance", "look_ahead", "decay",
+                                         "influence", "occlusion",  "escape_after"};
 constexpr std::string_view kPaperKeys[] = {"r_detection", "k_u", "r_exit", "min_dwell", "alpha"};
 constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
                                             "noise_std", "detect_robots", "period"};
@@ -708,6 +709,8 @@ void read_avoidance(const MapReader& m, AvoidanceSpec& avoidance) {
   m.number("look_ahead", avoidance.look_ahead, Limits::positive(kMaxLength));
   m.number("decay", avoidance.decay, Limits::positive(1000.0));
   m.number("influence", avoidance.influence, Limits::positive(kMaxLength));
+  m.boolean("occlusion", avoidance.occlusion);
+  m.number("escape_after", avoidance.escape_after, Limits::non_negative(kMaxDuration));
   m.number("r_detection", avoidance.r_detection, Limits::positive(kMaxLength));
   m.number("k_u", avoidance.k_u, Limits::positive(kMaxSpeed));
   m.optional_number("r_exit", avoidance.r_exit, Limits::positive(kMaxLength));

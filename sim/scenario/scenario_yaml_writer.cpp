@@ -180,6 +180,8 @@ std::string write_scenario_yaml(const Scenario& s) {
     out << "  look_ahead: " << number_text(a.look_ahead) << "  # m\n";
     out << "  decay: " << number_text(a.decay) << "  # 1/s\n";
     out << "  influence: " << number_text(a.influence) << "  # m\n";
+    out << "  occlusion: " << bool_text(a.occlusion) << "\n";
+    out << "  escape_after: " << number_text(a.escape_after) << "  # s, 0 = never\n";
   } else {
     out << "  r_detection: " << number_text(a.r_detection) << "  # m\n";
     out << "  k_u: " << number_text(a.k_u) << "  # m/s\n";

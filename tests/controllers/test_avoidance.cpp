@@ -147,5 +147,56 @@ TEST(SafetyFilter, RobotPastAnObstacleGetsItsLawBack) {
   EXPECT_EQ(state.side, 0);
 }
 
+TEST(Occlusion, AnObstacleOnTheLineOfSightOccludesTheNeighbour) {
+  // The robot at the origin heading +y; its neighbour 2.8 m away along world +x (own-frame
+  // bearing -pi/2), a circle of radius 0.5 halfway between.
+  const Pose me{0.0, 0.0, pi / 2.0};
+  const double bearing = -pi / 2.0, distance = 2.8, body = 0.2;
+  const std::vector<double> blocked = scan(me, {{1.4, 0.0, 0.5}}, inf);
+  EXPECT_TRUE(occluded(blocked, beam_angles(), bearing, distance, body));
+  // Moved off the line of sight by 1.2 m, the circle no longer hides the neighbour.
+  const std::vector<double> aside = scan(me, {{1.4, 1.2, 0.5}}, inf);
+  EXPECT_FALSE(occluded(aside, beam_angles(), bearing, distance, body));
+  // The neighbour's own body in the beam (a circle of its radius at its place) is no occlusion.
+  const std::vector<double> itself = scan(me, {{2.8, 0.0, body}}, inf);
+  EXPECT_FALSE(occluded(itself, beam_angles(), bearing, distance, body));
+  // An obstacle behind the neighbour is none either, nor an empty scan.
+  const std::vector<double> behind = scan(me, {{3.5, 0.0, 0.3}}, inf);
+  EXPECT_FALSE(occluded(behind, beam_angles(), bearing, distance, body));
+  EXPECT_FALSE(occluded(std::vector<double>(kRays, inf), beam_angles(), bearing, distance, body));
+  // The bearing is compared on the circle: -pi/2 and 3 pi/2 are the same beam.
+  EXPECT_TRUE(occluded(blocked, beam_angles(), 1.5 * pi, distance, body));
+}
+
+TEST(Escape, SlowInAvoidanceForTheDelayEscapesUntilClear) {
+  EscapeParameters params;
+  params.after = 2.0;
+  params.stall_speed = 0.1;
+  params.leave_after = 1.0;
+  const double dt = 0.01;
+  EscapeState state;
+  // Slow but not in avoidance (held by its formation): no escape however long.
+  for (int k = 0; k < 1000; ++k) ASSERT_FALSE(update_escape(state, false, 0.0, params, dt));
+  // In avoidance but moving: no escape.
+  for (int k = 0; k < 1000; ++k) ASSERT_FALSE(update_escape(state, true, 0.3, params, dt));
+  // Stalled in avoidance: escapes after 2 s, not before; a burst of speed restarts the count.
+  int steps = 0;
+  while (!update_escape(state, true, 0.02, params, dt)) {
+    if (++steps == 150) update_escape(state, true, 0.5, params, dt);  // restarts the count
+    ASSERT_LT(steps, 1000);
+  }
+  EXPECT_NEAR(steps * dt, 1.5 + 2.0, 0.05);
+  // Escaping while the filter is active, whatever the speed.
+  for (int k = 0; k < 500; ++k) ASSERT_TRUE(update_escape(state, true, 0.5, params, dt));
+  // Leaves once the filter has been inactive for 1 s in a row.
+  steps = 0;
+  while (update_escape(state, false, 0.5, params, dt)) ASSERT_LT(++steps, 1000);
+  EXPECT_NEAR(steps * dt, 1.0, 0.02);
+  // after = 0: never.
+  params.after = 0.0;
+  EscapeState off;
+  for (int k = 0; k < 1000; ++k) ASSERT_FALSE(update_escape(off, true, 0.0, params, dt));
+}
+
 }  // namespace
 }  // namespace swarmbox
