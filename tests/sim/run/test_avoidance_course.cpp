@@ -1,8 +1,10 @@
 // Strategy cbf (docs/avoidance.md) on a small course: the Fig. 3 group travels through three
 // convex obstacles on box2d and comes out the other side re-formed, on heading, with no contact
 // with an obstacle or another robot; in a crowd of generated robots nobody touches anybody.
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +49,57 @@ TEST(AvoidanceCourse, Fig3GroupPassesThreeObstaclesWithoutContact) {
   EXPECT_TRUE(result.metrics.converged) << "formation error " << result.metrics.formation_error
                                         << ", heading error " << *result.metrics.heading_error;
   EXPECT_GT(centroid_x, 19.0) << "the group did not get past the field";
+}
+
+/// The shipped fig3-course with one seed (its generated field), run on box2d to the end: the
+/// final centroid's distance along theta_d past the farthest obstacle point, and the metrics.
+struct CourseRun {
+  RunMetrics metrics;
+  double past = 0.0;  ///< m, > 0 = the centroid ended beyond the field
+};
+
+CourseRun run_course(const std::vector<Override>& overrides) {
+  const Scenario scenario =
+      load_scenario_file(SWARMBOX_SCENARIO_DIR "/courses/fig3-course.yaml", overrides);
+  const double theta_d = scenario.controller.parameters.number("theta_d");
+  const Eigen::Vector2d along(std::cos(theta_d), std::sin(theta_d));
+  double reach = -1e9;  // the farthest obstacle point along theta_d
+  for (const Obstacle& o : scenario.obstacles) {
+    if (o.shape == ObstacleShape::circle) reach = std::max(reach, o.center.dot(along) + o.radius);
+    if (o.shape == ObstacleShape::polygon)
+      for (const Eigen::Vector2d& v : o.vertices) reach = std::max(reach, v.dot(along));
+    if (o.shape == ObstacleShape::box) {
+      const Eigen::Vector2d a(std::cos(o.angle), std::sin(o.angle)), b(-a.y(), a.x());
+      for (const double sx : {-0.5, 0.5})
+        for (const double sy : {-0.5, 0.5})
+          reach =
+              std::max(reach, (o.center + sx * o.size.x() * a + sy * o.size.y() * b).dot(along));
+    }
+  }
+  Simulation sim(scenario);
+  while (!sim.done()) sim.step();
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const RobotState& r : sim.states()) centroid += Eigen::Vector2d(r.x, r.y);
+  centroid /= sim.robot_count();
+  CourseRun run;
+  run.past = centroid.dot(along) - reach;
+  run.metrics = sim.finish().metrics;
+  return run;
+}
+
+TEST(AvoidanceCourse, Fig3CourseSeedThatDeadlockedGetsThrough) {
+  // Seed 21 of the shipped fig3-course: without occlusion and escape (the filter alone) the
+  // group stalls in the field in a deadlock of formation attraction against the filter; with
+  // the defaults it comes out past the field, re-formed on heading, without a contact.
+  const CourseRun stalled = run_course(
+      {{"seed", "21"}, {"avoidance.occlusion", "false"}, {"avoidance.escape_after", "0"}});
+  EXPECT_FALSE(stalled.metrics.converged && stalled.past > 0.0) << "no deadlock: no test";
+  const CourseRun through = run_course({{"seed", "21"}});
+  EXPECT_EQ(through.metrics.obstacle_contacts, 0);
+  EXPECT_EQ(through.metrics.robot_contacts, 0);
+  EXPECT_TRUE(through.metrics.converged) << "formation error " << through.metrics.formation_error
+                                         << ", heading error " << *through.metrics.heading_error;
+  EXPECT_GT(through.past, 0.0) << "the centroid ended short of the field's far side";
 }
 
 TEST(AvoidanceCourse, GeneratedCrowdHasNoRobotContacts) {
