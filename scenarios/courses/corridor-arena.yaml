@@ -2,7 +2,8 @@
 # 12 robots on a circle (robots.generate layout circle, ring graph, spacing 2 m, law (11) in its
 # default invariant form, a 7.7 m wide group) travel along theta_d = 0 through a 10 m wide,
 # 20 m long corridor of two walls (boxes) in a 90 m x 24 m arena, and re-form after it.
-# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
+# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf, with
+# occluded edges at rest and the stall escape, docs/avoidance.md).
 # Measured (this build): the default strategy cbf passes (no contact, converged, heading error
 # 1.5e-4 rad); `strategy: paper` (Section V's switch (14)) fails (robot contacts, not converged).
 name: corridor-arena
