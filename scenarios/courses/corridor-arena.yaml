@@ -3,7 +3,7 @@
 # default invariant form, a 7.7 m wide group) travel along theta_d = 0 through a 10 m wide,
 # 20 m long corridor of two walls (boxes) in a 90 m x 24 m arena, and re-form after it.
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf, with
-# occluded edges at rest and the stall escape, docs/avoidance.md).
+# the stall escape, docs/avoidance.md).
 # Measured (this build): the default strategy cbf passes (no contact, converged, heading error
 # 1.5e-4 rad); `strategy: paper` (Section V's switch (14)) fails (robot contacts, not converged).
 name: corridor-arena

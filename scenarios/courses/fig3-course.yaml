@@ -6,8 +6,8 @@
 #   scripts/course-pass.py build/app/swarmbox courses/fig3-course --seeds 100 -j 2
 # counts a pass as no contact, `converged` at the end and the centroid past the field.
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf, with
-# occluded edges at rest and the stall escape, docs/avoidance.md).
-# Measured (this build): default strategy cbf passes 54 of seeds 1-100 and 53 of the held-out
+# the stall escape, docs/avoidance.md).
+# Measured (this build): default strategy cbf passes 55 of seeds 1-100 and 59 of the held-out
 # seeds 1001-1100 (`--set seed=1001`), with 1 and 2 runs with a contact (the filter before
 # occlusion and escape: 32 and 25); `strategy: paper` (Section V's switch (14)) passes 6 and 5
 # (robot contacts in 91 and 93). Without the obstacles (`--set 'obstacles=[]'`) the group passes.

@@ -5,7 +5,7 @@
 # path 8 to 24 m ahead. Each seed is another course:
 #   scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 100 -j 2
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf, with
-# occluded edges at rest and the stall escape, docs/avoidance.md).
+# the stall escape, docs/avoidance.md).
 # Measured (this build): default strategy cbf passes 26 of seeds 1-100 and 25 of seeds 1001-1100,
 # with 0 and 1 runs with robot contacts; `strategy: paper` (Section V's switch (14)) passes 0 and 1
 # (robot contacts in 100 and 99). Without the obstacles the ring passes.

@@ -158,8 +158,8 @@ struct AvoidanceSpec {
   double influence = 1.0;   ///< m of margin within which a blocked command is turned to slide
   /// A neighbour the robot's scan sees something in front of (line of sight blocked) is treated
   /// as at its spacing: that edge neither pulls nor pushes, so the group may split round an
-  /// obstacle and re-form after it.
-  bool occlusion = true;
+  /// obstacle and re-form after it. Off by default: robots in the scan occlude too.
+  bool occlusion = false;
   /// s a robot in avoidance may stay slower than 0.1 m/s before it escapes: it
   /// then drives its law with every edge at rest (the travel term alone) through the filter,
   /// until nothing has been within `influence` for 1 s. 0 = never.

@@ -54,7 +54,7 @@ TEST(AvoidanceCourse, Fig3GroupPassesThreeObstaclesWithoutContact) {
 /// The shipped fig3-course with one seed (its generated field), run on box2d to the end: the
 /// final centroid's distance along theta_d past the farthest obstacle point, and the metrics.
 struct CourseRun {
-  RunMetrics metrics;
+  Metrics metrics;
   double past = 0.0;  ///< m, > 0 = the centroid ended beyond the field
 };
 
@@ -88,13 +88,13 @@ CourseRun run_course(const std::vector<Override>& overrides) {
 }
 
 TEST(AvoidanceCourse, Fig3CourseSeedThatDeadlockedGetsThrough) {
-  // Seed 21 of the shipped fig3-course: without occlusion and escape (the filter alone) the
+  // Seed 9 of the shipped fig3-course: without the stall escape (the filter alone) the
   // group stalls in the field in a deadlock of formation attraction against the filter; with
   // the defaults it comes out past the field, re-formed on heading, without a contact.
   const CourseRun stalled = run_course(
-      {{"seed", "21"}, {"avoidance.occlusion", "false"}, {"avoidance.escape_after", "0"}});
+      {{"seed", "9"}, {"avoidance.occlusion", "false"}, {"avoidance.escape_after", "0"}});
   EXPECT_FALSE(stalled.metrics.converged && stalled.past > 0.0) << "no deadlock: no test";
-  const CourseRun through = run_course({{"seed", "21"}});
+  const CourseRun through = run_course({{"seed", "9"}});
   EXPECT_EQ(through.metrics.obstacle_contacts, 0);
   EXPECT_EQ(through.metrics.robot_contacts, 0);
   EXPECT_TRUE(through.metrics.converged) << "formation error " << through.metrics.formation_error
