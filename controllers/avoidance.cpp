@@ -63,7 +63,11 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
       state.side = std::abs(reference.omega) > 0.05 ? (reference.omega > 0.0 ? 1 : -1) : -1;
     // Boundary following: turn until the hit is abeam (beta = -side pi/2), blended with the
     // law's turn by how deep in the band the robot is; the law may always turn away faster.
-    const double follow = (beta + state.side * std::numbers::pi / 2.0) / params.look_ahead;
+    // Deep in the band the hit is kept a little behind abeam (up to 0.5 rad at the barrier), so
+    // the robot edges away from the surface while it slides: held at the barrier with the hit
+    // abeam, the sampled bound would leave it no forward speed at all (a stall at h = 0).
+    const double tilt = 0.5 * w;
+    const double follow = (beta + state.side * (std::numbers::pi / 2.0 + tilt)) / params.look_ahead;
     const double blend = (1.0 - w) * reference.omega + w * follow;
     out.omega =
         state.side < 0 ? std::min(reference.omega, blend) : std::max(reference.omega, blend);
@@ -75,6 +79,41 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   // command for the period (the barrier bound holds for the command at the period's start).
   if (active) *active = changed || nearest_h < params.influence;
   return changed ? out : reference;
+}
+
+bool occluded(std::span<const double> ranges, std::span<const double> ray_angles, double bearing,
+              double distance, double body, double margin) {
+  const std::size_t beams = std::min(ranges.size(), ray_angles.size());
+  if (beams == 0) return false;
+  // The beam whose direction is nearest the bearing (angles compared on the circle).
+  std::size_t best = 0;
+  double best_gap = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < beams; ++k) {
+    const double gap = std::abs(std::remainder(ray_angles[k] - bearing, 2.0 * std::numbers::pi));
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = k;
+    }
+  }
+  const double r = ranges[best];
+  return std::isfinite(r) && r < distance - body - margin;
+}
+
+bool update_escape(EscapeState& state, bool avoiding, double speed, const EscapeParameters& params,
+                   double dt) {
+  if (params.after <= 0.0) return false;
+  if (!state.escaping) {
+    state.slow = avoiding && std::abs(speed) < params.stall_speed ? state.slow + dt : 0.0;
+    if (state.slow >= params.after) {
+      state.escaping = true;
+      state.slow = 0.0;
+      state.clear = 0.0;
+    }
+  } else {
+    state.clear = avoiding ? 0.0 : state.clear + dt;
+    if (state.clear >= params.leave_after) state.escaping = false;
+  }
+  return state.escaping;
 }
 
 }  // namespace swarmbox
