@@ -10,9 +10,6 @@ void SpatialGrid::lay_cells(const Eigen::Vector2d& lo, const Eigen::Vector2d& ex
   origin_ = lo;
   columns_ = static_cast<int>(extent.x() / cell_) + 1;
   rows_ = static_cast<int>(extent.y() / cell_) + 1;
-  const std::size_t cells = static_cast<std::size_t>(columns_) * rows_;
-  head_.assign(cells, -1);
-  tail_.assign(cells, -1);
   points_.clear();
   next_.clear();
 }
@@ -49,8 +46,29 @@ void SpatialGrid::build(std::span<const Eigen::Vector2d> points, double target_p
     cell *= 1.5;
   lay_cells(lo, extent, cell);
   points_.assign(points.begin(), points.end());
-  next_.reserve(points_.size());
-  for (int i = 0; i < n; ++i) link(i);
+  // Packed cell by cell: count, prefix sums (cell_start_[c] = the end of cell c), then place
+  // the points from the last down, so that each cell's run is in index order and
+  // cell_start_[c] ends at its beginning.
+  packed_ = true;
+  const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
+  cell_start_.assign(cells + 1, 0);
+  cell_of_.resize(points_.size());
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const Eigen::Vector2d& p = points_[i];
+    const int c = row_of(p.y()) * columns_ + column_of(p.x());
+    cell_of_[i] = c;
+    ++cell_start_[static_cast<std::size_t>(c)];
+  }
+  for (std::size_t c = 1; c < cells; ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_start_[cells] = n;
+  packed_index_.resize(points_.size());
+  packed_points_.resize(points_.size());
+  for (int i = n - 1; i >= 0; --i) {
+    const auto slot =
+        static_cast<std::size_t>(--cell_start_[static_cast<std::size_t>(cell_of_[i])]);
+    packed_index_[slot] = i;
+    packed_points_[slot] = points_[static_cast<std::size_t>(i)];
+  }
 }
 
 void SpatialGrid::start(const Eigen::Vector2d& min, const Eigen::Vector2d& max, double cell,
@@ -62,9 +80,14 @@ void SpatialGrid::start(const Eigen::Vector2d& min, const Eigen::Vector2d& max, 
   while ((std::floor(extent.x() / cell) + 1) * (std::floor(extent.y() / cell) + 1) > most)
     cell *= 1.5;
   lay_cells(min, extent, cell);
+  packed_ = false;
+  const std::size_t cells = static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_);
+  head_.assign(cells, -1);
+  tail_.assign(cells, -1);
 }
 
 int SpatialGrid::insert(const Eigen::Vector2d& point) {
+  assert(!packed_);  // (start() first)
   points_.push_back(point);
   const int index = static_cast<int>(points_.size()) - 1;
   link(index);
@@ -94,8 +117,9 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
   constexpr int kMaxK = 64;
   double best_d2[kMaxK];
   int found = 0;
-  auto consider = [&](int j) {
-    const double d2 = (points_[static_cast<std::size_t>(j)] - p).squaredNorm();
+  auto consider = [&](int j, const Eigen::Vector2d& q) {
+    if (j == index) return;
+    const double d2 = (q - p).squaredNorm();
     if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1]))) return;
     int slot = found < k ? found++ : k - 1;
     while (slot > 0 && (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
@@ -111,12 +135,13 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
     for (int y = cy - ring; y <= cy + ring; ++y) {
       if (y < 0 || y >= rows_) continue;
       const bool edge_row = (y == cy - ring || y == cy + ring);
-      for (int x = cx - ring; x <= cx + ring; x += (edge_row || ring == 0) ? 1 : 2 * ring) {
-        if (x < 0 || x >= columns_) continue;
-        for (int j = head_[static_cast<std::size_t>(y) * columns_ + x]; j >= 0;
-             j = next_[static_cast<std::size_t>(j)])
-          if (j != index) consider(j);
+      if (edge_row || ring == 0) {
+        const int x0 = std::max(0, cx - ring), x1 = std::min(columns_ - 1, cx + ring);
+        if (x0 <= x1) for_each_in_row(y, x0, x1, consider);
+        continue;
       }
+      if (cx - ring >= 0) for_each_in_row(y, cx - ring, cx - ring, consider);
+      if (cx + ring < columns_) for_each_in_row(y, cx + ring, cx + ring, consider);
     }
     // Every point outside rings 0..ring lies beyond one of the sides of the square they cover
     // that still has cells outside it (at least ring * cell away from p, often more).
@@ -145,28 +170,27 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out, std::span<const i
   double best_d2[kMaxK];
   int found = 0;
   const double limit2 = reach * reach;
-  const int x0 = column_of(p.x() - reach), x1 = column_of(p.x() + reach);
+  const auto consider = [&](int j, const Eigen::Vector2d& q) {
+    if (j == index) return;
+    const double d2 = (q - p).squaredNorm();
+    if (d2 > limit2) return;
+    // Best-k list sorted by (distance^2, index), as nearest() keeps it.
+    if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1]))) return;
+    int slot = found < k ? found++ : k - 1;
+    while (slot > 0 && (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
+      best_d2[slot] = best_d2[slot - 1];
+      out[slot] = out[slot - 1];
+      --slot;
+    }
+    best_d2[slot] = d2;
+    out[slot] = j;
+  };
+  // Each row of cells only as wide as the disc of radius `reach` is there.
   const int y0 = row_of(p.y() - reach), y1 = row_of(p.y() + reach);
-  for (int cy = y0; cy <= y1; ++cy)
-    for (int cx = x0; cx <= x1; ++cx)
-      for (int j = head_[static_cast<std::size_t>(cy) * columns_ + cx]; j >= 0;
-           j = next_[static_cast<std::size_t>(j)]) {
-        if (j == index) continue;
-        const double d2 = (points_[static_cast<std::size_t>(j)] - p).squaredNorm();
-        if (d2 > limit2) continue;
-        // Best-k list sorted by (distance^2, index), as nearest() keeps it.
-        if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1])))
-          continue;
-        int slot = found < k ? found++ : k - 1;
-        while (slot > 0 &&
-               (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
-          best_d2[slot] = best_d2[slot - 1];
-          out[slot] = out[slot - 1];
-          --slot;
-        }
-        best_d2[slot] = d2;
-        out[slot] = j;
-      }
+  for (int cy = y0; cy <= y1; ++cy) {
+    const double half = row_half_width(p, limit2, cy);
+    for_each_in_row(cy, column_of(p.x() - half), column_of(p.x() + half), consider);
+  }
   if (found < k) return nearest(index, k, out);  // (cannot happen: the hint's points are near)
   return found;
 }

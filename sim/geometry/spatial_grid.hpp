@@ -2,6 +2,8 @@
 // - build(points): all at once, O(n), the cell size following the point density; the robots'
 //   positions every step (k_nearest and disk graphs, separation metrics, the ray sensor's
 //   robots) and the start poses (start-overlap check). No allocation once capacity is warm.
+//   The points are then also kept packed cell by cell (a counting sort), so that a query reads
+//   each row of cells as one contiguous run instead of chasing a linked list through memory.
 // - start(min, max, cell) then insert(p) one point at a time: robots.generate's rejection
 //   sampling asks whether a candidate is clear of the robots placed so far.
 // Points are kept in insertion order (index i = the i-th point); within a cell they are visited
@@ -67,11 +69,14 @@ class SpatialGrid {
     const double radius2 = radius * radius;
     const int x0 = column_of(p.x() - radius), x1 = column_of(p.x() + radius);
     const int y0 = row_of(p.y() - radius), y1 = row_of(p.y() + radius);
-    for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx)
-        for (int j = head_[static_cast<std::size_t>(cy) * columns_ + cx]; j >= 0;
-             j = next_[static_cast<std::size_t>(j)])
-          if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= radius2) visit(j);
+    const double slack2 = radius2 * (1.0 + 1e-9) + 1e-300;
+    for (int cy = y0; cy <= y1; ++cy) {
+      const double half = row_half_width(p, slack2, cy);
+      for_each_in_row(cy, std::max(x0, column_of(p.x() - half)),
+                      std::min(x1, column_of(p.x() + half)), [&](int j, const Eigen::Vector2d& q) {
+                        if ((q - p).squaredNorm() <= radius2) visit(j);
+                      });
+    }
   }
 
  private:
@@ -84,8 +89,38 @@ class SpatialGrid {
   /// A lower bound on the distance from p (in cell cx, cy) to every point outside the cells
   /// of rings 0..ring around that cell.
   double unexplored_distance(const Eigen::Vector2d& p, int cx, int cy, int ring) const;
+  /// How far along x from p a point of row cy can lie and still be within sqrt(limit2) of p:
+  /// the row's points are at least its distance dy from p along y (shrunk a little against
+  /// rounding; the border rows also hold points beyond the grid, so there dy = 0).
+  double row_half_width(const Eigen::Vector2d& p, double limit2, int cy) const {
+    double dy = 0.0;
+    if (cy > 0 && cy < rows_ - 1) {
+      const double low = origin_.y() + cy * cell_;
+      dy = std::max({0.0, low - p.y(), p.y() - (low + cell_)});
+      dy = std::max(0.0, dy - 1e-9 * cell_);
+    }
+    return std::sqrt(std::max(0.0, limit2 - dy * dy));
+  }
   void lay_cells(const Eigen::Vector2d& lo, const Eigen::Vector2d& extent, double cell);
   void link(int index);
+
+  /// Calls visit(j, point j) for every point of the cells x0..x1 of row cy, cell by cell and
+  /// within a cell in index order (packed: one contiguous run; else the linked lists).
+  template <class Visit>
+  void for_each_in_row(int cy, int x0, int x1, Visit&& visit) const {
+    const std::size_t row = static_cast<std::size_t>(cy) * static_cast<std::size_t>(columns_);
+    if (packed_) {
+      const int end = cell_start_[row + static_cast<std::size_t>(x1) + 1];
+      for (int s = cell_start_[row + static_cast<std::size_t>(x0)]; s < end; ++s)
+        visit(packed_index_[static_cast<std::size_t>(s)],
+              packed_points_[static_cast<std::size_t>(s)]);
+      return;
+    }
+    for (int cx = x0; cx <= x1; ++cx)
+      for (int j = head_[row + static_cast<std::size_t>(cx)]; j >= 0;
+           j = next_[static_cast<std::size_t>(j)])
+        visit(j, points_[static_cast<std::size_t>(j)]);
+  }
 
   std::vector<Eigen::Vector2d> points_;
   Eigen::Vector2d origin_{0.0, 0.0};
@@ -95,6 +130,12 @@ class SpatialGrid {
   std::vector<int> head_;  // per cell: its first point, -1 when empty
   std::vector<int> tail_;  // per cell: its last point
   std::vector<int> next_;  // per point: the next point of its cell, -1 after the last
+  // build()'s packed layout: cell c holds packed_*[cell_start_[c] .. cell_start_[c + 1]).
+  bool packed_ = false;
+  std::vector<int> cell_start_;                 // per cell, and one past the last
+  std::vector<int> packed_index_;               // the points' indices, cell by cell
+  std::vector<Eigen::Vector2d> packed_points_;  // and their positions
+  std::vector<int> cell_of_;                    // per point: its cell (build's scratch)
 };
 
 }  // namespace swarmbox

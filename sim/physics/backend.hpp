@@ -13,6 +13,8 @@
 
 namespace swarmbox {
 
+class WorkerPool;
+
 /// A robot's state as the step loop and controllers see it (doubles, world frame).
 struct RobotState {
   double x = 0.0;      ///< m
@@ -69,11 +71,16 @@ class Backend {
   /// whose act is not a separate pass (kinematic: the command is the derivative it integrates)
   /// leaves it at 0.
   void set_profiling(bool on) { profiling_ = on; }
+  /// Splits advance()'s per-robot passes over `pool` (box2d: traction, grip, reading the states
+  /// back; nullptr = the calling thread alone). Each robot's result is its own, so the states
+  /// never depend on the pool. The pool must outlive the backend's advances.
+  void use_pool(WorkerPool* pool) { pool_ = pool; }
   double act_seconds() const { return act_seconds_; }
   double act_cpu_seconds() const { return act_cpu_seconds_; }  ///< of the whole process
 
  protected:
   bool profiling_ = false;
+  WorkerPool* pool_ = nullptr;
   double act_seconds_ = 0.0;
   double act_cpu_seconds_ = 0.0;
 };

@@ -115,6 +115,7 @@ class Simulation::Loop {
     if (record_edges_) recording_.edge_offsets.push_back(0);
     graph_.use_pool(&pool_);
     control_.use_pool(&pool_);
+    backend_->use_pool(&pool_);
     if (profile) {
       profile_.emplace();
       backend_->set_profiling(true);

@@ -47,9 +47,6 @@ struct RaySensor::Impl {
   std::vector<ConvexPiece> pieces;
   PieceGrid grid;
   std::vector<Vector2d> directions;      ///< body-frame beam directions
-  bool full_circle = true;               ///< beams all round (else first_beam .. -first_beam)
-  double first_beam = 0.0;               ///< angle of beam 0 from the heading, rad
-  double beam_spacing = 1.0;             ///< angle between neighbouring beams, rad
   std::unique_ptr<WorkerPool> own_pool;  ///< set_thread_count's pool
   WorkerPool* pool = nullptr;            ///< the pool scans are split over (none: one thread)
 
@@ -75,43 +72,27 @@ struct RaySensor::Impl {
     robot_grid.build(robot_centres);
   }
 
-  /// Calls visit(k) for every beam k that could meet a circle of radius `bound` around
-  /// `center`, seen from p with heading theta (a few beams more at the sector edges is fine).
+  /// Calls visit(k) for every beam k (world direction beams[k], unit) that could meet a circle
+  /// of radius `bound` around `center`, seen from p (a few beams more at the sector's edges is
+  /// fine: each is then tried exactly). A beam meets the circle only if its angle to the centre
+  /// is at most asin(bound / distance), i.e. beam . (center - p) >= sqrt(distance^2 - bound^2):
+  /// one dot product a beam instead of atan2, asin and remainder for the sector's edges. The
+  /// slack (1e-7 rad of angle, as the angular sector had) keeps every beam it kept.
   template <typename Visit>
-  void for_each_beam_near(const Vector2d& p, double theta, const Vector2d& center, double bound,
-                          Visit&& visit) const {
-    const int rays = static_cast<int>(directions.size());
+  static void for_each_beam_near(std::span<const Vector2d> beams, const Vector2d& p,
+                                 const Vector2d& center, double bound, Visit&& visit) {
     const Vector2d to_center = center - p;
-    const double distance = to_center.norm();
+    const double distance2 = to_center.squaredNorm();
+    const std::size_t rays = beams.size();
+    const double distance = std::sqrt(distance2);
     if (distance <= bound * (1.0 + 1e-9) || rays == 1) {
-      for (int k = 0; k < rays; ++k) visit(static_cast<std::size_t>(k));
+      for (std::size_t k = 0; k < rays; ++k) visit(k);
       return;
     }
     constexpr double kMargin = 1e-7;  // rad: beams on the sector edge are always tried
-    const double half_width = std::asin(bound / distance) + kMargin;
-    // Bearing of the centre from the heading, in (-pi, pi].
-    const double bearing =
-        std::remainder(std::atan2(to_center.y(), to_center.x()) - theta, 2.0 * std::numbers::pi);
-    if (full_circle) {
-      const int first = static_cast<int>(std::ceil((bearing - half_width) / beam_spacing));
-      const int last = static_cast<int>(std::floor((bearing + half_width) / beam_spacing));
-      if (last - first + 1 >= rays) {
-        for (int k = 0; k < rays; ++k) visit(static_cast<std::size_t>(k));
-        return;
-      }
-      for (int k = first; k <= last; ++k)
-        visit(static_cast<std::size_t>(((k % rays) + rays) % rays));
-      return;
-    }
-    // A limited field of view: beams at first_beam + k * beam_spacing, k = 0..rays-1, all
-    // inside (-pi, pi); the sector may wrap around +-pi, so try it shifted by one turn too.
-    for (const double shift : {-2.0 * std::numbers::pi, 0.0, 2.0 * std::numbers::pi}) {
-      const double low = bearing + shift - half_width - first_beam;
-      const double high = bearing + shift + half_width - first_beam;
-      const int first = std::max(0, static_cast<int>(std::ceil(low / beam_spacing)));
-      const int last = std::min(rays - 1, static_cast<int>(std::floor(high / beam_spacing)));
-      for (int k = first; k <= last; ++k) visit(static_cast<std::size_t>(k));
-    }
+    const double least = std::sqrt(std::max(0.0, distance2 - bound * bound)) - kMargin * distance;
+    for (std::size_t k = 0; k < rays; ++k)
+      if (beams[k].dot(to_center) >= least) visit(k);
   }
 
   /// Scans robots [first, last) with the scratch space `space`.
@@ -171,7 +152,7 @@ struct RaySensor::Impl {
         // Each shape is tried only by the beams inside the angular sector of its bounding
         // circle; the nearest entry of each beam is then the same as trying every shape.
         auto cast = [&](const Vector2d& center, double bound, auto&& entry) {
-          for_each_beam_near(p, robot.theta, center, bound, [&](std::size_t k) {
+          for_each_beam_near(world_directions, p, center, bound, [&](std::size_t k) {
             if (const auto t = entry(world_directions[k], nearest[k])) {
               nearest[k] = *t;
               hit[k] = 1;
@@ -229,10 +210,6 @@ RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
   // Cells two ranges wide: a robot's query box touches at most 2 x 2 cells.
   impl.grid = PieceGrid(impl.pieces, std::max(2.0 * scenario.sensor.range, 0.5));
   const int rays = std::max(0, scenario.sensor.rays);
-  impl.full_circle = scenario.sensor.fov >= 2.0 * std::numbers::pi - 1e-12;
-  impl.first_beam = rays > 0 ? ray_angle(scenario.sensor, 0) : 0.0;
-  impl.beam_spacing = impl.full_circle ? 2.0 * std::numbers::pi / std::max(1, rays)
-                                       : scenario.sensor.fov / std::max(1, rays - 1);
   for (int k = 0; k < rays; ++k) {
     const double angle = ray_angle(scenario.sensor, k);
     impl.directions.emplace_back(std::cos(angle), std::sin(angle));

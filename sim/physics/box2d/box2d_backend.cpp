@@ -7,6 +7,7 @@
 #include <ctime>
 #include <numbers>
 
+#include "sim/base/worker_pool.hpp"
 #include "sim/physics/box2d/box2d_convert.hpp"
 
 namespace swarmbox {
@@ -45,13 +46,13 @@ void Box2dBackend::advance(double dt, std::span<const UnicycleCommand> commands,
     for (int s = 0; s < n; ++s) {
       const Clock::time_point start = Clock::now();
       const double cpu_start = cpu();
-      drive_.apply_traction(bodies, commands, h);
+      drive_.apply_traction(bodies, commands, h, pool_);
       const Clock::time_point traction = Clock::now();
       const double cpu_traction = cpu();
       world_.step(h);
       const Clock::time_point stepped = Clock::now();
       const double cpu_stepped = cpu();
-      drive_.apply_grip(bodies, h);
+      drive_.apply_grip(bodies, h, pool_);
       act_seconds_ += std::chrono::duration<double>(traction - start).count() +
                       std::chrono::duration<double>(Clock::now() - stepped).count();
       act_cpu_seconds_ += (cpu_traction - cpu_start) + (cpu() - cpu_stepped);
@@ -60,15 +61,25 @@ void Box2dBackend::advance(double dt, std::span<const UnicycleCommand> commands,
     return;
   }
   for (int s = 0; s < n; ++s) {
-    drive_.apply_traction(bodies, commands, h);  // act
-    world_.step(h);                              // physics
-    drive_.apply_grip(bodies, h);                // the wheels' sideways grip
+    drive_.apply_traction(bodies, commands, h, pool_);  // act
+    world_.step(h);                                     // physics
+    drive_.apply_grip(bodies, h, pool_);                // the wheels' sideways grip
   }
   refresh_states();
 }
 
 void Box2dBackend::refresh_states() {
-  for (std::size_t i = 0; i < states_.size(); ++i) {
+  if (pool_) {  // (each robot's state is its own)
+    pool_->for_blocks(states_.size(), 512, [&](std::size_t, std::size_t first, std::size_t last) {
+      refresh_states(first, last);
+    });
+    return;
+  }
+  refresh_states(0, states_.size());
+}
+
+void Box2dBackend::refresh_states(std::size_t first, std::size_t last) {
+  for (std::size_t i = first; i < last; ++i) {
     const b2Body& body = *world_.robot(static_cast<int>(i));
     RobotState& state = states_[i];
     const Eigen::Vector2d position = to_eigen(body.GetPosition());

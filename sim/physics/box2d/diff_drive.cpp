@@ -75,8 +75,14 @@ Frame frame_of(const b2Body& body) {
 
 }  // namespace
 
+namespace {
+/// Fewer bodies than this per thread are driven on the calling thread alone.
+constexpr std::size_t kMinBodiesPerThread = 512;
+}  // namespace
+
 void DiffDrive::apply_traction(std::span<b2Body* const> bodies,
-                               std::span<const UnicycleCommand> commands, double h) {
+                               std::span<const UnicycleCommand> commands, double h,
+                               WorkerPool* pool) {
   assert(bodies.size() == commands.size());
   // The team's factor (saturation: group): the smallest robot's own, max_wheel_speed / its
   // fastest wheel (with one model, group_scale of the whole team: the same number).
@@ -90,68 +96,89 @@ void DiffDrive::apply_traction(std::span<b2Body* const> bodies,
                        group_scale(commands.subspan(i, 1), m.max_wheel_speed, 0.5 * m.wheel_base));
     }
   }
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    b2Body& body = *bodies[i];
-    const RobotModel& model = models_[static_cast<std::size_t>(model_of_[i])];
-    const double half = 0.5 * model.wheel_base;
-    const double cap = model.max_wheel_force;
-    const WheelSpeeds target = group_
-                                   ? WheelSpeeds{scale * (commands[i].u - commands[i].omega * half),
-                                                 scale * (commands[i].u + commands[i].omega * half)}
-                                   : wheel_speeds(commands[i], model);
-    // A resting robot told to rest stays asleep (Box2D skips sleeping bodies).
-    if (!body.IsAwake() && target.left == 0.0 && target.right == 0.0) continue;
-    const Frame f = frame_of(body);
-    // The wheels sit at +-b/2 along the left normal, so their forward speeds are u -+ omega b/2.
-    const double u = f.velocity.dot(f.heading);
-    const double left_speed = u - f.omega * half;
-    const double right_speed = u + f.omega * half;
-    // Forces (F_L, F_R) with (F_L + F_R) h / m = change of u and (F_R - F_L) (b/2) h / I =
-    // change of omega bring both wheels to their targets in one substep.
-    const double mass = static_cast<double>(body.GetMass());
-    const double inertia = static_cast<double>(body.GetInertia()) -
-                           mass * static_cast<double>(body.GetLocalCenter().LengthSquared());
-    const double du = 0.5 * ((target.left - left_speed) + (target.right - right_speed));
-    const double domega =
-        ((target.right - right_speed) - (target.left - left_speed)) / model.wheel_base;
-    const double sum = mass * du / h;
-    const double difference = inertia * domega / (half * h);
-    const double left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
-    const double right_force = std::clamp(0.5 * (sum + difference), -cap, cap);
-    // Both wheel forces as one force at the centre of mass plus their torque about it.
-    const Eigen::Vector2d total = (left_force + right_force) * f.heading;
-    const double torque = (right_force - left_force) * half + cross(f.offset, total);
-    body.ApplyForceToCenter(to_b2(total), true);
-    body.ApplyTorque(static_cast<float>(torque), true);
-  }
+  const auto drive = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) drive_one(i, *bodies[i], commands[i], scale, h);
+  };
+  if (pool)
+    pool->for_blocks(bodies.size(), kMinBodiesPerThread, drive);
+  else
+    drive(0, 0, bodies.size());
 }
 
-void DiffDrive::apply_grip(std::span<b2Body* const> bodies, double h) {
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    b2Body& body = *bodies[i];
-    if (!body.IsAwake()) continue;
-    const Frame f = frame_of(body);
-    const RobotModel& model = models_[static_cast<std::size_t>(model_of_[i])];
-    const double share = 0.5 * static_cast<double>(body.GetMass());    // each wheel's load share
-    const double cap = model.lateral_friction * share * kGravity * h;  // N s per wheel
-    // The wheels are offset along the normal, so rotation moves them only forward: both see
-    // the origin's sideways speed, and each cancels its share of it.
-    const double sideways = f.velocity.dot(f.left);
-    const double wanted = -share * sideways;
-    const bool saturated = std::abs(wanted) > cap;
-    const double impulse = 2.0 * std::clamp(wanted, -cap, cap);
-    for (int wheel = 0; wheel < 2; ++wheel) {
-      std::uint8_t& skidding = skidding_[2 * i + static_cast<std::size_t>(wheel)];
-      if (saturated && !skidding) ++skid_events_;
-      skidding = saturated;
+void DiffDrive::drive_one(std::size_t i, b2Body& body, const UnicycleCommand& command, double scale,
+                          double h) const {
+  const RobotModel& model = models_[static_cast<std::size_t>(model_of_[i])];
+  const double half = 0.5 * model.wheel_base;
+  const double cap = model.max_wheel_force;
+  const WheelSpeeds target = group_ ? WheelSpeeds{scale * (command.u - command.omega * half),
+                                                  scale * (command.u + command.omega * half)}
+                                    : wheel_speeds(command, model);
+  // A resting robot told to rest stays asleep (Box2D skips sleeping bodies).
+  if (!body.IsAwake() && target.left == 0.0 && target.right == 0.0) return;
+  const Frame f = frame_of(body);
+  // The wheels sit at +-b/2 along the left normal, so their forward speeds are u -+ omega b/2.
+  const double u = f.velocity.dot(f.heading);
+  const double left_speed = u - f.omega * half;
+  const double right_speed = u + f.omega * half;
+  // Forces (F_L, F_R) with (F_L + F_R) h / m = change of u and (F_R - F_L) (b/2) h / I =
+  // change of omega bring both wheels to their targets in one substep.
+  const double mass = static_cast<double>(body.GetMass());
+  const double inertia = static_cast<double>(body.GetInertia()) -
+                         mass * static_cast<double>(body.GetLocalCenter().LengthSquared());
+  const double du = 0.5 * ((target.left - left_speed) + (target.right - right_speed));
+  const double domega =
+      ((target.right - right_speed) - (target.left - left_speed)) / model.wheel_base;
+  const double sum = mass * du / h;
+  const double difference = inertia * domega / (half * h);
+  const double left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
+  const double right_force = std::clamp(0.5 * (sum + difference), -cap, cap);
+  // Both wheel forces as one force at the centre of mass plus their torque about it.
+  const Eigen::Vector2d total = (left_force + right_force) * f.heading;
+  const double torque = (right_force - left_force) * half + cross(f.offset, total);
+  body.ApplyForceToCenter(to_b2(total), true);
+  body.ApplyTorque(static_cast<float>(torque), true);
+}
+
+void DiffDrive::apply_grip(std::span<b2Body* const> bodies, double h, WorkerPool* pool) {
+  const std::size_t blocks = pool ? pool->blocks(bodies.size(), kMinBodiesPerThread) : 1;
+  if (tallies_.size() < blocks) tallies_.resize(blocks);  // (once: at most the pool's size)
+  const auto grip = [&](std::size_t block, std::size_t first, std::size_t last) {
+    BlockTally& tally = tallies_[block];
+    tally = {};
+    for (std::size_t i = first; i < last; ++i) {
+      b2Body& body = *bodies[i];
+      if (!body.IsAwake()) continue;
+      const Frame f = frame_of(body);
+      const RobotModel& model = models_[static_cast<std::size_t>(model_of_[i])];
+      const double share = 0.5 * static_cast<double>(body.GetMass());    // each wheel's load
+      const double cap = model.lateral_friction * share * kGravity * h;  // N s per wheel
+      // The wheels are offset along the normal, so rotation moves them only forward: both see
+      // the origin's sideways speed, and each cancels its share of it.
+      const double sideways = f.velocity.dot(f.left);
+      const double wanted = -share * sideways;
+      const bool saturated = std::abs(wanted) > cap;
+      const double impulse = 2.0 * std::clamp(wanted, -cap, cap);
+      for (int wheel = 0; wheel < 2; ++wheel) {
+        std::uint8_t& skidding = skidding_[2 * i + static_cast<std::size_t>(wheel)];
+        if (saturated && !skidding) ++tally.skid_events;
+        skidding = saturated;
+      }
+      if (impulse != 0.0) {
+        body.ApplyLinearImpulseToCenter(to_b2(impulse * f.left), false);
+        if (f.offset.squaredNorm() > 0.0)
+          body.ApplyAngularImpulse(static_cast<float>(cross(f.offset, impulse * f.left)), false);
+      }
+      const double slip = std::abs(sideways + impulse / (2.0 * share));
+      tally.max_slip = std::max(tally.max_slip, slip);
     }
-    if (impulse != 0.0) {
-      body.ApplyLinearImpulseToCenter(to_b2(impulse * f.left), false);
-      if (f.offset.squaredNorm() > 0.0)
-        body.ApplyAngularImpulse(static_cast<float>(cross(f.offset, impulse * f.left)), false);
-    }
-    const double slip = std::abs(sideways + impulse / (2.0 * share));
-    max_slip_ = std::max(max_slip_, slip);
+  };
+  if (blocks > 1)
+    pool->for_blocks(bodies.size(), kMinBodiesPerThread, grip);
+  else
+    grip(0, 0, bodies.size());
+  for (std::size_t b = 0; b < blocks; ++b) {
+    skid_events_ += tallies_[b].skid_events;
+    max_slip_ = std::max(max_slip_, tallies_[b].max_slip);
   }
 }
 

@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "sim/base/worker_pool.hpp"
 #include "sim/physics/backend.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -44,17 +45,23 @@ class DiffDrive {
   /// Every robot's wheels are those of its own model (scenario.robot_model).
   explicit DiffDrive(const Scenario& scenario);
 
-  /// Stage 1 of a substep: traction forces toward the commanded wheel speeds.
+  /// Stage 1 of a substep: traction forces toward the commanded wheel speeds. With a `pool`
+  /// the bodies are split over its threads (each touches only its own body: the same forces).
   void apply_traction(std::span<b2Body* const> bodies, std::span<const UnicycleCommand> commands,
-                      double h);
-  /// Stage 2 of a substep, after the world step: lateral grip impulses (and skid counting).
-  void apply_grip(std::span<b2Body* const> bodies, double h);
+                      double h, WorkerPool* pool = nullptr);
+  /// Stage 2 of a substep, after the world step: lateral grip impulses (and skid counting; per
+  /// block, then added up in block order: the same counts for any split).
+  void apply_grip(std::span<b2Body* const> bodies, double h, WorkerPool* pool = nullptr);
 
   std::int64_t skid_events() const { return skid_events_; }
   /// Largest sideways speed left at a body centre after grip, m/s.
   double max_slip() const { return max_slip_; }
 
  private:
+  /// Robot i's traction (the team's factor `scale` under saturation: group).
+  void drive_one(std::size_t i, b2Body& body, const UnicycleCommand& command, double scale,
+                 double h) const;
+
   /// One model per group (one without groups) and each robot's index into it.
   std::vector<RobotModel> models_;
   std::vector<int> model_of_;
@@ -64,6 +71,11 @@ class DiffDrive {
   std::vector<std::uint8_t> skidding_;  ///< per wheel (2 per robot): grip saturated last substep
   std::int64_t skid_events_ = 0;
   double max_slip_ = 0.0;
+  struct BlockTally {  ///< one block's share of a grip pass
+    std::int64_t skid_events = 0;
+    double max_slip = 0.0;
+  };
+  std::vector<BlockTally> tallies_;  ///< per pool block (sized once)
 };
 
 }  // namespace swarmbox

@@ -177,7 +177,8 @@ TEST(Fig7Crowd, ResultsDoNotDependOnTheSensorThreadCount) {
   EXPECT_EQ(trajectory_csv(one), trajectory_csv(two));
 }
 
-// The graph search and the law's evaluation split over the threads above 1,024 robots (512 a
+// The graph search, the law's evaluation and box2d's wheels (traction, grip with its skid count
+// and largest slip, the states read back) split over the threads above 1,024 robots (512 a
 // thread): a k-nearest formation of 1,200 robots among fig7's obstacles, with avoidance, on both
 // backends (kinematic above kinematic.adaptive_up_to too), gives the same bytes on 1, 2 and 3.
 TEST(Crowd1200, ResultsDoNotDependOnTheThreadCount) {
@@ -198,8 +199,12 @@ TEST(Crowd1200, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_GT(one.metrics.time_in_avoidance, 0.0) << physics;
     for (int threads : {2, 3}) {
       crowd.threads = threads;
-      EXPECT_EQ(trajectory_csv(one), trajectory_csv(run_scenario(crowd)))
+      const RunResult other = run_scenario(crowd);
+      EXPECT_EQ(trajectory_csv(one), trajectory_csv(other))
           << physics << " on " << threads << " threads";
+      EXPECT_EQ(one.metrics.skid_events, other.metrics.skid_events) << physics;
+      EXPECT_EQ(one.metrics.max_slip, other.metrics.max_slip) << physics;
+      EXPECT_EQ(one.metrics.robot_contacts, other.metrics.robot_contacts) << physics;
     }
   }
 }
