@@ -103,31 +103,63 @@ CommunicationGraph::CommunicationGraph(const Scenario& scenario)
 void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
   if (!time_varying()) return;
   const int n = robot_count_;
-  grid_.build(positions);
   if (kind_ == GraphKind::k_nearest) {
-    // Robots move little in a step: each row's k nearest of the last update bound the search
-    // (SpatialGrid::nearest with a hint gives the same rows as a search from scratch).
-    const bool hinted = rows_filled_;
+    // Robots move little in a step, so the grid is searched only every few steps: each robot
+    // then lists every robot within its k-th distance + 4 skin, and while no robot has moved
+    // more than `skin` since, its k nearest (ties included) are all in its list -- the list's
+    // k-th best is at most 2 skin farther than at the rebuild, and a robot that near now was at
+    // most 2 skin farther then. So each row is the one a search from scratch gives.
+    bool reuse = candidates_ready_;
+    if (reuse) {
+      const double limit2 = skin_ * skin_;
+      for (int i = 0; i < n && reuse; ++i)
+        reuse = (positions[i] - anchor_[static_cast<std::size_t>(i)]).squaredNorm() <= limit2;
+    }
+    if (!reuse) {
+      rebuild_candidates(positions);
+      return;
+    }
+    if (any_overflow_) grid_.build(positions);
     const auto rows = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
       int hint[kMaxNearest];
+      double best_d2[kMaxNearest];
       for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
         int* row = targets_.data() + offsets_[i];
-        const std::span<int> out(row, static_cast<std::size_t>(k_));
-        if (!hinted) {
-          grid_.nearest(i, k_, out);
+        const int count = candidate_count_[static_cast<std::size_t>(i)];
+        if (count < 0) {
+          std::copy(row, row + k_, hint);
+          grid_.nearest(i, k_, {row, static_cast<std::size_t>(k_)},
+                        {hint, static_cast<std::size_t>(k_)});
           continue;
         }
-        std::copy(row, row + k_, hint);
-        grid_.nearest(i, k_, out, {hint, static_cast<std::size_t>(k_)});
+        // The k best of the list by (distance^2, index), as SpatialGrid::nearest ranks them.
+        const Eigen::Vector2d& p = positions[i];
+        const int* list = candidates_.data() + static_cast<std::size_t>(i) * slots_;
+        int found = 0;
+        for (int c = 0; c < count; ++c) {
+          const int j = list[c];
+          const double d2 = (positions[j] - p).squaredNorm();
+          if (found == k_ && (d2 > best_d2[k_ - 1] || (d2 == best_d2[k_ - 1] && j > row[k_ - 1])))
+            continue;
+          int slot = found < k_ ? found++ : k_ - 1;
+          while (slot > 0 &&
+                 (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && row[slot - 1] > j))) {
+            best_d2[slot] = best_d2[slot - 1];
+            row[slot] = row[slot - 1];
+            --slot;
+          }
+          best_d2[slot] = d2;
+          row[slot] = j;
+        }
       }
     };
     if (pool_)
       pool_->for_blocks(static_cast<std::size_t>(n), kMinRowsPerThread, rows);
     else
       rows(0, 0, static_cast<std::size_t>(n));
-    rows_filled_ = true;
     return;
   }
+  grid_.build(positions);
   targets_.clear();
   offsets_[0] = 0;
   for (int i = 0; i < n; ++i) {
@@ -138,6 +170,67 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
   }
   edge_c_.assign(targets_.size(), default_c_);
   edge_spacing_.assign(targets_.size(), default_spacing_);
+}
+
+void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> positions) {
+  const int n = robot_count_;
+  grid_.build(positions);
+  // 1. The rows, from the grid (each row's k nearest of the last update bound the search:
+  // SpatialGrid::nearest with a hint gives the same rows as a search from scratch).
+  const bool hinted = rows_filled_;
+  kth_distance_.resize(static_cast<std::size_t>(n));
+  const auto rows = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
+    int hint[kMaxNearest];
+    for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
+      int* row = targets_.data() + offsets_[i];
+      const std::span<int> out(row, static_cast<std::size_t>(k_));
+      if (hinted) {
+        std::copy(row, row + k_, hint);
+        grid_.nearest(i, k_, out, {hint, static_cast<std::size_t>(k_)});
+      } else {
+        grid_.nearest(i, k_, out);
+      }
+      kth_distance_[static_cast<std::size_t>(i)] =
+          k_ > 0 ? (positions[row[k_ - 1]] - positions[i]).norm() : 0.0;
+    }
+  };
+  if (pool_)
+    pool_->for_blocks(static_cast<std::size_t>(n), kMinRowsPerThread, rows);
+  else
+    rows(0, 0, static_cast<std::size_t>(n));
+  rows_filled_ = true;
+  // 2. The candidate lists: the skin a tenth of the mean k-th distance (summed in robot order),
+  // room for 4 k + 8 robots a list.
+  double sum = 0.0;
+  for (const double d : kth_distance_) sum += d;
+  skin_ = n > 0 ? 0.1 * sum / n : 0.0;
+  candidates_ready_ = k_ > 0 && skin_ > 0.0 && std::isfinite(skin_);
+  if (!candidates_ready_) return;
+  slots_ = 4 * static_cast<std::size_t>(k_) + 8;
+  candidates_.resize(static_cast<std::size_t>(n) * slots_);
+  candidate_count_.resize(static_cast<std::size_t>(n));
+  anchor_.assign(positions.begin(), positions.end());
+  const auto lists = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
+    for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
+      // (slack: rounding in the distance tests can drop no robot the bound keeps)
+      const double reach =
+          (kth_distance_[static_cast<std::size_t>(i)] + 4.0 * skin_) * (1.0 + 1e-9) + 1e-12;
+      int* list = candidates_.data() + static_cast<std::size_t>(i) * slots_;
+      std::size_t count = 0;
+      grid_.for_each_within(i, reach, [&](int j) {
+        if (count < slots_) list[count] = j;
+        ++count;
+      });
+      candidate_count_[static_cast<std::size_t>(i)] =
+          count <= slots_ ? static_cast<int>(count) : -1;
+    }
+  };
+  if (pool_)
+    pool_->for_blocks(static_cast<std::size_t>(n), kMinRowsPerThread, lists);
+  else
+    lists(0, 0, static_cast<std::size_t>(n));
+  any_overflow_ = std::any_of(candidate_count_.begin(), candidate_count_.end(),
+                              [](int count) { return count < 0; });
 }
 
 namespace {

@@ -49,6 +49,9 @@ class CommunicationGraph {
 
  private:
   void finish_rows();
+  /// k_nearest: every row from the grid (hinted by the rows before), then each robot's
+  /// candidate list for the steps to come (see update()).
+  void rebuild_candidates(std::span<const Eigen::Vector2d> positions);
 
   GraphKind kind_;
   int robot_count_ = 0;
@@ -65,6 +68,17 @@ class CommunicationGraph {
   std::vector<int> scratch_;
   WorkerPool* pool_ = nullptr;
   bool rows_filled_ = false;  // k_nearest: targets_ holds the rows of an earlier update
+  // k_nearest candidate lists (update()): robot i's are candidates_[i * slots_ ...], count
+  // candidate_count_[i] (-1: more than slots_, so it searches the grid), all robots within
+  // its k-th distance + 4 skin_ at anchor_, the positions when they were made.
+  std::vector<Eigen::Vector2d> anchor_;
+  std::vector<int> candidates_;
+  std::vector<int> candidate_count_;
+  std::vector<double> kth_distance_;  // per robot, at the last rebuild
+  std::size_t slots_ = 0;
+  double skin_ = 0.0;
+  bool candidates_ready_ = false;
+  bool any_overflow_ = false;
 };
 
 /// Assumption 1 of the paper, as `check` reports it.

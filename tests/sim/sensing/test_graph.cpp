@@ -1,12 +1,14 @@
 // The communication graph: the paper's g_ij semantics, the time-varying graphs against brute
 // force, and Assumption 1 as `check` reports it.
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "sim/base/errors.hpp"
+#include "sim/base/worker_pool.hpp"
 #include "sim/geometry/spatial_grid.hpp"
 #include "sim/sensing/graph.hpp"
 
@@ -132,6 +134,53 @@ TEST(Graph, KNearestFollowsThePositions) {
   std::vector<Eigen::Vector2d> moved{{0, 0}, {1, 0}, {2, 0}, {0.2, 0}};
   g.update(moved);
   EXPECT_EQ(row(g, 3), std::vector<int>{0});
+}
+
+// update() searches the grid only every few steps and in between picks each row from the robot's
+// candidate list (all robots within its k-th distance + 4 skin when the list was made). Every
+// row must still be the brute-force one, (distance, index) order, ties included: robots walking
+// a little each step (lists reused), now and then one jumping far (lists rebuilt), a lattice
+// (equal distances), and a tight cluster whose lists overflow (those rows search the grid), on
+// the calling thread and split over a pool.
+TEST(Graph, KNearestRowsFromCandidateListsMatchBruteForceOverManyUpdates) {
+  std::mt19937_64 rng(21);
+  std::vector<Eigen::Vector2d> start = random_points(1400, 3, 20.0);
+  for (int x = 0; x < 10; ++x)  // a lattice: ties
+    for (int y = 0; y < 10; ++y) start.emplace_back(30.0 + 0.5 * x, 0.5 * y);
+  for (int c = 0; c < 60; ++c)  // a cluster of 60 within 0.05 m: more than 4 k + 8 in reach
+    start.emplace_back(-30.0 + 0.05 * std::cos(c), 0.05 * std::sin(c * 1.7));
+  const int n = static_cast<int>(start.size());
+  for (const int threads : {1, 2}) {
+    WorkerPool pool(threads);
+    for (const int k : {1, 4, 7}) {
+      Scenario s;
+      for (const auto& p : start) s.poses.push_back({p.x(), p.y(), 0.0});
+      s.graph.kind = GraphKind::k_nearest;
+      s.graph.k = k;
+      CommunicationGraph g(s);
+      g.use_pool(&pool);
+      std::vector<Eigen::Vector2d> at = start;
+      std::normal_distribution<double> walk(0.0, 0.01);
+      for (int update = 0; update < 40; ++update) {
+        for (Eigen::Vector2d& p : at) p += Eigen::Vector2d(walk(rng), walk(rng));
+        if (update % 9 == 8) at[static_cast<std::size_t>(update) % 1400] += Eigen::Vector2d(3, -2);
+        if (update == 20)  // the lattice returns to exact ties
+          for (int q = 0; q < 100; ++q)
+            at[1400 + static_cast<std::size_t>(q)] = {30.0 + 0.5 * (q / 10), 0.5 * (q % 10)};
+        g.update(at);
+        for (int i = 0; i < n; i += (update % 5 == 0 ? 1 : 17)) {
+          std::vector<std::pair<double, int>> all;
+          for (int j = 0; j < n; ++j)
+            if (j != i) all.emplace_back((at[j] - at[i]).squaredNorm(), j);
+          std::partial_sort(all.begin(), all.begin() + k, all.end());
+          std::vector<int> expected;
+          for (int r = 0; r < k; ++r) expected.push_back(all[static_cast<std::size_t>(r)].second);
+          ASSERT_EQ(row(g, i), expected)
+              << "robot " << i << " update " << update << " k " << k << " threads " << threads;
+        }
+      }
+    }
+  }
 }
 
 TEST(GraphFeasibility, WarnsWhenACompleteGraphOfFourMustHoldOneSpacing) {
