@@ -1,7 +1,8 @@
 // The communication graph of Section II-B with the paper's g_ij semantics: an edge (i, j) means
 // robot i hears robot j. Stored as compressed rows (CSR): neighbours(i) lists whom i hears, with
 // each edge's equilibrium squared distance c_ij. complete / ring / edges are static; k_nearest
-// and disk are recomputed from positions every step through a SpatialGrid (linear in n).
+// and disk are recomputed from positions every step (linear in n): disk through a SpatialGrid,
+// k_nearest from each robot's candidate list, the grid searched only every few steps (update()).
 #pragma once
 
 #include <span>

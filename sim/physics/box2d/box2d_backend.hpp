@@ -41,7 +41,8 @@ class Box2dBackend final : public Backend {
 
  private:
   void refresh_states(std::size_t first, std::size_t last);  ///< robots [first, last)
-  double max_physics_step_;                                  ///< s
+
+  double max_physics_step_;  ///< s
   Box2dWorld world_;
   DiffDrive drive_;
   std::vector<RobotState> states_;
