@@ -40,6 +40,8 @@ class Box2dBackend final : public Backend {
   void refresh_states();
 
  private:
+  void refresh_states(std::size_t first, std::size_t last);  ///< robots [first, last)
+
   double max_physics_step_;  ///< s
   Box2dWorld world_;
   DiffDrive drive_;
