@@ -2,8 +2,9 @@
 // act, physics, record) for 4 to 10,000 robots on a ring and on k-nearest (k = 4), and the
 // wall time of the paper's Fig. 3 run. Each figure is the median of `--repeats` runs, with the
 // spread printed so noise is visible. `--robots N` measures that size only; `--cpu` divides by
-// the process's CPU time instead of wall time (steadier on a machine shared with other work).
-// Usage: swarmbox_kinematic_bench [--repeats N] [--quick] [--robots N] [--cpu]
+// the process's CPU time instead of wall time (steadier on a machine shared with other work);
+// `--integrator NAME` sets kinematic.integrator (auto, adaptive, rk4, hold; default auto).
+// Usage: swarmbox_kinematic_bench [--repeats N] [--quick] [--robots N] [--cpu] [--integrator NAME]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <cstring>
 #include <ctime>
 #include <numbers>
+#include <string_view>
 #include <vector>
 
 #include "sim/base/random.hpp"
@@ -83,21 +85,41 @@ int main(int argc, char** argv) {
   bool quick = false;
   bool cpu = false;
   int only = 0;  // 0 = every size
+  KinematicIntegrator integrator = KinematicIntegrator::automatic;
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--repeats") && a + 1 < argc) repeats = std::atoi(argv[++a]);
     if (!std::strcmp(argv[a], "--robots") && a + 1 < argc) only = std::atoi(argv[++a]);
     if (!std::strcmp(argv[a], "--quick")) quick = true;
     if (!std::strcmp(argv[a], "--cpu")) cpu = true;
+    if (!std::strcmp(argv[a], "--integrator") && a + 1 < argc) {
+      const std::string_view name = argv[++a];
+      bool known = false;
+      for (KinematicIntegrator value :
+           {KinematicIntegrator::automatic, KinematicIntegrator::adaptive, KinematicIntegrator::rk4,
+            KinematicIntegrator::hold})
+        if (name == to_string(value)) {
+          integrator = value;
+          known = true;
+        }
+      if (!known) {
+        std::fprintf(stderr, "--integrator: expected auto, adaptive, rk4 or hold, got \"%s\"\n",
+                     argv[a]);
+        return 2;
+      }
+    }
   }
-  std::printf("kinematic backend, formation law (9), dt = 0.01 s, median of %d [min..max], %s\n",
-              repeats, cpu ? "per CPU second" : "per wall second");
+  std::printf(
+      "kinematic backend (integrator %s), formation law (9), dt = 0.01 s, median of %d "
+      "[min..max], %s\n",
+      to_string(integrator), repeats, cpu ? "per CPU second" : "per wall second");
   std::printf("%8s %-10s %14s %24s\n", "robots", "graph", "M robot-steps/s", "spread");
   for (GraphKind graph : {GraphKind::ring, GraphKind::k_nearest}) {
     for (int n : {4, 100, 1000, 10000}) {
       if (only > 0 && n != only) continue;
       // About 2e6 robot-steps per measurement (fewer with --quick), at least 10 steps.
       const double steps = std::max(10.0, (quick ? 2e5 : 2e6) / n);
-      const Scenario s = swarm(n, graph, steps * 0.01);
+      Scenario s = swarm(n, graph, steps * 0.01);
+      s.kinematic.integrator = integrator;
       const Stats rate = measure(repeats, [&] {
         const double start = cpu_seconds();
         const RunResult r = run_scenario(s);
@@ -109,7 +131,8 @@ int main(int argc, char** argv) {
     }
   }
   if (only > 0) return 0;
-  const Scenario paper = fig3();
+  Scenario paper = fig3();
+  paper.kinematic.integrator = integrator;
   const Stats wall = measure(repeats * 2, [&] { return run_scenario(paper).wall_seconds * 1e3; });
   std::printf("paper fig3 (4 robots, 40 s simulated): %.2f ms wall [%.2f..%.2f]\n", wall.median,
               wall.low, wall.high);

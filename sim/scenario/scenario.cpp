@@ -107,6 +107,20 @@ const char* to_string(ObstacleShape value) {
   return "?";
 }
 
+const char* to_string(KinematicIntegrator value) {
+  switch (value) {
+    case KinematicIntegrator::automatic:
+      return "auto";
+    case KinematicIntegrator::adaptive:
+      return "adaptive";
+    case KinematicIntegrator::rk4:
+      return "rk4";
+    case KinematicIntegrator::hold:
+      return "hold";
+  }
+  return "?";
+}
+
 const char* to_string(WheelSaturation value) {
   switch (value) {
     case WheelSaturation::curvature:

@@ -254,6 +254,19 @@ struct MetricsSpec {
   std::optional<double> speed_tolerance;
 };
 
+/// How the kinematic backend integrates a control period (`kinematic.integrator`).
+enum class KinematicIntegrator {
+  /// adaptive for teams of at most `adaptive_up_to` robots, hold above (the default).
+  automatic,
+  /// The law evaluated continuously (closed loop), adaptive Dormand-Prince 5(4) to `tolerance`.
+  adaptive,
+  /// The law evaluated continuously, one classic Runge-Kutta 4 step per period (4 evaluations).
+  rk4,
+  /// Sampled data: the period's command held (zero-order hold, as box2d and a digital controller
+  /// do) and the unicycle moved exactly along its arc; one law evaluation per period.
+  hold,
+};
+
 struct KinematicSpec {
   /// Local error tolerance per internal step of the adaptive integrator (m and rad, scaled by
   /// 1 + |value|).
@@ -266,9 +279,12 @@ struct KinematicSpec {
   /// within min_step (accurate, and cheap when jumps are rare); larger swarms take the jumps
   /// at internal step ends (cheap when some bearing jumps nearly every step).
   int locate_jumps_up_to = 32;
-  /// Teams of at most this many robots are integrated adaptively (the tolerance above); larger
-  /// swarms take one classic Runge-Kutta 4 step per control period, whose error against the
-  /// adaptive integration is measured in docs/reproduction.md ("Kinematic swarms").
+  /// The integrator; `automatic` picks adaptive for teams of at most adaptive_up_to robots and
+  /// hold for larger swarms (its error and speed are in docs/performance.md, "The kinematic
+  /// backend at scale").
+  KinematicIntegrator integrator = KinematicIntegrator::automatic;
+  /// With integrator `automatic`: teams of at most this many robots are integrated adaptively
+  /// (the tolerance above); larger swarms hold each period's command (integrator `hold`).
   int adaptive_up_to = 1000;
   /// Wheel-speed saturation as in box2d (off = the paper's unbounded model).
   bool saturate = false;
@@ -340,5 +356,6 @@ const char* to_string(AvoidanceStrategy);
 /// than paper (those keep robots clear of every robot they scan).
 bool scan_detects_robots(const Scenario& scenario);
 const char* to_string(WheelSaturation);
+const char* to_string(KinematicIntegrator);
 
 }  // namespace swarmbox

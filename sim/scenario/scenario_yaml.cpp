@@ -101,8 +101,11 @@ constexpr std::string_view kBoxKeys[] = {"center", "size", "angle"};
 constexpr std::string_view kArenaKeys[] = {"enabled", "min", "max", "wall_thickness"};
 constexpr std::string_view kRecordKeys[] = {"every", "format", "robots"};
 constexpr std::string_view kMetricsKeys[] = {"tolerance", "heading_tolerance", "speed_tolerance"};
-constexpr std::string_view kKinematicKeys[] = {"tolerance", "min_step", "locate_jumps_up_to",
-                                               "adaptive_up_to", "saturate"};
+constexpr std::string_view kKinematicKeys[] = {"tolerance",  "min_step",       "locate_jumps_up_to",
+                                               "integrator", "adaptive_up_to", "saturate"};
+constexpr KinematicIntegrator kIntegrators[] = {
+    KinematicIntegrator::automatic, KinematicIntegrator::adaptive, KinematicIntegrator::rk4,
+    KinematicIntegrator::hold};
 /// Where a misplaced top-level key belongs (`--set c=4` -> `controller.c`); `controller_keys`
 /// are the keys of every registered law.
 std::vector<yaml::Section> sections(std::span<const std::string_view> controller_keys) {
@@ -1093,6 +1096,7 @@ Scenario read_scenario(Problems& problems, const YAML::Node& root,
     m.number("tolerance", s.kinematic.tolerance, Limits{1e-15, 1.0});
     m.number("min_step", s.kinematic.min_step, Limits{1e-12, 1.0});
     m.integer("locate_jumps_up_to", s.kinematic.locate_jumps_up_to, 0, 100000);
+    m.choice("integrator", s.kinematic.integrator, all(kIntegrators));
     m.integer("adaptive_up_to", s.kinematic.adaptive_up_to, 0, 10000000);
     m.boolean("saturate", s.kinematic.saturate);
   }

@@ -259,6 +259,7 @@ std::string write_scenario_yaml(const Scenario& s) {
   out << "  tolerance: " << number_text(s.kinematic.tolerance) << "\n";
   out << "  min_step: " << number_text(s.kinematic.min_step) << "\n";
   out << "  locate_jumps_up_to: " << s.kinematic.locate_jumps_up_to << "\n";
+  out << "  integrator: " << to_string(s.kinematic.integrator) << "\n";
   out << "  adaptive_up_to: " << s.kinematic.adaptive_up_to << "\n";
   out << "  saturate: " << bool_text(s.kinematic.saturate) << "\n";
   return out.str();

@@ -1,11 +1,16 @@
 // The kinematic backend: the paper's unicycle model (1),
 //   x' = u cos(theta),  y' = u sin(theta),  theta' = omega,
-// with the control law evaluated continuously (closed loop), as in the paper's analysis. Each
-// control period is integrated by an adaptive Dormand-Prince 5(4) method, so the stiff start of
-// docs/reproduction.md #7 (|u| of tens of m/s, k_d down to -e^c) is taken in as many small internal
-// steps as accuracy needs while calm stretches take one step per period. No contacts, no
-// saturation unless `kinematic.saturate` asks for the wheel-speed limit of the robot model; robot
-// contacts are counted as footprint overlaps that begin (OverlapCounter).
+// integrated one of two ways (`kinematic.integrator`):
+// - closed loop (adaptive, rk4): the control law evaluated continuously, as in the paper's
+//   analysis. adaptive integrates each control period by Dormand-Prince 5(4) with step control,
+//   so the stiff start of docs/reproduction.md #7 (|u| of tens of m/s, k_d down to -e^c) is taken
+//   in as many small internal steps as accuracy needs while calm stretches take one step per
+//   period; rk4 takes one classic Runge-Kutta 4 step per period.
+// - sampled data (hold): the period's command held (zero-order hold, as box2d and a digital
+//   controller do) and each robot moved exactly along the arc that a constant (u, omega) draws;
+//   one law evaluation per period.
+// No contacts, no saturation unless `kinematic.saturate` asks for the wheel-speed limit of the
+// robot model; robot contacts are counted as footprint overlaps that begin (OverlapCounter).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -43,6 +48,24 @@ constexpr int kLocatedJumpsPerPeriod = 2;
 
 /// Internal steps allowed in one control period before the run is declared too stiff.
 constexpr int kMaxInternalSteps = 200000;
+
+}  // namespace
+
+void unicycle_arc(double& x, double& y, double& theta, double u, double omega, double dt) {
+  // The chord of the arc: length u dt sinc(omega dt / 2), along the mean heading.
+  const double half_turn = 0.5 * omega * dt;
+  const double a2 = half_turn * half_turn;
+  // sin(a)/a; below |a| = 1e-3 its series (the next term, a^6/5040, is under 1e-21).
+  const double sinc =
+      a2 < 1e-6 ? 1.0 - a2 / 6.0 * (1.0 - a2 / 20.0) : std::sin(half_turn) / half_turn;
+  const double chord = u * dt * sinc;
+  const double mid = theta + half_turn;
+  x += chord * std::cos(mid);
+  y += chord * std::sin(mid);
+  theta += omega * dt;
+}
+
+namespace {
 
 /// Robot pairs whose footprints overlap, for the kinematic backend's contact count (it has no
 /// contact solver, so contacts are geometric overlaps that begin): circles of the model's
@@ -95,7 +118,7 @@ class KinematicBackend final : public Backend {
         tolerance_(scenario.kinematic.tolerance),
         min_step_(scenario.kinematic.min_step),
         locate_jumps_(scenario.robot_count() <= scenario.kinematic.locate_jumps_up_to),
-        adaptive_(scenario.robot_count() <= scenario.kinematic.adaptive_up_to),
+        integrator_(integrator_of(scenario)),
         saturate_(scenario.kinematic.saturate),
         turn_first_(scenario.model.saturation == WheelSaturation::turn_first),
         group_(scenario.model.saturation == WheelSaturation::group),
@@ -113,10 +136,12 @@ class KinematicBackend final : public Backend {
     }
     const std::size_t size = 3 * static_cast<std::size_t>(n_);
     y_.resize(size);
-    for (auto* k : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_}) k->resize(size);
     states_.resize(n_);
-    scratch_states_.resize(n_);
-    commands_.resize(n_);
+    if (integrator_ != KinematicIntegrator::hold) {  // the closed loop's stages and scratch
+      for (auto* k : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_}) k->resize(size);
+      scratch_states_.resize(n_);
+      commands_.resize(n_);
+    }
     for (int i = 0; i < n_; ++i) {
       const Pose& p = scenario.poses[i];
       y_[3 * i] = p.x;
@@ -129,7 +154,9 @@ class KinematicBackend final : public Backend {
 
   std::span<const RobotState> states() const override { return states_; }
 
-  bool evaluates_loop_within_period() const override { return true; }
+  bool evaluates_loop_within_period() const override {
+    return integrator_ != KinematicIntegrator::hold;
+  }
 
   BackendCounters counters() const override {
     BackendCounters counters;
@@ -138,10 +165,11 @@ class KinematicBackend final : public Backend {
   }
 
   void advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop& loop) override {
-    // k1 at the period's start is the command the step loop already computed.
     set_group_scale(commands);
+    if (integrator_ == KinematicIntegrator::hold) return hold(dt, commands);
+    // k1 at the period's start is the command the step loop already computed.
     for (int i = 0; i < n_; ++i) derivative(i, commands[i], y_, k1_);
-    if (adaptive_)
+    if (integrator_ == KinematicIntegrator::adaptive)
       integrate_adaptively(dt, loop);
     else
       runge_kutta_4(dt, loop);
@@ -157,6 +185,28 @@ class KinematicBackend final : public Backend {
   }
 
  private:
+  static KinematicIntegrator integrator_of(const Scenario& scenario) {
+    const KinematicIntegrator chosen = scenario.kinematic.integrator;
+    if (chosen != KinematicIntegrator::automatic) return chosen;
+    return scenario.robot_count() <= scenario.kinematic.adaptive_up_to
+               ? KinematicIntegrator::adaptive
+               : KinematicIntegrator::hold;
+  }
+
+  /// Sampled data: every robot's (limited) command held over the period and the unicycle moved
+  /// exactly (unicycle_arc); the achieved velocities are the held command.
+  void hold(double dt, std::span<const UnicycleCommand> commands) {
+    for (int i = 0; i < n_; ++i) {
+      const UnicycleCommand c = limited(i, commands[i]);
+      double* pose = &y_[3 * static_cast<std::size_t>(i)];
+      unicycle_arc(pose[0], pose[1], pose[2], c.u, c.omega, dt);
+      if (!std::isfinite(pose[0]) || !std::isfinite(pose[1]) || !std::isfinite(pose[2]))
+        throw RuntimeFailure("robot " + std::to_string(i) + " reached a non-finite state");
+      states_[i] = {pose[0], pose[1], pose[2], c.u, c.omega, 0.0};
+    }
+    overlaps_.update(states_);
+  }
+
   /// One classic Runge-Kutta 4 step over the period (k1_ known); leaves k1_ the loop's
   /// derivative at the new state, as the adaptive path does. A bearing jump inside the period
   /// is taken at its end (the next period's control stage rebranches).
@@ -316,7 +366,7 @@ class KinematicBackend final : public Backend {
   double tolerance_;
   double min_step_;
   bool locate_jumps_;
-  bool adaptive_;  // Dormand-Prince with step control; else Runge-Kutta 4, one step a period
+  KinematicIntegrator integrator_;  // adaptive, rk4 or hold (automatic resolved)
   bool saturate_;
   bool turn_first_;  // model.saturation (with saturate_)
   bool group_;
