@@ -70,43 +70,85 @@ namespace {
 /// Robot pairs whose footprints overlap, for the kinematic backend's contact count (it has no
 /// contact solver, so contacts are geometric overlaps that begin): circles of the model's
 /// radius whose centres are closer than two radii (with mixed robots, the pair's two radii).
+/// The pairs are looked for among candidates (a Verlet list): the pairs closer than the contact
+/// distance plus a skin when the list was made, which holds every overlapping pair until some
+/// robot has moved half the skin; only then is the list made again (a grid search). The pairs
+/// found are those of a search at every call, in the same (sorted) order.
 class OverlapCounter {
  public:
   OverlapCounter(int robots, double contact_distance)
-      : contact_distance_(contact_distance), positions_(static_cast<std::size_t>(robots)) {}
+      : contact_distance_(contact_distance),
+        skin_(contact_distance),
+        positions_(static_cast<std::size_t>(robots)),
+        anchors_(static_cast<std::size_t>(robots)) {}
   /// Each robot's own radius: pairs closer than r_i + r_j.
   explicit OverlapCounter(std::vector<double> radii)
       : contact_distance_(2.0 * *std::max_element(radii.begin(), radii.end())),
+        skin_(contact_distance_),
         radii_(std::move(radii)),
-        positions_(radii_.size()) {}
+        positions_(radii_.size()),
+        anchors_(radii_.size()) {}
 
   /// Counts the pairs that overlap at these states and did not at the last call.
   void update(std::span<const RobotState> states) {
     const int n = static_cast<int>(positions_.size());
     if (n < 2) return;
     for (int i = 0; i < n; ++i) positions_[i] = {states[i].x, states[i].y};
-    grid_.build(positions_);
+    if (!candidates_valid()) find_candidates();
+    const double contact2 = contact_distance_ * contact_distance_;
     current_.clear();
-    for (int i = 0; i < n; ++i)
-      grid_.for_each_within(i, contact_distance_, [&](int j) {
-        if (j > i && (radii_.empty() || (positions_[j] - positions_[i]).norm() <=
-                                            radii_[static_cast<std::size_t>(i)] +
-                                                radii_[static_cast<std::size_t>(j)]))
-          current_.push_back(static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
-      });
-    std::sort(current_.begin(), current_.end());
-    for (std::uint64_t pair : current_)
-      if (!std::binary_search(previous_.begin(), previous_.end(), pair)) ++begin_events_;
+    for (const std::uint64_t pair : candidates_) {
+      const auto i = static_cast<std::size_t>(pair >> 32);
+      const auto j = static_cast<std::size_t>(pair & 0xffffffffu);
+      const Eigen::Vector2d d = positions_[j] - positions_[i];
+      if (d.squaredNorm() <= contact2 && (radii_.empty() || d.norm() <= radii_[i] + radii_[j]))
+        current_.push_back(pair);
+    }
+    // Both lists are sorted (the candidates are): the pairs new since the last call.
+    std::size_t p = 0;
+    for (const std::uint64_t pair : current_) {
+      while (p < previous_.size() && previous_[p] < pair) ++p;
+      if (p == previous_.size() || previous_[p] != pair) ++begin_events_;
+    }
     previous_.swap(current_);
   }
 
   std::int64_t begin_events() const { return begin_events_; }
 
  private:
+  /// Whether every robot is within 0.45 skin of where it was when the candidates were found (a
+  /// pair overlapping now was then closer than the contact distance plus the skin).
+  bool candidates_valid() const {
+    if (!found_) return false;
+    const double limit2 = 0.45 * skin_ * 0.45 * skin_;
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      if (!((positions_[i] - anchors_[i]).squaredNorm() <= limit2)) return false;
+    return true;
+  }
+
+  void find_candidates() {
+    grid_.build(positions_);
+    candidates_.clear();
+    const double reach = contact_distance_ + skin_;
+    for (int i = 0; i < static_cast<int>(positions_.size()); ++i)
+      grid_.for_each_within(i, reach, [&](int j) {
+        if (j > i)
+          candidates_.push_back(static_cast<std::uint64_t>(i) << 32 |
+                                static_cast<std::uint32_t>(j));
+      });
+    std::sort(candidates_.begin(), candidates_.end());
+    anchors_ = positions_;
+    found_ = true;
+  }
+
   double contact_distance_;
+  double skin_;                // m, of the candidate list
   std::vector<double> radii_;  // empty = every robot's radius is contact_distance_ / 2
   std::vector<Eigen::Vector2d> positions_;
+  std::vector<Eigen::Vector2d> anchors_;  // positions when the candidates were found
   SpatialGrid grid_;
+  bool found_ = false;
+  std::vector<std::uint64_t> candidates_;  // sorted pairs (i < j), i << 32 | j
   std::vector<std::uint64_t> previous_, current_;
   std::int64_t begin_events_ = 0;
 };
