@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Sweep throughput: the kinematic paper/fig3 sweep of the README (10 values of controller.u_d x
+# --seeds N, 1,000 runs by default) at -j 1 and at -j 2, each REPEATS times; prints per -j the
+# median wall seconds, runs/s, the process CPU seconds (user + sys), and the -j 2 speed-up.
+# Also, from results.csv, the sum of the rows' wall_seconds (each run's own time, load to metrics)
+# against the sweep's wall time: what the sweep adds around its runs (start-up, plan, plots).
+#   bench/sweep_bench.sh [SWARMBOX_EXE] [SEEDS] [REPEATS]   # defaults: build/app/swarmbox 100 3
+# Measure on a quiet machine: wall figures on a shared one say more about the others' load.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+exe=$(realpath "${1:-build/app/swarmbox}")
+seeds=${2:-100}
+repeats=${3:-3}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export SWARMBOX_SCENARIOS="$PWD/scenarios"
+runs=$((10 * seeds))
+echo "sweep paper/fig3 --param controller.u_d=0.1:1:0.1 --seeds $seeds ($runs runs), $exe"
+declare -A median_wall
+for jobs in 1 2; do
+  walls=() cpus=() inside=()
+  for ((r = 0; r < repeats; ++r)); do
+    out="$work/j$jobs-$r"
+    /usr/bin/time -f '%e %U %S' -o "$work/time" "$exe" sweep paper/fig3 \
+      --param controller.u_d=0.1:1:0.1 --seeds "$seeds" -j "$jobs" -q -o "$out" 2>/dev/null
+    read -r wall user sys <"$work/time"
+    walls+=("$wall")
+    cpus+=("$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }')")
+    # Sum of the rows' wall_seconds (the column before status).
+    inside+=("$(awk -F, 'NR > 1 { s += $(NF - 2) } END { printf "%.2f", s }' "$out/results.csv")")
+    rm -rf "$out"
+  done
+  median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+  w=$(median "${walls[@]}")
+  median_wall[$jobs]=$w
+  printf -- '-j %d: %s s wall (median of %d: %s), %s runs/s, %s s CPU, runs themselves %s s\n' \
+    "$jobs" "$w" "$repeats" "${walls[*]}" "$(awk -v n="$runs" -v w="$w" 'BEGIN { printf "%.1f", n / w }')" \
+    "$(median "${cpus[@]}")" "$(median "${inside[@]}")"
+done
+awk -v a="${median_wall[1]}" -v b="${median_wall[2]}" \
+  'BEGIN { printf "-j 2 speed-up: %.2fx (wall -j 1 / wall -j 2)\n", a / b }'
