@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/commands.hpp"
@@ -159,6 +160,12 @@ void print_pass_fractions(const SweepSummary& summary) {
                "sweep_summary.csv)\n";
 }
 
+/// Threads for the end-of-sweep plots: -j (0 = all cores).
+int plot_threads(const SweepOptions& options) {
+  return options.jobs > 0 ? options.jobs
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 void run_merge(const SweepOptions& options) {
   const FolderLock lock(options.output);
   const auto outcome = merge_sweeps(options.merge, options.output);
@@ -167,7 +174,8 @@ void run_merge(const SweepOptions& options) {
     const auto manifest = read_sweep_manifest((fs::path(options.output) / "sweep.json").string());
     const SweepPlan plan = make_sweep_plan(manifest.request);
     const auto summary = summarize_sweep(plan, read_sweep_rows(options.output, plan));
-    const auto plots = write_sweep_plots(options.output, plan, summary, options.plots);
+    const auto plots =
+        write_sweep_plots(options.output, plan, summary, options.plots, {}, plot_threads(options));
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
     if (!options.quiet) print_pass_fractions(summary);
@@ -296,7 +304,8 @@ void run_sweep_command(const SweepOptions& options) {
   if (shard && shard->count > 1) {
     if (!options.quiet) std::cerr << "sweep: no plots for a shard; --merge draws them\n";
   } else if (!outcome.interrupted) {
-    const auto plots = write_sweep_plots(settings.dir, plan, summary, options.plots);
+    const auto plots =
+        write_sweep_plots(settings.dir, plan, summary, options.plots, {}, plot_threads(options));
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
   }

@@ -1,9 +1,12 @@
 #include "app/sweep_figures.hpp"
 
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <thread>
+#include <utility>
 
 #include "render/font.hpp"
 #include "render/png.hpp"
@@ -132,7 +135,7 @@ render::LineData sweep_line_plot(const SweepPlan& plan, const SweepSummary& summ
 SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
                                  const SweepSummary& summary,
                                  const std::vector<std::string>& metrics,
-                                 const render::RenderOptions& options) {
+                                 const render::RenderOptions& options, int threads) {
   SweepPlotFiles files;
   const auto kind = sweep_plot_kind(plan);
   const auto& params = plan.request.params;
@@ -157,8 +160,22 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
   }
   // What render_heatmap_png / render_line_plot_png do, with one font and one GL context for all
   // the plots (they have one size): making an off-screen context is most of a plot's cost.
+  // With `threads` > 1, each PNG is compressed and written on a helper thread while the next
+  // plot is rasterized (the GL context stays on this thread: one context at a time).
   std::optional<render::Font> font;
   render::Rasterizer rasterize;
+  std::thread encoder;
+  std::exception_ptr encode_error;
+  const auto join_encoder = [&] {
+    if (encoder.joinable()) encoder.join();
+    if (encode_error) std::rethrow_exception(std::exchange(encode_error, nullptr));
+  };
+  struct JoinAtExit {
+    std::thread& thread;
+    ~JoinAtExit() {
+      if (thread.joinable()) thread.join();
+    }
+  } join_at_exit{encoder};
   for (const auto& metric : metrics) {
     const auto index = metric_index(metric);
     if (!index) continue;  // the command line checks --plot
@@ -170,9 +187,22 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
             ? render::build_heatmap(sweep_heatmap(plan, summary, *index, title), options, *font)
             : render::build_line_plot(sweep_line_plot(plan, summary, *index, title), options,
                                       *font);
-    render::write_png(rasterize(list, *font, options.supersample), path);
+    render::Image image = rasterize(list, *font, options.supersample);
+    join_encoder();
+    if (threads > 1) {
+      encoder = std::thread([&encode_error, path, image = std::move(image)] {
+        try {
+          render::write_png(image, path);
+        } catch (...) {
+          encode_error = std::current_exception();
+        }
+      });
+    } else {
+      render::write_png(image, path);
+    }
     files.written.push_back(path);
   }
+  join_encoder();
   return files;
 }
 

@@ -31,11 +31,12 @@ struct SweepPlotFiles {
 };
 
 /// Writes DIR/plot_<metric>.png for each of `metrics` (names from metric_names()) as the plan's
-/// sweep_plot_kind() says, titled by sweep_plot_title(). Throws RenderError.
+/// sweep_plot_kind() says, titled by sweep_plot_title(). Throws RenderError. With `threads` > 1
+/// a plot's PNG is compressed on a second thread while the next one is drawn (the same files).
 SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
                                  const SweepSummary& summary,
                                  const std::vector<std::string>& metrics,
-                                 const render::RenderOptions& options = {});
+                                 const render::RenderOptions& options = {}, int threads = 1);
 
 /// "paper/fig3 (physics=kinematic) — formation_error, mean over 2 seeds": the scenario as given
 /// (a file by its stem), the --set overrides shared by every run, the metric and the seeds

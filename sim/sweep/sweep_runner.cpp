@@ -28,6 +28,9 @@ SweepRunner scenario_runner(const std::string& scenario_file,
     const Scenario scenario = load_scenario_text(*shared_text, scenario_file, run.overrides);
     RunOptions options;
     options.cancel = &cancel;
+    // The row needs only the metrics, which a run computes over all robots either way; keep the
+    // trajectory samples only for --save-runs' trajectory file.
+    options.keep_recording = save_runs_dir.has_value();
     const RunResult result = run_scenario(scenario, options);
     if (save_runs_dir)
       write_run_outputs((std::filesystem::path(*save_runs_dir) / run.id).string(), scenario,

@@ -394,6 +394,17 @@ TEST_F(SweepCli, TwoNumericKeysWriteAHeatmapPngPerPlottedMetric) {
     ASSERT_GE(png.size(), 8u) << file;
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << file;
   }
+  // -j 2 compresses one PNG while drawing the next; -j 1 draws and writes in turn: same files.
+  for (const char* jobs : {"1", "2"}) {
+    const std::string out = dir(std::string("plots_j") + jobs).string();
+    const auto again = run_swarmbox({"sweep", "paper/fig3", "--set", "physics=kinematic", "--set",
+                                     "duration=10", "--param", "controller.c=4,8", "--param",
+                                     "controller.u_d=0.25,0.5", "-j", jobs, "-q", "-o", out});
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    for (const char* file : {"plot_formation_error.png", "plot_convergence_time.png"})
+      EXPECT_EQ(read_file(fs::path(out) / file), read_file(dir("plots") / file))
+          << "-j " << jobs << ": " << file;
+  }
   // --plot replaces the default list.
   const auto one = run_swarmbox({"sweep", "paper/fig3", "--set", "physics=kinematic", "--set",
                                  "duration=10", "--param", "controller.c=4,8", "--plot",
