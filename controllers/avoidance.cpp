@@ -63,11 +63,7 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
       state.side = std::abs(reference.omega) > 0.05 ? (reference.omega > 0.0 ? 1 : -1) : -1;
     // Boundary following: turn until the hit is abeam (beta = -side pi/2), blended with the
     // law's turn by how deep in the band the robot is; the law may always turn away faster.
-    // Deep in the band the hit is kept a little behind abeam (up to 0.5 rad at the barrier), so
-    // the robot edges away from the surface while it slides: held at the barrier with the hit
-    // abeam, the sampled bound would leave it no forward speed at all (a stall at h = 0).
-    const double tilt = 0.5 * w;
-    const double follow = (beta + state.side * (std::numbers::pi / 2.0 + tilt)) / params.look_ahead;
+    const double follow = (beta + state.side * std::numbers::pi / 2.0) / params.look_ahead;
     const double blend = (1.0 - w) * reference.omega + w * follow;
     out.omega =
         state.side < 0 ? std::min(reference.omega, blend) : std::max(reference.omega, blend);
