@@ -1,11 +1,10 @@
 # A 12-robot ring (law (11)) through a 10 m wide corridor in an arena, re-forming after it.
 # 12 robots on a circle (robots.generate layout circle, ring graph, spacing 2 m, law (11) in its
-# default invariant form, a 7.7 m wide group) travel along theta_d = 0 through a 10 m wide,
+# default bounded form, a 7.7 m wide group) travel along theta_d = 0 through a 10 m wide,
 # 20 m long corridor of two walls (boxes) in a 90 m x 24 m arena, and re-form after it.
-# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf, with
-# the stall escape, docs/avoidance.md).
-# Measured (this build): the default strategy cbf passes (no contact, converged, heading error
-# 1.5e-4 rad); `strategy: paper` (Section V's switch (14)) fails (robot contacts, not converged).
+# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
+# Measured 2026-12-18: the defaults pass (no contact, converged, heading error 7.1e-5 rad);
+# `strategy: paper` (Section V's switch (14)) fails (robot contacts, not converged).
 name: corridor-arena
 duration: 120.0
 dt: 0.01

@@ -1,16 +1,15 @@
 # Obstacle course: the Fig. 3 group (4 robots, ring, law (11)) through a seeded field of 4 obstacles.
 # The four robots of paper/fig3 (ring graph, c = 8, so a 2.83 m square; law (11) in its default
-# invariant form, u_d = 0.5 m/s, theta_d = 45deg) start near their square and travel along
+# bounded form, u_d = 0.5 m/s, theta_d = 45deg) start near their square and travel along
 # theta_d through a seeded field of 4 obstacles, circles, boxes and convex polygons 0.4 to 2.5 m
 # across, placed across their path 6 to 17 m ahead. Each seed is another course:
 #   scripts/course-pass.py build/app/swarmbox courses/fig3-course --seeds 100 -j 2
 # counts a pass as no contact, `converged` at the end and the centroid past the field.
-# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf, with
-# the stall escape, docs/avoidance.md).
-# Measured (this build): default strategy cbf passes 55 of seeds 1-100 and 59 of the held-out
-# seeds 1001-1100 (`--set seed=1001`), with 1 and 2 runs with a contact (the filter before
-# occlusion and escape: 32 and 25); `strategy: paper` (Section V's switch (14)) passes 6 and 5
-# (robot contacts in 91 and 93). Without the obstacles (`--set 'obstacles=[]'`) the group passes.
+# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
+# Measured 2026-12-18: the defaults pass 74 of seeds 1-100 and 65 of the held-out seeds 1001-1100
+# (`--set seed=1001`), with 0 and 2 runs with a contact (law (11) invariant form, filter alone:
+# 32 and 25); `strategy: paper` (Section V's switch (14)) passes 16 of seeds 1-100 (83 with
+# contacts). docs/reproduction.md #13 has the table. Without the obstacles the group passes.
 name: fig3-course
 duration: 90.0
 dt: 0.01

@@ -1,14 +1,14 @@
 # Obstacle course: a 12-robot ring (law (11)) through a seeded field of 6 obstacles.
 # 12 robots on a circle (robots.generate layout circle, ring graph, spacing 2 m, so a 7.7 m
-# wide group; law (11) in its default invariant form) travel along theta_d = 45deg through a
+# wide group; law (11) in its default bounded form) travel along theta_d = 45deg through a
 # seeded field of 6 circles, boxes and convex polygons 0.4 to 2.5 m across, placed across the
 # path 8 to 24 m ahead. Each seed is another course:
 #   scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 100 -j 2
-# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf, with
-# the stall escape, docs/avoidance.md).
-# Measured (this build): default strategy cbf passes 26 of seeds 1-100 and 25 of seeds 1001-1100,
-# with 0 and 1 runs with robot contacts; `strategy: paper` (Section V's switch (14)) passes 0 and 1
-# (robot contacts in 100 and 99). Without the obstacles the ring passes.
+# Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
+# Measured 2026-12-18: the defaults pass 76 of seeds 1-100 and 70 of seeds 1001-1100, with 0 and 1
+# runs with a contact (law (11) invariant form, filter alone: 26 and 25); `strategy: paper`
+# (Section V's switch (14)) passes 0 and 1 (robot contacts in 100 and 99; earlier build).
+# Without the obstacles the ring passes.
 name: ring12-course
 duration: 120.0
 dt: 0.01

@@ -163,7 +163,7 @@ struct AvoidanceSpec {
   /// s a robot in avoidance may stay slower than 0.1 m/s before it escapes: it
   /// then drives its law with every edge at rest (the travel term alone) through the filter,
   /// until nothing has been within `influence` for 1 s. 0 = never.
-  double escape_after = 2.0;
+  double escape_after = 0.0;
   // strategy paper (Section V):
   double r_detection = 2.0;  ///< enter avoidance when ||d_o|| <= r_detection (and u cos a_o > 0), m
   double k_u = 0.5;          ///< eq. (14) speed, m/s

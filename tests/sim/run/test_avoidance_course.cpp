@@ -88,13 +88,12 @@ CourseRun run_course(const std::vector<Override>& overrides) {
 }
 
 TEST(AvoidanceCourse, Fig3CourseSeedThatDeadlockedGetsThrough) {
-  // Seed 9 of the shipped fig3-course: without the stall escape (the filter alone) the
-  // group stalls in the field in a deadlock of formation attraction against the filter; with
-  // the defaults it comes out past the field, re-formed on heading, without a contact.
-  const CourseRun stalled = run_course(
-      {{"seed", "9"}, {"avoidance.occlusion", "false"}, {"avoidance.escape_after", "0"}});
+  // Seed 21 of the shipped fig3-course: with law (11) in the invariant form (the default before
+  // the bounded form) the group stalls in the field, folded and off heading (docs/reproduction.md
+  // #14); with the defaults it comes out past the field, re-formed on heading, without a contact.
+  const CourseRun stalled = run_course({{"seed", "21"}, {"controller.form", "invariant"}});
   EXPECT_FALSE(stalled.metrics.converged && stalled.past > 0.0) << "no deadlock: no test";
-  const CourseRun through = run_course({{"seed", "9"}});
+  const CourseRun through = run_course({{"seed", "21"}});
   EXPECT_EQ(through.metrics.obstacle_contacts, 0);
   EXPECT_EQ(through.metrics.robot_contacts, 0);
   EXPECT_TRUE(through.metrics.converged) << "formation error " << through.metrics.formation_error
