@@ -208,10 +208,29 @@ void run(int robots, double scale) {
 
 // swarmbox_box2d_bench [SCALE [ROBOTS...]]: SCALE multiplies the steps timed; ROBOTS the team
 // sizes (default 100 1000 10000 100000).
+namespace {
+
+/// argv[a] as a number > 0 (whole for a team size), or a usage message and exit 2.
+double positive_argument(const char* text, bool whole) {
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(value > 0.0) || (whole && value != std::floor(value))) {
+    std::fprintf(stderr,
+                 "swarmbox_box2d_bench: '%s' is not a %s; usage: swarmbox_box2d_bench "
+                 "[SCALE > 0 [ROBOTS...]]\n",
+                 text, whole ? "team size (a whole number > 0)" : "scale (a number > 0)");
+    std::exit(2);
+  }
+  return value;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  const double scale = argc > 1 ? std::atof(argv[1]) : 1.0;
+  const double scale = argc > 1 ? positive_argument(argv[1], false) : 1.0;
   std::vector<int> sizes;
-  for (int a = 2; a < argc; ++a) sizes.push_back(std::atoi(argv[a]));
+  for (int a = 2; a < argc; ++a)
+    sizes.push_back(static_cast<int>(positive_argument(argv[a], true)));
   if (sizes.empty()) sizes = {100, 1000, 10000, 100000};
   for (int robots : sizes) swarmbox::run(robots, scale);
   return 0;
