@@ -5,6 +5,24 @@
 
 namespace swarmbox {
 
+namespace {
+
+/// Offers point j at squared distance d2 to the best-k list (best_d2, out)[0, found), kept
+/// sorted by (distance^2, index): ties go to the lower index, so every search gives the same rows.
+inline void keep_best(double* best_d2, std::span<int> out, int& found, int k, int j, double d2) {
+  if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1]))) return;
+  int slot = found < k ? found++ : k - 1;
+  while (slot > 0 && (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
+    best_d2[slot] = best_d2[slot - 1];
+    out[slot] = out[slot - 1];
+    --slot;
+  }
+  best_d2[slot] = d2;
+  out[slot] = j;
+}
+
+}  // namespace
+
 void SpatialGrid::lay_cells(const Eigen::Vector2d& lo, const Eigen::Vector2d& extent, double cell) {
   cell_ = cell;
   origin_ = lo;
@@ -120,15 +138,7 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out) const {
   auto consider = [&](int j, const Eigen::Vector2d& q) {
     if (j == index) return;
     const double d2 = (q - p).squaredNorm();
-    if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1]))) return;
-    int slot = found < k ? found++ : k - 1;
-    while (slot > 0 && (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
-      best_d2[slot] = best_d2[slot - 1];
-      out[slot] = out[slot - 1];
-      --slot;
-    }
-    best_d2[slot] = d2;
-    out[slot] = j;
+    keep_best(best_d2, out, found, k, j, d2);
   };
   const int max_ring = std::max(columns_, rows_);
   for (int ring = 0; ring <= max_ring; ++ring) {
@@ -174,16 +184,7 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out, std::span<const i
     if (j == index) return;
     const double d2 = (q - p).squaredNorm();
     if (d2 > limit2) return;
-    // Best-k list sorted by (distance^2, index), as nearest() keeps it.
-    if (found == k && (d2 > best_d2[k - 1] || (d2 == best_d2[k - 1] && j > out[k - 1]))) return;
-    int slot = found < k ? found++ : k - 1;
-    while (slot > 0 && (best_d2[slot - 1] > d2 || (best_d2[slot - 1] == d2 && out[slot - 1] > j))) {
-      best_d2[slot] = best_d2[slot - 1];
-      out[slot] = out[slot - 1];
-      --slot;
-    }
-    best_d2[slot] = d2;
-    out[slot] = j;
+    keep_best(best_d2, out, found, k, j, d2);
   };
   // Each row of cells only as wide as the disc of radius `reach` is there.
   const int y0 = row_of(p.y() - reach), y1 = row_of(p.y() + reach);
