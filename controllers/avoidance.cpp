@@ -14,30 +14,35 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   constexpr double inf = std::numeric_limits<double>::infinity();
   const double d_s = params.radius + params.clearance;
   const std::size_t beams = std::min(ranges.size(), ray_angles.size());
-  // The interval of forward speeds every barrier allows: u cos(a_k) <= decay * h_k for a hit at
-  // range r_k, bearing a_k (the barrier h_k = r_k - d_s of the centre; d/dt r_k = -u cos a_k).
-  double u_max = inf, u_min = -inf;
-  // The nearest hit (smallest barrier) and its bearing.
-  double nearest_h = inf, nearest_a = 0.0;
-  // Held for a period dt, the command turns the heading by up to |omega| dt: each bound takes the
-  // worst bearing of that sweep (a law turning fast cannot carry u round onto a hit).
-  // (The filter's own turn, below, is at most 1.5 pi / look_ahead.)
-  const double sweep =
-      std::max(std::abs(reference.omega), 1.5 * std::numbers::pi / params.look_ahead) * dt;
-  for (std::size_t k = 0; k < beams; ++k) {
-    const double r = ranges[k];
-    if (!std::isfinite(r)) continue;
-    const double a = std::abs(std::remainder(ray_angles[k], 2.0 * std::numbers::pi));
-    const double h = r - d_s;
-    const double ahead = std::cos(std::max(0.0, a - sweep));  // most of u along the hit
-    const double behind = -std::cos(std::max(0.0, std::numbers::pi - a - sweep));  // least
-    if (h < nearest_h) {
-      nearest_h = h;
-      nearest_a = ray_angles[k];
+  // The interval [u_min, u_max] of forward speeds every barrier allows: u cos(a_k) <= decay * h_k
+  // for a hit at range r_k, bearing a_k (the barrier h_k = r_k - d_s of the centre; d/dt r_k =
+  // -u cos a_k). Held for a period dt, the command turns the heading by up to `sweep` = |omega|
+  // dt: each bound takes the worst bearing of that sweep (a turning robot cannot carry u round
+  // onto a hit).
+  double nearest_h = inf, nearest_a = 0.0;  // the nearest hit (smallest barrier), its bearing
+  const auto speed_bounds = [&](double sweep, double& u_min, double& u_max) {
+    u_max = inf;
+    u_min = -inf;
+    for (std::size_t k = 0; k < beams; ++k) {
+      const double r = ranges[k];
+      if (!std::isfinite(r)) continue;
+      const double a = std::abs(std::remainder(ray_angles[k], 2.0 * std::numbers::pi));
+      const double h = r - d_s;
+      const double ahead = std::cos(std::max(0.0, a - sweep));  // most of u along the hit
+      const double behind = -std::cos(std::max(0.0, std::numbers::pi - a - sweep));  // least
+      if (h < nearest_h) {
+        nearest_h = h;
+        nearest_a = ray_angles[k];
+      }
+      if (ahead > 1e-9) u_max = std::min(u_max, params.decay * h / ahead);
+      if (behind < -1e-9) u_min = std::max(u_min, params.decay * h / behind);
     }
-    if (ahead > 1e-9) u_max = std::min(u_max, params.decay * h / ahead);
-    if (behind < -1e-9) u_min = std::max(u_min, params.decay * h / behind);
-  }
+  };
+  // First with the largest turn the command may end with (the law's, or the filter's own below,
+  // at most 1.5 pi / look_ahead), to tell how much of the law's speed is blocked.
+  double u_min = -inf, u_max = inf;
+  speed_bounds(std::max(std::abs(reference.omega), 1.5 * std::numbers::pi / params.look_ahead) * dt,
+               u_min, u_max);
   if (!std::isfinite(nearest_h)) {
     state.side = 0;
     if (active) *active = false;
@@ -69,6 +74,13 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
         state.side < 0 ? std::min(reference.omega, blend) : std::max(reference.omega, blend);
   } else if (nearest_h >= params.influence) {
     state.side = 0;  // out of every band: the next surface chooses afresh
+  }
+  // Then the speed again with the turn the held command really makes: a robot sliding along a
+  // surface with the hit abeam turns little, and the first, worst-case sweep would count that
+  // hit as ahead and leave it no speed at the barrier (a stall at h = 0).
+  if (out.omega != reference.omega || out.u != reference.u) {
+    speed_bounds(std::abs(out.omega) * dt, u_min, u_max);
+    out.u = u_min <= u_max ? std::clamp(reference.u, u_min, u_max) : 0.0;
   }
   const bool changed = out.u != reference.u || out.omega != reference.omega;
   // Within `influence` of something the robot is in avoidance: the control stage holds its

@@ -6,8 +6,8 @@
 #   scripts/course-pass.py build/app/swarmbox courses/fig3-course --seeds 100 -j 2
 # counts a pass as no contact, `converged` at the end and the centroid past the field.
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
-# Measured 2026-12-18: the defaults pass 74 of seeds 1-100 and 65 of the held-out seeds 1001-1100
-# (`--set seed=1001`), with 0 and 2 runs with a contact (law (11) invariant form, filter alone:
+# Measured 2026-12-18: the defaults pass 77 of seeds 1-100 and 67 of the held-out seeds 1001-1100
+# (`--set seed=1001`), with no run with a contact (law (11) invariant form, filter alone:
 # 32 and 25); `strategy: paper` (Section V's switch (14)) passes 16 of seeds 1-100 (83 with
 # contacts). docs/reproduction.md #13 has the table. Without the obstacles the group passes.
 name: fig3-course

@@ -5,8 +5,8 @@
 # path 8 to 24 m ahead. Each seed is another course:
 #   scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 100 -j 2
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
-# Measured 2026-12-18: the defaults pass 76 of seeds 1-100 and 70 of seeds 1001-1100, with 0 and 1
-# runs with a contact (law (11) invariant form, filter alone: 26 and 25); `strategy: paper`
+# Measured 2026-12-18: the defaults pass 80 of seeds 1-100 and 72 of seeds 1001-1100, with no run
+# with a contact (law (11) invariant form, filter alone: 26 and 25); `strategy: paper`
 # (Section V's switch (14)) passes 0 and 1 (robot contacts in 100 and 99; earlier build).
 # Without the obstacles the ring passes.
 name: ring12-course

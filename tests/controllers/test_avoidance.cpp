@@ -98,6 +98,28 @@ TEST(SafetyFilter, RobotDrivenAtAWallNeverEntersItAndSlidesAlong) {
   EXPECT_GT(std::abs(p.y), 5.0) << "the robot stalled in front of the wall";
 }
 
+TEST(SafetyFilter, RobotHeldAtTheBarrierBesideAWallStillSlidesAlongIt) {
+  // The robot starts at the barrier (h = 0) beside the wall x = 3 on its right, heading along it
+  // with the law turning it gently into the wall: the hit is abeam. The speed bound must take
+  // the turn the held command really makes, not the filter's largest, or it counts the abeam hit
+  // as ahead and leaves no speed at h = 0 (the stall seen on fig3-course, docs/avoidance.md).
+  const SafetyFilterParameters q = params();
+  const double wall = 3.0;
+  Pose p{wall - q.radius - q.clearance, 0.0, pi / 2.0};
+  AvoidanceState state;
+  double closest = inf;
+  for (int k = 0; k < 1000; ++k) {                                             // 10 s
+    const UnicycleCommand reference{0.5, -0.4 * (p.theta - pi / 2.0) - 0.05};  // into the wall
+    step(p, safety_filter(reference, scan(p, {}, wall), beam_angles(), q, 0.01, state), 0.01);
+    closest = std::min(closest, wall - p.x);
+  }
+  EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+  // It slides, slowly: each beam's hit is a still point, and the beam 10 degrees ahead of abeam
+  // bounds u to about decay * 0.005 m / cos(80 deg) = 0.05 m/s this close to the wall (measured
+  // 0.53 m in the 10 s; with the worst-case sweep it did not move at all, 2e-14 m).
+  EXPECT_GT(p.y, 0.3) << "the robot stalled at the barrier beside the wall";
+}
+
 TEST(SafetyFilter, TwoRobotsHeadOnKeepApartAndPass) {
   // Each one's law drives it at the other's start; each scans the other as a circle.
   Pose a{-4.0, 0.0, 0.0}, b{4.0, 0.0, pi};
