@@ -181,6 +181,8 @@ class KinematicBackend final : public Backend {
     states_.resize(n_);
     if (integrator_ != KinematicIntegrator::hold) {  // the closed loop's stages and scratch
       for (auto* k : {&k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_, &stage_, &y_new_}) k->resize(size);
+      for (auto* t : {&cos_, &sin_, &cos_new_, &sin_new_, &stage_cos_, &stage_sin_})
+        t->resize(static_cast<std::size_t>(n_));
       scratch_states_.resize(n_);
       commands_.resize(n_);
     }
@@ -191,6 +193,7 @@ class KinematicBackend final : public Backend {
       y_[3 * i + 2] = p.theta;
       states_[i] = {p.x, p.y, p.theta, 0.0, 0.0, 0.0};
     }
+    if (integrator_ != KinematicIntegrator::hold) remember_headings(y_, cos_, sin_);
     overlaps_.update(states_);
   }
 
@@ -209,8 +212,9 @@ class KinematicBackend final : public Backend {
   void advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop& loop) override {
     set_group_scale(commands);
     if (integrator_ == KinematicIntegrator::hold) return hold(dt, commands);
-    // k1 at the period's start is the command the step loop already computed.
-    for (int i = 0; i < n_; ++i) derivative(i, commands[i], y_, k1_);
+    // k1 at the period's start is the command the step loop already computed (at y_, whose
+    // headings' cosines and sines cos_ / sin_ hold).
+    for (int i = 0; i < n_; ++i) derivative(i, commands[i], cos_, sin_, k1_);
     if (integrator_ == KinematicIntegrator::adaptive)
       integrate_adaptively(dt, loop);
     else
@@ -220,7 +224,7 @@ class KinematicBackend final : public Backend {
       const double x = y_[3 * i], y = y_[3 * i + 1], theta = y_[3 * i + 2];
       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(theta))
         throw RuntimeFailure("robot " + std::to_string(i) + " reached a non-finite state");
-      const double u = std::cos(theta) * k1_[3 * i] + std::sin(theta) * k1_[3 * i + 1];
+      const double u = cos_[i] * k1_[3 * i] + sin_[i] * k1_[3 * i + 1];
       states_[i] = {x, y, theta, u, k1_[3 * i + 2], 0.0};
     }
     overlaps_.update(states_);
@@ -262,7 +266,7 @@ class KinematicBackend final : public Backend {
     evaluate(stage_, loop, k4_);
     for (std::size_t s = 0; s < size; ++s)
       y_[s] += dt / 6.0 * (k1_[s] + 2.0 * k2_[s] + 2.0 * k3_[s] + k4_[s]);
-    evaluate(y_, loop, k1_);
+    evaluate(y_, loop, k1_, cos_, sin_);
   }
 
   /// Dormand-Prince 5(4) with step control over the period (k1_ known).
@@ -292,11 +296,14 @@ class KinematicBackend final : public Backend {
       if (error <= 1.0 || h <= min_step_) {
         t = last ? dt : t + h;
         y_.swap(y_new_);
+        cos_.swap(cos_new_);  // y_new_'s headings, from k7_
+        sin_.swap(sin_new_);
         k1_.swap(k7_);  // first same as last ...
         if (jump) {     // ... unless a bearing jumped: then the law changes here
           ++jumps;
           loop.rebranch(publish(y_, scratch_states_));
-          evaluate(y_, loop, k1_);
+          commands_at(y_, loop);
+          for (int i = 0; i < n_; ++i) derivative(i, commands_[i], cos_, sin_, k1_);
         }
         // A last step cut short to end the period must not shrink the carried step size.
         const double proposal = std::min(next_step(h, error), dt);
@@ -346,13 +353,25 @@ class KinematicBackend final : public Backend {
                                                         half_wheel_base_[i]));
   }
 
-  void derivative(int i, UnicycleCommand c, const std::vector<double>& y,
-                  std::vector<double>& out) const {
+  /// Robot i's (x', y', theta') under command c, at a heading whose cosine and sine are
+  /// cos_theta[i] and sin_theta[i].
+  void derivative(int i, UnicycleCommand c, const std::vector<double>& cos_theta,
+                  const std::vector<double>& sin_theta, std::vector<double>& out) const {
     c = limited(i, c);
-    const double theta = y[3 * i + 2];
-    out[3 * i] = c.u * std::cos(theta);
-    out[3 * i + 1] = c.u * std::sin(theta);
+    out[3 * i] = c.u * cos_theta[static_cast<std::size_t>(i)];
+    out[3 * i + 1] = c.u * sin_theta[static_cast<std::size_t>(i)];
     out[3 * i + 2] = c.omega;
+  }
+
+  /// The cosine and sine of every heading of y: each state's are needed by its derivative, by
+  /// the published velocity and by the next period's first stage, and are computed once.
+  void remember_headings(const std::vector<double>& y, std::vector<double>& cos_theta,
+                         std::vector<double>& sin_theta) const {
+    for (int i = 0; i < n_; ++i) {
+      const double theta = y[3 * i + 2];
+      cos_theta[static_cast<std::size_t>(i)] = std::cos(theta);
+      sin_theta[static_cast<std::size_t>(i)] = std::sin(theta);
+    }
   }
 
   std::span<const RobotState> publish(const std::vector<double>& y,
@@ -361,10 +380,24 @@ class KinematicBackend final : public Backend {
     return out;
   }
 
-  void evaluate(const std::vector<double>& y, const ClosedLoop& loop, std::vector<double>& out) {
+  /// The closed loop's (group-limited) commands at y, into commands_.
+  void commands_at(const std::vector<double>& y, const ClosedLoop& loop) {
     loop.commands(publish(y, scratch_states_), commands_);
     set_group_scale(commands_);
-    for (int i = 0; i < n_; ++i) derivative(i, commands_[i], y, out);
+  }
+
+  /// The closed loop's derivative at y into out; y's headings' cosines and sines are left in
+  /// cos_theta / sin_theta.
+  void evaluate(const std::vector<double>& y, const ClosedLoop& loop, std::vector<double>& out,
+                std::vector<double>& cos_theta, std::vector<double>& sin_theta) {
+    commands_at(y, loop);
+    remember_headings(y, cos_theta, sin_theta);
+    for (int i = 0; i < n_; ++i) derivative(i, commands_[i], cos_theta, sin_theta, out);
+  }
+
+  /// The same for a stage state whose headings are not needed afterwards.
+  void evaluate(const std::vector<double>& y, const ClosedLoop& loop, std::vector<double>& out) {
+    evaluate(y, loop, out, stage_cos_, stage_sin_);
   }
 
   /// One Dormand-Prince step of size h from y_ (k1_ known); fills y_new_ and k7_ and returns
@@ -387,7 +420,7 @@ class KinematicBackend final : public Backend {
     evaluate(stage_, loop, k6_);
     for (std::size_t s = 0; s < size; ++s)
       y_new_[s] = y_[s] + h * (b1 * k1_[s] + b3 * k3_[s] + b4 * k4_[s] + b5 * k5_[s] + b6 * k6_[s]);
-    evaluate(y_new_, loop, k7_);
+    evaluate(y_new_, loop, k7_, cos_new_, sin_new_);
     double error = 0.0;
     for (std::size_t s = 0; s < size; ++s) {
       const double e =
@@ -418,6 +451,8 @@ class KinematicBackend final : public Backend {
   std::vector<double> max_wheel_speed_;  // per robot, m/s
   double h_;                             // internal step carried from period to period, s
   std::vector<double> y_, y_new_, stage_, k1_, k2_, k3_, k4_, k5_, k6_, k7_;
+  // cos / sin of the headings of y_, of y_new_ (from k7_), and of the last stage state.
+  std::vector<double> cos_, sin_, cos_new_, sin_new_, stage_cos_, stage_sin_;
   std::vector<RobotState> states_, scratch_states_;
   std::vector<UnicycleCommand> commands_;
   OverlapCounter overlaps_;
