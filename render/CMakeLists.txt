@@ -23,8 +23,14 @@ target_include_directories(swarmbox_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/g
 
 # The encoders are optional, so that a machine without them (a cluster node without the -dev
 # packages) still builds swarmbox; `render --video` then says what to install.
+# libav* is compiled against but not linked: mp4_writer.cpp loads it (dlopen) when the first
+# MP4 is written, so that commands that write no video do not load its ~70 shared libraries.
 if(TARGET PkgConfig::LIBAV)
-  target_link_libraries(swarmbox_render PRIVATE PkgConfig::LIBAV)
+  target_include_directories(swarmbox_render SYSTEM PRIVATE
+                             $<TARGET_PROPERTY:PkgConfig::LIBAV,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_options(swarmbox_render PRIVATE
+                         $<TARGET_PROPERTY:PkgConfig::LIBAV,INTERFACE_COMPILE_OPTIONS>)
+  target_link_libraries(swarmbox_render PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(swarmbox_render PRIVATE SWARMBOX_HAVE_LIBAV=1)
 endif()
 if(TARGET GIF::GIF)

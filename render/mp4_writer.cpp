@@ -8,6 +8,8 @@
 #include "render/video_encoder.hpp"
 
 #if SWARMBOX_HAVE_LIBAV
+#include <dlfcn.h>
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -23,6 +25,106 @@ namespace swarmbox::render {
 #if SWARMBOX_HAVE_LIBAV
 
 namespace {
+
+// libavcodec and its company are loaded when the first video is written, not when swarmbox
+// starts: linked, they are some 70 shared libraries that every command (a sweep, a run with
+// --no-png, `swarmbox check`) would load and relocate first, about 0.07 s CPU a process. The
+// libraries are the ones the build compiled against (the major version of each header's
+// library); each function below is looked up by name and called through a pointer of its own
+// declared type.
+// clang-format off
+#define SWARMBOX_LIBAV_FUNCTIONS(X)                                                             \
+  X(av_d2q) X(av_dict_free) X(av_dict_set) X(av_frame_alloc) X(av_frame_free)                 \
+  X(av_frame_get_buffer) X(av_frame_make_writable) X(av_free) X(av_freep)                     \
+  X(av_interleaved_write_frame) X(av_log_set_level) X(av_malloc) X(av_packet_alloc)           \
+  X(av_packet_free) X(av_packet_rescale_ts) X(av_strerror) X(av_write_trailer)                \
+  X(avcodec_alloc_context3) X(avcodec_find_encoder) X(avcodec_find_encoder_by_name)           \
+  X(avcodec_free_context) X(avcodec_open2) X(avcodec_parameters_from_context)                 \
+  X(avcodec_receive_packet) X(avcodec_send_frame) X(avformat_alloc_output_context2)           \
+  X(avformat_free_context) X(avformat_new_stream) X(avformat_write_header)                    \
+  X(avio_alloc_context) X(avio_context_free) X(avio_flush) X(sws_freeContext)                 \
+  X(sws_getContext) X(sws_scale)
+// clang-format on
+
+#define SWARMBOX_STRINGIFY_(x) #x
+#define SWARMBOX_STRINGIFY(x) SWARMBOX_STRINGIFY_(x)
+
+struct Libav {
+#define SWARMBOX_LIBAV_POINTER(name) decltype(&::name) name = nullptr;
+  SWARMBOX_LIBAV_FUNCTIONS(SWARMBOX_LIBAV_POINTER)
+#undef SWARMBOX_LIBAV_POINTER
+  std::string error;  ///< empty when every library and function was found
+};
+
+Libav load_libav() {
+  Libav av;
+  // Dependencies first; RTLD_GLOBAL so that each function is found by name in any of them.
+  for (const char* library : {"libavutil.so." SWARMBOX_STRINGIFY(LIBAVUTIL_VERSION_MAJOR),
+                              "libswscale.so." SWARMBOX_STRINGIFY(LIBSWSCALE_VERSION_MAJOR),
+                              "libavcodec.so." SWARMBOX_STRINGIFY(LIBAVCODEC_VERSION_MAJOR),
+                              "libavformat.so." SWARMBOX_STRINGIFY(LIBAVFORMAT_VERSION_MAJOR)}) {
+    if (dlopen(library, RTLD_NOW | RTLD_GLOBAL) == nullptr) {
+      const char* why = dlerror();
+      av.error = std::string("render: cannot load ") + library + ", which this swarmbox was " +
+                 "built against (" + (why ? why : "not found") +
+                 "); install its package (Debian: libavcodec59 libavformat59 libswscale6, or " +
+                 "the -dev packages), or write a GIF instead: --video FILE.gif";
+      return av;
+    }
+  }
+#define SWARMBOX_LIBAV_LOOKUP(name)                                               \
+  av.name = reinterpret_cast<decltype(&::name)>(dlsym(RTLD_DEFAULT, #name));      \
+  if (av.name == nullptr && av.error.empty())                                     \
+    av.error = "render: the loaded libavcodec/libavformat has no function " #name \
+               "; rebuild swarmbox against this system's libraries";
+  SWARMBOX_LIBAV_FUNCTIONS(SWARMBOX_LIBAV_LOOKUP)
+#undef SWARMBOX_LIBAV_LOOKUP
+  return av;
+}
+
+/// The libraries, loaded on the first call (thread-safe, once).
+const Libav& libav() {
+  static const Libav loaded = load_libav();
+  return loaded;
+}
+
+// From here on each call of a library function goes through its pointer (a macro does not
+// expand its own name again).
+#define av_d2q (libav().av_d2q)
+#define av_dict_free (libav().av_dict_free)
+#define av_dict_set (libav().av_dict_set)
+#define av_frame_alloc (libav().av_frame_alloc)
+#define av_frame_free (libav().av_frame_free)
+#define av_frame_get_buffer (libav().av_frame_get_buffer)
+#define av_frame_make_writable (libav().av_frame_make_writable)
+#define av_free (libav().av_free)
+#define av_freep (libav().av_freep)
+#define av_interleaved_write_frame (libav().av_interleaved_write_frame)
+#define av_log_set_level (libav().av_log_set_level)
+#define av_malloc (libav().av_malloc)
+#define av_packet_alloc (libav().av_packet_alloc)
+#define av_packet_free (libav().av_packet_free)
+#define av_packet_rescale_ts (libav().av_packet_rescale_ts)
+#define av_strerror (libav().av_strerror)
+#define av_write_trailer (libav().av_write_trailer)
+#define avcodec_alloc_context3 (libav().avcodec_alloc_context3)
+#define avcodec_find_encoder (libav().avcodec_find_encoder)
+#define avcodec_find_encoder_by_name (libav().avcodec_find_encoder_by_name)
+#define avcodec_free_context (libav().avcodec_free_context)
+#define avcodec_open2 (libav().avcodec_open2)
+#define avcodec_parameters_from_context (libav().avcodec_parameters_from_context)
+#define avcodec_receive_packet (libav().avcodec_receive_packet)
+#define avcodec_send_frame (libav().avcodec_send_frame)
+#define avformat_alloc_output_context2 (libav().avformat_alloc_output_context2)
+#define avformat_free_context (libav().avformat_free_context)
+#define avformat_new_stream (libav().avformat_new_stream)
+#define avformat_write_header (libav().avformat_write_header)
+#define avio_alloc_context (libav().avio_alloc_context)
+#define avio_context_free (libav().avio_context_free)
+#define avio_flush (libav().avio_flush)
+#define sws_freeContext (libav().sws_freeContext)
+#define sws_getContext (libav().sws_getContext)
+#define sws_scale (libav().sws_scale)
 
 std::string av_error(int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {0};
@@ -114,6 +216,7 @@ void close_memory_io(AVIOContext*& io) {
 class Mp4Writer final : public FrameSink {
  public:
   Mp4Writer(int width, int height, double fps) {
+    if (!libav().error.empty()) throw RenderError(libav().error);
     av_log_set_level(AV_LOG_ERROR);  // no encoder chatter on the terminal
     const AVCodec* codec = find_h264_encoder();
     if (codec == nullptr) throw RenderError(mp4_unavailable());
@@ -235,6 +338,7 @@ class Mp4Writer final : public FrameSink {
 }  // namespace
 
 std::string mp4_unavailable() {
+  if (!libav().error.empty()) return libav().error;
   if (find_h264_encoder() != nullptr) return "";
   return "render: this system's libavcodec has no H.264 encoder (Debian's and Ubuntu's include "
          "libx264; Fedora's ffmpeg-free does not: use RPM Fusion's ffmpeg-libs), or write a GIF "

@@ -25,3 +25,15 @@ add_dependencies(test_courses_cli swarmbox)
 
 # The figures' title and scene of a run (app/figures.cpp).
 swarmbox_add_test(test_figures SOURCES test_figures.cpp LIBS swarmbox_app)
+
+# Start-up: the video encoder's libraries (libavcodec, libavformat, libswscale and their ~70
+# dependencies) are loaded when the first MP4 is written, not by every command (a sweep, `run
+# --no-png`). The dynamic loader's own list of what it loads for `swarmbox --version` must not
+# name them; test_render's MP4 tests prove the loading on first use.
+if(TARGET PkgConfig::LIBAV)
+  add_test(NAME StartupLoadsNoVideoLibraries
+    COMMAND sh -c "out=$(LD_DEBUG=files \"$0\" --version 2>&1) || exit 1; \
+echo \"$out\" | grep -q 'file=libc.so' || { echo 'LD_DEBUG gave no list'; exit 1; }; \
+! echo \"$out\" | grep -E 'file=lib(avcodec|avformat|swscale|avutil)'"
+            $<TARGET_FILE:swarmbox>)
+endif()
