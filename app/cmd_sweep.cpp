@@ -287,6 +287,11 @@ void run_sweep_command(const SweepOptions& options) {
                std::to_string(progress.done) + "/" + std::to_string(progress.total) + " runs, " +
                    std::to_string(progress.failed) + " failed");
   };
+  // A whole plan's plots are drawn at the end: their font and GL context are made on this
+  // thread while the workers run (see SweepPlotter), not after the last run.
+  const bool whole_plan = !(shard && shard->count > 1);
+  SweepPlotter plotter;
+  if (whole_plan) settings.while_running = [&] { plotter.prepare(plan, options.plots); };
   SweepOutcome outcome;
   {
     const StopSignals signals;
@@ -301,11 +306,11 @@ void run_sweep_command(const SweepOptions& options) {
   // Sweep plots (DIR/plot_<metric>.png) of a whole, finished plan: a shard's plots would miss
   // the other shards' cells (--merge draws them), an interrupted sweep's its unfinished ones.
   std::vector<std::string> plot_files;
-  if (shard && shard->count > 1) {
+  if (!whole_plan) {
     if (!options.quiet) std::cerr << "sweep: no plots for a shard; --merge draws them\n";
   } else if (!outcome.interrupted) {
     const auto plots =
-        write_sweep_plots(settings.dir, plan, summary, options.plots, {}, plot_threads(options));
+        plotter.write(settings.dir, plan, summary, options.plots, plot_threads(options));
     if (!plots.skipped.empty()) std::cerr << "sweep: " << plots.skipped << '\n';
     plot_files = plots.written;
   }

@@ -132,10 +132,45 @@ render::LineData sweep_line_plot(const SweepPlan& plan, const SweepSummary& summ
   return data;
 }
 
+SweepPlotter::SweepPlotter(render::RenderOptions options) : options_(std::move(options)) {}
+SweepPlotter::~SweepPlotter() = default;
+
+render::DrawList SweepPlotter::draw_list(const SweepPlan& plan, const SweepSummary& summary,
+                                         std::size_t metric, const std::string& title) {
+  if (!font_) font_.emplace(render::find_font(options_.font_path));
+  return sweep_plot_kind(plan) == SweepPlotKind::heatmap
+             ? render::build_heatmap(sweep_heatmap(plan, summary, metric, title), options_, *font_)
+             : render::build_line_plot(sweep_line_plot(plan, summary, metric, title), options_,
+                                       *font_);
+}
+
+void SweepPlotter::prepare(const SweepPlan& plan, const std::vector<std::string>& metrics) {
+  if (sweep_plot_kind(plan) == SweepPlotKind::none) return;
+  for (const auto& metric : metrics) {
+    const auto index = metric_index(metric);
+    if (!index) continue;
+    try {
+      // The first plot's frame with no values: the same size, so the same context.
+      const SweepSummary nothing_yet = summarize_sweep(plan, {});
+      rasterize_(draw_list(plan, nothing_yet, *index, metric), *font_, options_.supersample);
+    } catch (const std::exception&) {
+      // write() meets the same problem again and reports it.
+    }
+    return;
+  }
+}
+
 SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
                                  const SweepSummary& summary,
                                  const std::vector<std::string>& metrics,
                                  const render::RenderOptions& options, int threads) {
+  SweepPlotter plotter(options);
+  return plotter.write(dir, plan, summary, metrics, threads);
+}
+
+SweepPlotFiles SweepPlotter::write(const std::string& dir, const SweepPlan& plan,
+                                   const SweepSummary& summary,
+                                   const std::vector<std::string>& metrics, int threads) {
   SweepPlotFiles files;
   const auto kind = sweep_plot_kind(plan);
   const auto& params = plan.request.params;
@@ -162,8 +197,6 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
   // the plots (they have one size): making an off-screen context is most of a plot's cost.
   // With `threads` > 1, each PNG is compressed and written on a helper thread while the next
   // plot is rasterized (the GL context stays on this thread: one context at a time).
-  std::optional<render::Font> font;
-  render::Rasterizer rasterize;
   std::thread encoder;
   std::exception_ptr encode_error;
   const auto join_encoder = [&] {
@@ -180,14 +213,8 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
     const auto index = metric_index(metric);
     if (!index) continue;  // the command line checks --plot
     const std::string path = (std::filesystem::path(dir) / ("plot_" + metric + ".png")).string();
-    const std::string title = sweep_plot_title(plan, metric);
-    if (!font) font.emplace(render::find_font(options.font_path));
-    const render::DrawList list =
-        kind == SweepPlotKind::heatmap
-            ? render::build_heatmap(sweep_heatmap(plan, summary, *index, title), options, *font)
-            : render::build_line_plot(sweep_line_plot(plan, summary, *index, title), options,
-                                      *font);
-    render::Image image = rasterize(list, *font, options.supersample);
+    const render::DrawList list = draw_list(plan, summary, *index, sweep_plot_title(plan, metric));
+    render::Image image = rasterize_(list, *font_, options_.supersample);
     join_encoder();
     if (threads > 1) {
       encoder = std::thread([&encode_error, path, image = std::move(image)] {

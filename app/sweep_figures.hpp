@@ -3,9 +3,13 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "render/draw_list.hpp"
+#include "render/font.hpp"
+#include "render/raster.hpp"
 #include "render/render_scene.hpp"
 #include "render/sweep_plot.hpp"
 #include "sim/sweep/sweep_plan.hpp"
@@ -37,6 +41,35 @@ SweepPlotFiles write_sweep_plots(const std::string& dir, const SweepPlan& plan,
                                  const SweepSummary& summary,
                                  const std::vector<std::string>& metrics,
                                  const render::RenderOptions& options = {}, int threads = 1);
+
+/// The sweep plots of one sweep, drawn with one font and one off-screen GL context (they have
+/// one size): making the context (a buffer of the plot's size times the supersampling, and
+/// the GL driver's own) is about half the plots' cost, and prepare() pays it before the
+/// results exist. The context belongs to the thread that calls prepare() and write().
+class SweepPlotter {
+ public:
+  explicit SweepPlotter(render::RenderOptions options = {});
+  ~SweepPlotter();
+  SweepPlotter(const SweepPlotter&) = delete;
+  SweepPlotter& operator=(const SweepPlotter&) = delete;
+
+  /// Loads the font and makes the context by drawing the first plot with no values yet, so
+  /// that write() only draws; does nothing for a plan without plots. Never throws: a problem
+  /// (no font, no GL) is write()'s to report.
+  void prepare(const SweepPlan& plan, const std::vector<std::string>& metrics);
+
+  /// What write_sweep_plots() does, with this plotter's font and context.
+  SweepPlotFiles write(const std::string& dir, const SweepPlan& plan, const SweepSummary& summary,
+                       const std::vector<std::string>& metrics, int threads = 1);
+
+ private:
+  render::DrawList draw_list(const SweepPlan& plan, const SweepSummary& summary, std::size_t metric,
+                             const std::string& title);
+
+  render::RenderOptions options_;
+  std::optional<render::Font> font_;
+  render::Rasterizer rasterize_;
+};
 
 /// "paper/fig3 (physics=kinematic) — formation_error, mean over 2 seeds": the scenario as given
 /// (a file by its stem), the --set overrides shared by every run, the metric and the seeds

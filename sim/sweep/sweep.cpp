@@ -149,8 +149,17 @@ SweepOutcome run_sweep(const SweepPlan& plan, const SweepSettings& settings,
                             std::max<std::size_t>(1, pending.size()));
   std::vector<std::thread> workers;
   for (std::size_t j = 0; j < jobs; ++j) workers.emplace_back(worker);
+  std::exception_ptr while_running_error;
+  if (settings.while_running) {
+    try {
+      settings.while_running();
+    } catch (...) {
+      while_running_error = std::current_exception();
+    }
+  }
   for (auto& thread : workers) thread.join();
   if (fatal) std::rethrow_exception(fatal);
+  if (while_running_error) std::rethrow_exception(while_running_error);
 
   SweepOutcome outcome;
   progress.elapsed_seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -42,6 +42,10 @@ struct SweepSettings {
   const std::atomic<bool>* stop = nullptr;
   /// Called after every finished run (and once at the start), from one thread at a time.
   std::function<void(const SweepProgress&)> progress;
+  /// Called once on the thread that called run_sweep() while the workers run (that thread
+  /// waits otherwise): work for after the sweep that needs no result, e.g. making the plots' GL
+  /// context. An exception from it is rethrown once the workers have finished.
+  std::function<void()> while_running;
 };
 
 struct SweepOutcome {

@@ -1,6 +1,11 @@
 // app/sweep_figures: SweepSummary -> the renderer's heatmap / line data, cell by cell.
 #include "app/sweep_figures.hpp"
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -75,6 +80,41 @@ TEST(SweepFigures, LinePlotHasTheMeanAndTheSpreadOverSeeds) {
   EXPECT_DOUBLE_EQ(*data.points[1].max, 4.2);
   EXPECT_EQ(data.mean_label, "mean over 3 seeds");
   EXPECT_EQ(data.y_label, "formation_error [m]");
+}
+
+std::string file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+TEST(SweepFigures, APreparedPlotterWritesTheSamePlotsAsAFreshOne) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("swarmbox-sweep-plotter-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const std::vector<std::string> metrics{"formation_error", "convergence_time"};
+  for (const auto& params :
+       {std::vector<std::string>{"controller.c=4,8", "controller.u_d=0.25:0.75:0.25"},
+        std::vector<std::string>{"controller.c=4,8"}}) {
+    const SweepPlan plan = plan_of(params, 2);
+    const SweepSummary summary = summarize_sweep(plan, rows_of(plan));
+    std::filesystem::create_directories(dir / "fresh");
+    std::filesystem::create_directories(dir / "prepared");
+    const auto fresh = write_sweep_plots((dir / "fresh").string(), plan, summary, metrics);
+    SweepPlotter plotter;
+    plotter.prepare(plan, metrics);  // the frame with no values drawn first, then the plots
+    const auto prepared = plotter.write((dir / "prepared").string(), plan, summary, metrics, 2);
+    ASSERT_EQ(fresh.written.size(), 2u);
+    ASSERT_EQ(prepared.written.size(), 2u);
+    for (const auto& metric : metrics) {
+      const std::string name = "plot_" + metric + ".png";
+      const std::string bytes = file_bytes(dir / "fresh" / name);
+      EXPECT_GT(bytes.size(), 1000u) << name;
+      EXPECT_EQ(bytes, file_bytes(dir / "prepared" / name)) << name << ", " << params.size();
+    }
+    std::filesystem::remove_all(dir);
+  }
 }
 
 TEST(SweepFigures, TitleNamesTheScenarioTheSharedSetsAndTheSeeds) {

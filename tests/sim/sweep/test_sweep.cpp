@@ -10,6 +10,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -296,6 +297,29 @@ TEST(SweepRun, JobsDoNotChangeResults) {
   run_sweep(plan, settings_for(temp / "j2", 2), two.runner());
   EXPECT_EQ(comparable(read_sweep_rows(temp / "j1", plan)),
             comparable(read_sweep_rows(temp / "j2", plan)));
+}
+
+TEST(SweepRun, WhileRunningIsCalledOnceOnTheCallingThreadAsTheWorkersRun) {
+  TempDir temp;
+  const auto plan = make_sweep_plan(fig3_request());
+  FakeRunner fake;
+  auto settings = settings_for(temp / "out", 2);
+  int calls = 0;
+  std::thread::id called_on;
+  settings.while_running = [&] {
+    ++calls;
+    called_on = std::this_thread::get_id();
+  };
+  const auto outcome = run_sweep(plan, settings, fake.runner());
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(called_on, std::this_thread::get_id());
+  EXPECT_EQ(outcome.progress.done, 12u);
+
+  // Its exception comes out once the rows are written, not as std::terminate.
+  auto failing = settings_for(temp / "failing", 2);
+  failing.while_running = [] { throw std::runtime_error("no GL"); };
+  EXPECT_THROW(run_sweep(plan, failing, fake.runner()), std::runtime_error);
+  EXPECT_EQ(read_sweep_rows(temp / "failing", plan).size(), 12u);
 }
 
 TEST(SweepRun, InvalidValueGivesErrorRowsAndTheSweepGoesOn) {
