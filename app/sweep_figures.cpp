@@ -150,9 +150,10 @@ void SweepPlotter::prepare(const SweepPlan& plan, const std::vector<std::string>
     const auto index = metric_index(metric);
     if (!index) continue;
     try {
-      // The first plot's frame with no values: the same size, so the same context.
+      // The first plot's frame with no values has the plots' size, so their context.
       const SweepSummary nothing_yet = summarize_sweep(plan, {});
-      rasterize_(draw_list(plan, nothing_yet, *index, metric), *font_, options_.supersample);
+      const render::DrawList list = draw_list(plan, nothing_yet, *index, metric);
+      rasterize_.prepare(list.width, list.height, options_.supersample);
     } catch (const std::exception&) {
       // write() meets the same problem again and reports it.
     }

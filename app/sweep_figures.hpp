@@ -53,9 +53,9 @@ class SweepPlotter {
   SweepPlotter(const SweepPlotter&) = delete;
   SweepPlotter& operator=(const SweepPlotter&) = delete;
 
-  /// Loads the font and makes the context by drawing the first plot with no values yet, so
-  /// that write() only draws; does nothing for a plan without plots. Never throws: a problem
-  /// (no font, no GL) is write()'s to report.
+  /// Loads the font and makes the context (of the size of the first plot's frame, drawn with
+  /// no values yet), so that write() only draws; does nothing for a plan without plots. Never
+  /// throws: a problem (no font, no GL) is write()'s to report.
   void prepare(const SweepPlan& plan, const std::vector<std::string>& metrics);
 
   /// What write_sweep_plots() does, with this plotter's font and context.

@@ -111,12 +111,17 @@ Rasterizer::~Rasterizer() = default;
 Rasterizer::Rasterizer(Rasterizer&&) noexcept = default;
 Rasterizer& Rasterizer::operator=(Rasterizer&&) noexcept = default;
 
-Image Rasterizer::operator()(const DrawList& list, const Font& font, int supersample) {
-  const int s = effective_supersample(list.width, list.height, supersample);
-  if (!gl_ || gl_->width() != list.width * s || gl_->height() != list.height * s) {
+void Rasterizer::prepare(int width, int height, int supersample) {
+  const int s = effective_supersample(width, height, supersample);
+  if (!gl_ || gl_->width() != width * s || gl_->height() != height * s) {
     gl_.reset();  // one context at a time
-    gl_ = std::make_unique<OffscreenGl>(list.width * s, list.height * s);
+    gl_ = std::make_unique<OffscreenGl>(width * s, height * s);
   }
+}
+
+Image Rasterizer::operator()(const DrawList& list, const Font& font, int supersample) {
+  prepare(list.width, list.height, supersample);
+  const int s = effective_supersample(list.width, list.height, supersample);
   OffscreenGl& gl = *gl_;
   gl.make_current();
   gl.clear(list.background);

@@ -27,6 +27,9 @@ class Rasterizer {
   Rasterizer(Rasterizer&&) noexcept;
   Rasterizer& operator=(Rasterizer&&) noexcept;
   Image operator()(const DrawList& list, const Font& font, int supersample);
+  /// Makes the GL context and buffer that a draw list of this size needs now (on this thread,
+  /// which must be the one that draws), so that the first call draws only. Throws RenderError.
+  void prepare(int width, int height, int supersample);
 
  private:
   std::unique_ptr<OffscreenGl> gl_;

@@ -103,7 +103,7 @@ TEST(SweepFigures, APreparedPlotterWritesTheSamePlotsAsAFreshOne) {
     std::filesystem::create_directories(dir / "prepared");
     const auto fresh = write_sweep_plots((dir / "fresh").string(), plan, summary, metrics);
     SweepPlotter plotter;
-    plotter.prepare(plan, metrics);  // the frame with no values drawn first, then the plots
+    plotter.prepare(plan, metrics);  // the context made before the values exist
     const auto prepared = plotter.write((dir / "prepared").string(), plan, summary, metrics, 2);
     ASSERT_EQ(fresh.written.size(), 2u);
     ASSERT_EQ(prepared.written.size(), 2u);
