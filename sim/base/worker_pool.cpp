@@ -23,8 +23,7 @@ std::size_t WorkerPool::blocks(std::size_t n, std::size_t min_block) const {
 void WorkerPool::start() {
   errors_.resize(static_cast<std::size_t>(threads_));
   workers_.reserve(static_cast<std::size_t>(threads_ - 1));
-  for (int w = 1; w < threads_; ++w)
-    workers_.emplace_back([this, w] { serve(static_cast<std::size_t>(w)); });
+  for (int w = 1; w < threads_; ++w) workers_.emplace_back([this] { serve(); });
 }
 
 void WorkerPool::run_block(const Task& task, std::size_t n, std::size_t count, std::size_t block,
@@ -38,6 +37,24 @@ void WorkerPool::run_block(const Task& task, std::size_t n, std::size_t count, s
   }
 }
 
+bool WorkerPool::claim(std::size_t& block, Task& task, std::size_t& n, std::size_t& count) {
+  if (next_ >= count_) return false;
+  block = next_++;
+  task = task_;
+  n = n_;
+  count = count_;
+  return true;
+}
+
+void WorkerPool::finish_block() {
+  bool last = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last = --unfinished_ == 0;
+  }
+  if (last) done_.notify_all();
+}
+
 void WorkerPool::dispatch(const Task& task, std::size_t n, std::size_t count) {
   if (workers_.empty()) start();
   {
@@ -45,14 +62,28 @@ void WorkerPool::dispatch(const Task& task, std::size_t n, std::size_t count) {
     task_ = task;
     n_ = n;
     count_ = count;
-    pending_ = count - 1;
-    ++generation_;
+    next_ = 1;  // block 0 is the caller's
+    unfinished_ = count;
   }
   wake_.notify_all();
   run_block(task, n, count, 0, errors_[0]);
+  finish_block();
+  // Then every block no worker has taken (one may be busy beside the caller).
+  for (;;) {
+    std::size_t block = 0, bn = 0, bcount = 0;
+    Task claimed{};
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!claim(block, claimed, bn, bcount)) break;
+    }
+    run_block(claimed, bn, bcount, block, errors_[block]);
+    finish_block();
+  }
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
+    done_.wait(lock, [this] { return unfinished_ == 0; });
+    count_ = 0;  // nothing left to claim
+    next_ = 0;
   }
   for (std::size_t b = 0; b < count; ++b)
     if (errors_[b]) {
@@ -62,28 +93,72 @@ void WorkerPool::dispatch(const Task& task, std::size_t n, std::size_t count) {
     }
 }
 
-void WorkerPool::serve(std::size_t worker) {
-  std::size_t seen = 0;
+void WorkerPool::post(const Task& task) {
+  beside_posted_ = true;
+  if (threads_ <= 1) {  // no worker: now, on the caller's thread
+    try {
+      task.call(task.context, 0, 0, 0);
+    } catch (...) {
+      beside_error_ = std::current_exception();
+    }
+    return;
+  }
+  if (workers_.empty()) start();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    beside_ = task;
+    beside_waiting_ = true;
+  }
+  wake_.notify_one();
+}
+
+void WorkerPool::join_beside() {
+  if (!beside_posted_) return;
+  beside_posted_ = false;
+  std::exception_ptr error;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return !beside_waiting_ && !beside_running_; });
+    error = beside_error_;
+    beside_error_ = nullptr;
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+void WorkerPool::serve() {
   for (;;) {
+    std::size_t block = 0, n = 0, count = 0;
     Task task{};
-    std::size_t n = 0, count = 0;
+    bool job = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      // A block of the current dispatch first (the caller waits for those), else the job beside.
+      wake_.wait(lock, [&] { return stop_ || next_ < count_ || beside_waiting_; });
       if (stop_) return;
-      seen = generation_;
-      task = task_;
-      n = n_;
-      count = count_;
+      if (!claim(block, task, n, count)) {
+        task = beside_;
+        beside_waiting_ = false;
+        beside_running_ = true;
+        job = true;
+      }
     }
-    if (worker >= count) continue;  // this dispatch has fewer blocks than threads
-    run_block(task, n, count, worker, errors_[worker]);
-    bool last = false;
+    if (!job) {
+      run_block(task, n, count, block, errors_[block]);
+      finish_block();
+      continue;
+    }
+    std::exception_ptr error;
+    try {
+      task.call(task.context, 0, 0, 0);
+    } catch (...) {
+      error = std::current_exception();
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      last = --pending_ == 0;
+      beside_running_ = false;
+      beside_error_ = error;
     }
-    if (last) done_.notify_one();
+    done_.notify_all();
   }
 }
 

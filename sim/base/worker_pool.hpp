@@ -2,11 +2,19 @@
 // cores (the ray scan, the k-nearest graph, the law evaluation) costs one wake-up per step
 // instead of starting threads. for_blocks(n, min_block, work) cuts [0, n) into contiguous blocks
 // (at most one per thread, none smaller than min_block) and calls work(block, begin, end) for
-// each, the first on the calling thread; it returns when all are done. A block's index and
-// bounds depend only on n, min_block and the pool's size, and every work item writes only its
-// own robots' outputs, so the results never depend on the thread count: reductions over robots
-// are done by the caller afterwards, in robot order. Threads are started on the first call that
-// splits (a run of a few robots never starts one); no allocation per call.
+// each; the calling thread runs block 0 and then any block no worker has taken yet, so a worker
+// busy elsewhere (beside(), below) never makes the caller wait. It returns when all are done. A
+// block's index and bounds depend only on n, min_block and the pool's size, and every work item
+// writes only its own robots' outputs, so the results never depend on the thread count or on
+// which thread ran a block: reductions over robots are done by the caller afterwards, in robot
+// (block) order. Threads are started on the first call that splits (a run of a few robots never
+// starts one); no allocation per call.
+//
+// beside(work) hands one job to a worker to run while the caller goes on (the record stage's file
+// writing while the main thread runs Box2D's single-threaded step); join_beside() waits for it
+// and rethrows what it threw. With one thread the job runs at once, inside beside(). At most one
+// job is outstanding; the caller keeps `work` and everything it reads alive and unchanged until
+// join_beside().
 #pragma once
 
 #include <condition_variable>
@@ -33,7 +41,8 @@ class WorkerPool {
   std::size_t blocks(std::size_t n, std::size_t min_block) const;
 
   /// work(block, begin, end) over contiguous blocks covering [0, n); see the file comment. The
-  /// first exception thrown by a block is rethrown here once every block has finished.
+  /// first exception thrown by a block (in block order) is rethrown here once every block has
+  /// finished.
   template <class Work>
   void for_blocks(std::size_t n, std::size_t min_block, Work&& work) {
     const std::size_t count = blocks(n, min_block);
@@ -49,14 +58,32 @@ class WorkerPool {
     dispatch(task, n, count);
   }
 
+  /// Starts work() on a worker beside the caller (see the file comment); with one thread runs it
+  /// now. Only one job at a time: call join_beside() before the next.
+  template <class Work>
+  void beside(Work& work) {
+    using Callable = std::remove_reference_t<Work>;
+    post(Task{static_cast<void*>(&work), [](void* context, std::size_t, std::size_t, std::size_t) {
+                (*static_cast<Callable*>(context))();
+              }});
+  }
+  /// Waits for the job beside() started (nothing if none) and rethrows its exception.
+  void join_beside();
+  /// A job is outstanding (started and not yet joined).
+  bool beside_pending() const { return beside_posted_; }
+
  private:
   struct Task {
     void* context;
     void (*call)(void*, std::size_t, std::size_t, std::size_t);
   };
   void dispatch(const Task& task, std::size_t n, std::size_t count);
+  void post(const Task& task);
   void start();
-  void serve(std::size_t worker);
+  void serve();
+  /// Claims the next untaken block of the current dispatch (lock held); false if none.
+  bool claim(std::size_t& block, Task& task, std::size_t& n, std::size_t& count);
+  void finish_block();  // one block of the current dispatch is done
   static void run_block(const Task& task, std::size_t n, std::size_t count, std::size_t block,
                         std::exception_ptr& error);
 
@@ -64,12 +91,19 @@ class WorkerPool {
   std::vector<std::thread> workers_;  // threads_ - 1 of them once started
   std::mutex mutex_;
   std::condition_variable wake_, done_;
+  // The current dispatch (under mutex_).
   Task task_{};
   std::size_t n_ = 0, count_ = 0;
-  std::size_t generation_ = 0;  // one more per dispatch
-  std::size_t pending_ = 0;     // blocks of this dispatch not finished by the workers
+  std::size_t next_ = 0;        // its first block not yet taken
+  std::size_t unfinished_ = 0;  // its blocks not yet finished
   bool stop_ = false;
   std::vector<std::exception_ptr> errors_;  // per block
+  // The job beside the caller (under mutex_, except beside_posted_: the caller's own).
+  Task beside_{};
+  bool beside_waiting_ = false;  // posted, no worker took it yet
+  bool beside_running_ = false;  // a worker runs it
+  bool beside_posted_ = false;
+  std::exception_ptr beside_error_;
 };
 
 }  // namespace swarmbox

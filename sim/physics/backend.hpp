@@ -77,8 +77,27 @@ class Backend {
   void use_pool(WorkerPool* pool) { pool_ = pool; }
   double act_seconds() const { return act_seconds_; }
   double act_cpu_seconds() const { return act_cpu_seconds_; }  ///< of the whole process
+  /// The next advance() calls start(context) once, when its act pass is done and its
+  /// single-threaded physics begins (box2d: right before the first b2World::Step), so that work
+  /// the caller hands to a worker runs beside that step. A backend without such a point
+  /// (kinematic) never calls it: the caller clears the hook after advance() (nullptr) and does
+  /// the work itself.
+  void start_beside_physics(void (*start)(void*), void* context) {
+    beside_start_ = start;
+    beside_context_ = context;
+  }
 
  protected:
+  /// advance(): call the hook start_beside_physics() set, if any (once).
+  void physics_begins() {
+    if (!beside_start_) return;
+    void (*start)(void*) = beside_start_;
+    beside_start_ = nullptr;
+    start(beside_context_);
+  }
+  void (*beside_start_)(void*) = nullptr;
+  void* beside_context_ = nullptr;
+
   bool profiling_ = false;
   WorkerPool* pool_ = nullptr;
   double act_seconds_ = 0.0;

@@ -70,20 +70,36 @@ void ControlStage::run(std::span<const RobotState> states,
                        std::span<const UnicycleCommand> external) {
   const double dt = scenario_.dt;
   const int n = static_cast<int>(states.size());
-  // Section V's supervisor: a robot in avoidance holds law (14)'s command for the period.
+  // Section V's supervisor: a robot in avoidance holds law (14)'s command for the period. Each
+  // robot's supervisor is its own: split over the pool, each block counting its switches and
+  // avoiding robots, added in block order (the time in avoidance is dt added once per avoiding
+  // robot, the same sum in any order).
   if (!readings.empty() && !cbf_) {
-    for (int i = 0; i < n; ++i) {
-      const ObstacleReading& reading = readings[i];
-      double alpha_o = alpha_o_of(reading.d_o, states[i].theta);
-      if (scenario_.avoidance.alpha == AlphaConvention::obstacle_to_heading) alpha_o = -alpha_o;
-      if (update_supervisor(supervisors_[i], reading.detected, reading.distance, states[i].u,
-                            alpha_o, supervisor_params_, dt))
-        ++avoidance_switches_;
-      avoiding_[i] = supervisors_[i].avoiding;
-      if (avoiding_[i]) {
-        commands[i] = avoidance_eq14(alpha_o, scenario_.avoidance.k_u);
-        time_in_avoidance_ += dt;
+    const auto block = [&](std::size_t b, std::size_t first, std::size_t last) {
+      std::int64_t switches = 0, avoiding = 0;
+      for (std::size_t i = first; i < last; ++i) {
+        const ObstacleReading& reading = readings[i];
+        double alpha_o = alpha_o_of(reading.d_o, states[i].theta);
+        if (scenario_.avoidance.alpha == AlphaConvention::obstacle_to_heading) alpha_o = -alpha_o;
+        if (update_supervisor(supervisors_[i], reading.detected, reading.distance, states[i].u,
+                              alpha_o, supervisor_params_, dt))
+          ++switches;
+        avoiding_[i] = supervisors_[i].avoiding;
+        if (avoiding_[i]) {
+          commands[i] = avoidance_eq14(alpha_o, scenario_.avoidance.k_u);
+          ++avoiding;
+        }
       }
+      block_counts_[b] = {switches, avoiding};
+    };
+    const std::size_t blocks = pool_ ? pool_->blocks(states.size(), kMinRobotsPerThread) : 1;
+    if (pool_)
+      pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
+    else
+      block(0, 0, states.size());
+    for (std::size_t b = 0; b < blocks; ++b) {
+      avoidance_switches_ += block_counts_[b].first;
+      for (std::int64_t k = 0; k < block_counts_[b].second; ++k) time_in_avoidance_ += dt;
     }
   }
   time_ = time;
@@ -387,6 +403,7 @@ void ControlStage::law_commands(std::span<const RobotState> states,
 void ControlStage::use_pool(WorkerPool* pool) {
   pool_ = pool;
   views_.resize(most_neighbours() * static_cast<std::size_t>(pool ? pool->size() : 1));
+  block_counts_.assign(static_cast<std::size_t>(pool ? pool->size() : 1), {0, 0});
 }
 
 void ControlStage::commands(std::span<const RobotState> states,

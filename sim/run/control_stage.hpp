@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "controllers/avoidance.hpp"
@@ -123,6 +124,9 @@ class ControlStage final : public ClosedLoop {
   const std::size_t most_neighbours_;
   mutable std::vector<NeighbourView> views_;
   WorkerPool* pool_ = nullptr;
+  // Per block of the supervisor's pass: its avoidance switches and avoiding robots.
+  std::vector<std::pair<std::int64_t, std::int64_t>> block_counts_ =
+      std::vector<std::pair<std::int64_t, std::int64_t>>(1);
   std::vector<double> ray_angles_;  // of the sensor's beams; empty without a sensor
 
   // `noise` and `comm`: held messages, delay line and draws (inactive when all are zero).

@@ -5,7 +5,12 @@
 //             evaluator gives the command (control_stage.hpp);
 //   act     - the commands go to the backend (wheel speeds on box2d);
 //   physics - the backend advances one control period dt;
-//   record  - every record stride: a trajectory sample and the formation error.
+//   record  - every record stride: a trajectory sample and the formation error. With a streamed
+//             recording and more than one thread, the sample's writing to the file (formatting
+//             and I/O) runs on a worker beside the next step's physics (box2d: started when its
+//             act pass is done, as Box2D's single-threaded step begins), from the stage's own
+//             copy of the sample, joined right after the advance: the file's bytes, and
+//             everything else, are those of writing it at once. (kinematic: written then.)
 // The Scenario is never changed; all mutable state of the run lives in Simulation. Nothing here
 // depends on which law or which backend runs: the law table and the Backend interface say.
 #include "sim/run/simulation.hpp"
@@ -64,7 +69,7 @@ class Simulation::Loop {
   /// `sink` (may be null) receives every trajectory sample as it is taken; `keep_recording`
   /// keeps them in memory too (recording()); `profile` times each stage (RunResult::profile).
   explicit Loop(const Scenario& scenario, RecordingSink* sink = nullptr, bool keep_recording = true,
-                bool profile = false)
+                bool profile = false, bool overlap_record = true)
       : scenario_(scenario),
         n_(scenario.robot_count()),
         pool_(scenario.threads),
@@ -81,7 +86,8 @@ class Simulation::Loop {
         readings_(n_),
         commands_(n_),
         sink_(sink),
-        keep_samples_(keep_recording) {
+        keep_samples_(keep_recording),
+        overlap_record_(overlap_record && sink != nullptr && scenario.threads > 1) {
     if (scenario.mixed()) {  // min_clearance: each pair's surface gap, by their own radii
       radii_.resize(static_cast<std::size_t>(n_));
       for (int i = 0; i < n_; ++i)
@@ -125,6 +131,16 @@ class Simulation::Loop {
     record(0.0);
   }
 
+  Loop(const Loop&) = delete;
+  Loop& operator=(const Loop&) = delete;
+  ~Loop() {
+    // A run that failed may leave the last sample's writing running: it reads this Loop.
+    try {
+      pool_.join_beside();
+    } catch (...) {  // (the run's own failure is the one reported)
+    }
+  }
+
   /// One step; `external` (when not empty) replaces the law for it (ControlStage::run).
   void step(std::span<const UnicycleCommand> external = {}) {
     if (profile_) return profiled_step(external);
@@ -134,7 +150,9 @@ class Simulation::Loop {
 
     // 2. control: the supervisor of Section V chooses law or avoidance, then each command.
     control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
+    arm_writing();  // the last sample's writing, beside the physics
     act_and_physics(external);
+    finish_writing();
     // 5. record: the new state; a trajectory sample every record stride and at the end.
     record_stage();
   }
@@ -164,8 +182,11 @@ class Simulation::Loop {
     const Mark controlled = mark();
     const double act_before = backend_->act_seconds();
     const double act_cpu_before = backend_->act_cpu_seconds();
+    arm_writing();
     act_and_physics(external);
     const Mark advanced = mark();
+    const bool beside = finish_writing();
+    const Mark joined = mark();
     record_stage();
     const Mark recorded = mark();
     StageProfile& p = *profile_;
@@ -178,7 +199,18 @@ class Simulation::Loop {
     p.cpu.act += act_cpu;
     p.wall.physics -= act;
     p.cpu.physics -= act_cpu;
-    add(p.wall.record, p.cpu.record, advanced, recorded);
+    if (beside) {
+      // The writing beside the physics: its own thread's seconds, which the process CPU of
+      // [controlled, joined] holds (so not physics'); a wait for it after the advance is
+      // record's wall time.
+      add(p.wall.record, p.cpu.physics, advanced, joined);
+      p.wall.record_beside_physics += writing_wall_;
+      p.cpu.record_beside_physics += writing_cpu_;
+      p.cpu.physics -= writing_cpu_;
+    } else {
+      add(p.wall.record, p.cpu.record, advanced, joined);  // (written here, if due)
+    }
+    add(p.wall.record, p.cpu.record, joined, recorded);
   }
 
   /// Stages 3 and 4.
@@ -209,6 +241,11 @@ class Simulation::Loop {
   const Recording& recording() const { return recording_; }
 
   RunResult finish(double wall_seconds) {
+    pool_.join_beside();
+    if (writing_due_) {  // the last sample (no step after it)
+      write_sample();
+      writing_due_ = false;
+    }
     RunResult result;
     result.steps = step_;
     result.wall_seconds = wall_seconds;
@@ -364,8 +401,71 @@ class Simulation::Loop {
         recording_.edge_offsets.push_back(static_cast<std::int64_t>(recording_.edges.size()));
       }
     }
-    if (sink_) sink_->append(t, rows_, edge_rows_);
+    if (sink_) {
+      writing_time_ = t;
+      writing_due_ = true;
+      if (!overlap_record_) {
+        write_sample();
+        writing_due_ = false;
+      }
+    }
   }
+
+  /// The latest sample (rows_, edge_rows_ at writing_time_) to the sink.
+  void write_sample() const { sink_->append(writing_time_, rows_, edge_rows_); }
+
+  /// Has the backend start writing the latest sample (if one is due) beside its physics, on a
+  /// worker (start_writing); rows_ and edge_rows_ stay unchanged until finish_writing().
+  void arm_writing() {
+    writing_started_ = false;
+    if (writing_due_) backend_->start_beside_physics(&Loop::start_writing, this);
+  }
+  static void start_writing(void* context) {
+    Loop& loop = *static_cast<Loop*>(context);
+    if (loop.profile_)
+      loop.pool_.beside(loop.timed_writer_);
+    else
+      loop.pool_.beside(loop.writer_);
+    loop.writing_due_ = false;
+    loop.writing_started_ = true;
+  }
+  /// After the advance: waits for the writing beside the physics (true if it ran there), or
+  /// writes the sample now if the backend never started it (or none was due: false).
+  bool finish_writing() {
+    if (writing_started_) {
+      pool_.join_beside();
+      return true;
+    }
+    if (!writing_due_) return false;
+    backend_->start_beside_physics(nullptr, nullptr);
+    write_sample();
+    writing_due_ = false;
+    return false;
+  }
+
+  /// The job: write_sample(), and with --profile its wall and thread CPU seconds.
+  struct Writer {
+    Loop* loop;
+    void operator()() const { loop->write_sample(); }
+  };
+  struct TimedWriter {
+    Loop* loop;
+    void operator()() const {
+      const auto cpu = [] {
+        timespec now{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+        return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+      };
+      const auto wall = std::chrono::steady_clock::now();
+      const double start = cpu();
+      loop->writing_wall_ = 0.0;
+      loop->writing_cpu_ = 0.0;
+      loop->write_sample();
+      loop->writing_cpu_ = cpu() - start;
+      loop->writing_wall_ =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+    }
+  };
 
   /// Earliest sample time from which every criterion holds (convergence_time of
   /// formation_metrics.hpp), from the series record() keeps.
@@ -430,9 +530,16 @@ class Simulation::Loop {
   bool record_edges_ = false;      // the time-varying graph's edges per sample (trajectory.h5)
   bool graph_current_ = false;     // graph_ was built from positions_ by record()
   std::vector<RobotSample> rows_;  // one sample of the recorded robots
-  std::vector<RecordedEdge> edge_rows_;     // its edges
-  std::vector<double> heading_errors_;      // per sample, over all robots
-  std::vector<Eigen::Vector2d> centroids_;  // per sample: sum of all positions (not yet / n)
+  const bool overlap_record_;      // the sample's writing runs beside the next step's physics
+  bool writing_due_ = false;       // rows_ (at writing_time_) is not yet given to the sink
+  bool writing_started_ = false;   // this step's advance started writing it beside its physics
+  double writing_time_ = 0.0;
+  Writer writer_{this};
+  TimedWriter timed_writer_{this};
+  double writing_wall_ = 0.0, writing_cpu_ = 0.0;  // the last timed job's seconds
+  std::vector<RecordedEdge> edge_rows_;            // its edges
+  std::vector<double> heading_errors_;             // per sample, over all robots
+  std::vector<Eigen::Vector2d> centroids_;         // per sample: sum of all positions (not yet / n)
   Recording recording_;  // time and formation_error always; the samples when keep_samples_
   std::optional<StageProfile> profile_;  // RunOptions::profile
 };
@@ -506,7 +613,8 @@ RunResult Simulation::finish() {
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (scenario.robot_count() == 0) throw InputError("robots: the scenario has no robots");
-  Simulation::Loop simulation(scenario, options.sink, options.keep_recording, options.profile);
+  Simulation::Loop simulation(scenario, options.sink, options.keep_recording, options.profile,
+                              options.overlap_record);
   const std::int64_t steps = scenario.step_count();
   const std::int64_t report_every = std::max<std::int64_t>(1, steps / 200);
   for (std::int64_t k = 0; k < steps; ++k) {

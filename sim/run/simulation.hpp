@@ -33,6 +33,10 @@ struct RunOptions {
   bool keep_recording = true;
   /// Time every stage of every step (RunResult::profile); a few clock reads per step.
   bool profile = false;
+  /// With `sink` and more than one thread: write each sample to the file on a worker beside the
+  /// next step's physics (box2d's b2World::Step; false, or kinematic: in the record stage). The
+  /// same bytes either way.
+  bool overlap_record = true;
 };
 
 /// Seconds a run spent in each stage of its steps, summed over the steps.
@@ -42,13 +46,18 @@ struct StageTimes {
   double act = 0.0;
   double physics = 0.0;
   double record = 0.0;
+  /// The record stage's file writing that ran on a worker beside physics (not in
+  /// total(): on the wall clock it is hidden by physics; on the CPU clock it is work besides).
+  double record_beside_physics = 0.0;
   double total() const { return sense + control + act + physics + record; }
 };
 
 /// RunOptions::profile: each stage's wall seconds, and the CPU seconds of the whole process
 /// (every thread) during it, which measure the stage's work even on a machine shared with other
 /// work. act is the backend's separate act pass (box2d's wheel traction and grip); the
-/// kinematic backend's law evaluations inside the period are physics.
+/// kinematic backend's law evaluations inside the period are physics. With the record stage's
+/// writing beside physics (RunOptions::overlap_record), its worker's CPU seconds are
+/// record_beside_physics, not physics; a wait for it after physics is record.
 struct StageProfile {
   StageTimes wall, cpu;
 };

@@ -49,6 +49,7 @@ void Box2dBackend::advance(double dt, std::span<const UnicycleCommand> commands,
       drive_.apply_traction(bodies, commands, h, pool_);
       const Clock::time_point traction = Clock::now();
       const double cpu_traction = cpu();
+      physics_begins();  // (outside act's times: what starts is not act)
       world_.step(h);
       const Clock::time_point stepped = Clock::now();
       const double cpu_stepped = cpu();
@@ -58,14 +59,17 @@ void Box2dBackend::advance(double dt, std::span<const UnicycleCommand> commands,
       act_cpu_seconds_ += (cpu_traction - cpu_start) + (cpu() - cpu_stepped);
     }
     refresh_states();
+    beside_start_ = nullptr;
     return;
   }
   for (int s = 0; s < n; ++s) {
     drive_.apply_traction(bodies, commands, h, pool_);  // act
+    physics_begins();                                   // work beside the physics starts
     world_.step(h);                                     // physics
     drive_.apply_grip(bodies, h, pool_);                // the wheels' sideways grip
   }
   refresh_states();
+  beside_start_ = nullptr;
 }
 
 void Box2dBackend::refresh_states() {

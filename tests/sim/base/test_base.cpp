@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -78,6 +80,62 @@ TEST(WorkerPool, RethrowsABlocksExceptionAndStaysUsable) {
       for (std::size_t i = begin; i < end; ++i) ++hits[i];
     });
   EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 50; }));
+}
+
+// beside(): a job on a worker while the caller goes on. Here it runs until the caller has
+// finished three for_blocks over both threads' blocks: those must not wait for the busy worker
+// (the caller takes the blocks it has not), or this test hangs. Every block still runs once.
+TEST(WorkerPool, ForBlocksDoesNotWaitForAWorkerBusyBeside) {
+  WorkerPool pool(2);
+  std::atomic<bool> release{false}, started{false};
+  int job_runs = 0;
+  auto job = [&] {
+    started = true;
+    while (!release) std::this_thread::yield();
+    ++job_runs;
+  };
+  pool.beside(job);
+  while (!started) std::this_thread::yield();  // the worker is in the job
+  EXPECT_TRUE(pool.beside_pending());
+  std::vector<int> hits(1000, 0);
+  std::vector<int> blocks_seen(2, 0);
+  for (int round = 0; round < 3; ++round)
+    pool.for_blocks(hits.size(), 1, [&](std::size_t block, std::size_t begin, std::size_t end) {
+      ++blocks_seen[block];
+      for (std::size_t i = begin; i < end; ++i) ++hits[i];
+    });
+  release = true;
+  pool.join_beside();
+  EXPECT_FALSE(pool.beside_pending());
+  EXPECT_EQ(job_runs, 1);
+  EXPECT_EQ(blocks_seen, (std::vector<int>{3, 3}));
+  EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 3; }));
+  // And once the job is done the worker takes blocks again (the pool stays usable).
+  pool.for_blocks(hits.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) ++hits[i];
+  });
+  EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 4; }));
+}
+
+// A job's exception comes out of join_beside(), on 2 threads and on 1 (where beside() runs the
+// job at once); joining with no job is a no-op.
+TEST(WorkerPool, RethrowsTheJobBesidesExceptionAtTheJoin) {
+  for (int threads : {1, 2}) {
+    WorkerPool pool(threads);
+    pool.join_beside();
+    int runs = 0;
+    auto failing = [&] {
+      ++runs;
+      throw std::runtime_error("write failed");
+    };
+    pool.beside(failing);
+    EXPECT_THROW(pool.join_beside(), std::runtime_error) << threads;
+    EXPECT_EQ(runs, 1) << threads;
+    auto fine = [&] { ++runs; };
+    pool.beside(fine);
+    EXPECT_NO_THROW(pool.join_beside()) << threads;
+    EXPECT_EQ(runs, 2) << threads;
+  }
 }
 
 namespace fs = std::filesystem;

@@ -3,14 +3,20 @@
 // #6.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "sim/recording/recording.hpp"
+#include "sim/recording/recording_sink.hpp"
+#include "sim/run/output.hpp"
 #include "sim/run/simulation.hpp"
 #include "sim/scenario/scenario_yaml.hpp"
 
@@ -205,8 +211,98 @@ TEST(Crowd1200, ResultsDoNotDependOnTheThreadCount) {
       EXPECT_EQ(one.metrics.skid_events, other.metrics.skid_events) << physics;
       EXPECT_EQ(one.metrics.max_slip, other.metrics.max_slip) << physics;
       EXPECT_EQ(one.metrics.robot_contacts, other.metrics.robot_contacts) << physics;
+      // The supervisor's pass is split too; its counts are added in block order.
+      EXPECT_EQ(one.metrics.avoidance_switches, other.metrics.avoidance_switches) << physics;
+      EXPECT_EQ(one.metrics.time_in_avoidance, other.metrics.time_in_avoidance) << physics;
     }
   }
+}
+
+/// The streamed trajectory file of `scenario` run into `dir` (its bytes), with `options`' other
+/// settings; `result` gets the run's result.
+std::string streamed_run(const Scenario& scenario, const std::string& dir, RunOptions options,
+                         RunResult& result) {
+  std::filesystem::remove_all(dir);
+  const std::unique_ptr<RecordingSink> sink = open_trajectory_sink(dir, scenario);
+  options.sink = sink.get();
+  options.keep_recording = false;
+  result = run_scenario(scenario, options);
+  std::ifstream in(result.recording_file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// With a streamed recording and more than one thread, the record stage writes each sample to the
+// file on a worker while the main thread runs the next step's act and physics
+// (RunOptions::overlap_record). A sample every step (the most overlap), 1,200 robots (the
+// stages split too), on both backends: the file has the bytes of the in-memory run's CSV on 1
+// thread, and the same bytes (trajectory.h5: the same samples and edges read back) with the
+// writing beside physics or not, on 2 and 3 threads, profiled or not; the profile counts the
+// writing beside physics only when it ran there (box2d's step; the kinematic backend has no
+// single-threaded physics to write beside, and writes it after the advance).
+TEST(Crowd1200, RecordingWrittenBesidePhysicsHasTheBytesOfWritingItAtOnce) {
+  const std::string tmp =
+      (std::filesystem::temp_directory_path() / ("swarmbox_beside_" + std::to_string(::getpid())))
+          .string();
+  for (const char* physics : {"box2d", "kinematic"}) {
+    Scenario crowd = load_scenario_file(
+        kFig7, {{"robots",
+                 "{model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0},"
+                 " generate: {count: 1200, layout: random_disk, radius: 40, center: [20, 28],"
+                 " min_spacing: 1.2}}"},
+                {"graph", "{k_nearest: 4}"},
+                {"controller", "{law: formation, c: 2.25}"},
+                {"physics", physics},
+                {"duration", "0.2"},
+                {"record.every", "0.01"},
+                {"avoidance.r_detection", "2.0"}});
+    crowd.threads = 1;
+    const std::string expected = trajectory_csv(run_scenario(crowd));
+    RunResult once;
+    EXPECT_EQ(streamed_run(crowd, tmp + "/swarmbox_beside_1", {}, once), expected) << physics;
+    for (int threads : {2, 3})
+      for (bool overlap : {true, false})
+        for (bool profile : {false, true}) {
+          crowd.threads = threads;
+          RunOptions options;
+          options.overlap_record = overlap;
+          options.profile = profile;
+          RunResult result;
+          const std::string bytes =
+              streamed_run(crowd, tmp + "/swarmbox_beside_n", options, result);
+          const std::string what = std::string(physics) + " on " + std::to_string(threads) +
+                                   " threads, overlap " + (overlap ? "on" : "off");
+          EXPECT_EQ(bytes, expected) << what;
+          EXPECT_EQ(result.metrics.formation_error, once.metrics.formation_error) << what;
+          EXPECT_EQ(result.metrics.min_separation, once.metrics.min_separation) << what;
+          if (profile) {
+            ASSERT_TRUE(result.profile) << what;
+            if (overlap && std::string(physics) == "box2d")  // (kinematic: no such point)
+              EXPECT_GT(result.profile->cpu.record_beside_physics, 0.0) << what;
+            else
+              EXPECT_EQ(result.profile->cpu.record_beside_physics, 0.0) << what;
+          }
+        }
+    // trajectory.h5 with the time-varying graph's edges at every sample.
+    crowd.record.format = RecordFormat::hdf5;
+    crowd.threads = 1;
+    RunResult r;
+    streamed_run(crowd, tmp + "/swarmbox_beside_h5_1", {}, r);
+    const Recording one = read_recording(r.recording_file);
+    ASSERT_TRUE(one.has_edges());
+    crowd.threads = 2;
+    streamed_run(crowd, tmp + "/swarmbox_beside_h5_2", {}, r);
+    const Recording two = read_recording(r.recording_file);
+    std::ostringstream a, b;
+    write_trajectory_csv(one, a);
+    write_trajectory_csv(two, b);
+    EXPECT_EQ(a.str(), b.str()) << physics;
+    EXPECT_EQ(one.edges, two.edges) << physics;
+    EXPECT_EQ(one.edge_offsets, two.edge_offsets) << physics;
+    EXPECT_EQ(one.formation_error, two.formation_error) << physics;
+    std::filesystem::remove_all(tmp + "/swarmbox_beside_h5_1");
+    std::filesystem::remove_all(tmp + "/swarmbox_beside_h5_2");
+  }
+  std::filesystem::remove_all(tmp);
 }
 
 // docs/reproduction.md #6: the predicate's heading part turns false exactly where law (14) steers
