@@ -6,7 +6,22 @@
 #include <numbers>
 #include <span>
 
+#include <box2d/b2_timer.h>
+
 #include "sim/physics/box2d/box2d_convert.hpp"
+
+// Box2D 2.4.1 times its own phases for b2World::GetProfile() with b2Timer (gettimeofday) several
+// times per island per step: with thousands of robots, each its own island, that was ~13 % of a
+// run's samples (perf), all inside the single-threaded step. swarmbox never reads the profile, so
+// these definitions replace the library's (its calls go through the PLT, and the executable's
+// definitions come first): no clock is read, GetProfile() reports zeros, and nothing the
+// simulation computes changes. Defined here, in the file every box2d run links, so the linker
+// always takes them.
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const {
+  return 0.0f;
+}
 
 namespace swarmbox {
 
