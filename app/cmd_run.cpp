@@ -70,16 +70,16 @@ std::string profile_json(const Scenario& scenario, const RunResult& result) {
                      ",\n  \"physics\": " + json::quote(to_string(scenario.physics)) +
                      ",\n  \"steps\": " + std::to_string(result.steps) +
                      ",\n  \"threads\": " + std::to_string(scenario.threads);
-  // record_beside_physics: the record stage's file writing on a worker while the main thread
-  // ran act and physics. Its CPU seconds are the process's work (in the CPU total and shares);
-  // its wall seconds were hidden behind physics (listed, not in the wall total or shares).
+  // record_overlapped: the record stage's file writing on a worker while the main thread ran
+  // the next steps' stages (from physics on). Its CPU seconds are the process's work (in the CPU
+  // total and shares); its wall seconds were hidden (listed, not in the wall total or shares).
   for (const auto& [clock, times] : {std::pair{"wall", p.wall}, std::pair{"cpu", p.cpu}}) {
     const bool cpu = clock[0] == 'c';
-    const double total = times.total() + (cpu ? times.record_beside_physics : 0.0);
+    const double total = times.total() + (cpu ? times.record_overlapped : 0.0);
     const std::pair<const char*, double> stages[] = {
         {"sense", times.sense},   {"control", times.control},
         {"act", times.act},       {"physics", times.physics},
-        {"record", times.record}, {"record_beside_physics", times.record_beside_physics}};
+        {"record", times.record}, {"record_overlapped", times.record_overlapped}};
     text +=
         ",\n  " + json::quote(clock) + ": {\"step_seconds\": " + json::number(total) +
         ", \"robot_steps_per_second\": " + json::number(total > 0.0 ? robot_steps / total : 0.0);
@@ -87,7 +87,7 @@ std::string profile_json(const Scenario& scenario, const RunResult& result) {
       text += ",\n    " + json::quote(part) + ": {";
       bool first = true;
       for (const auto& [name, seconds] : stages) {
-        if (!cpu && part[1] == 'h' && std::string_view(name) == "record_beside_physics")
+        if (!cpu && part[1] == 'h' && std::string_view(name) == "record_overlapped")
           continue;  // wall: not a share of the step
         const double value = part[1] == 'e' ? seconds : (total > 0.0 ? seconds / total : 0.0);
         text += std::string(first ? "" : ", ") + json::quote(name) + ": " + json::number(value);
@@ -105,7 +105,7 @@ void print_profile(const Scenario& scenario, const RunResult& result) {
   for (const auto& [clock, p] :
        {std::pair{"wall", result.profile->wall}, std::pair{"CPU", result.profile->cpu}}) {
     const bool cpu = clock[0] == 'C';
-    const double total = p.total() + (cpu ? p.record_beside_physics : 0.0);
+    const double total = p.total() + (cpu ? p.record_overlapped : 0.0);
     if (total <= 0.0) continue;
     std::printf(
         "  profile (%s): sense %.1f %%, control %.1f %%, act %.1f %%, physics %.1f %%, record "
@@ -114,10 +114,10 @@ void print_profile(const Scenario& scenario, const RunResult& result) {
         100 * p.physics / total, 100 * p.record / total, total,
         static_cast<double>(scenario.robot_count()) * static_cast<double>(result.steps) / total /
             1e6);
-    if (p.record_beside_physics > 0.0)
-      std::printf(cpu ? "  profile (CPU): of which %.1f %% recording beside physics (a worker)\n"
-                      : "  profile (wall): %.3f s more recording ran beside physics, hidden\n",
-                  cpu ? 100 * p.record_beside_physics / total : p.record_beside_physics);
+    if (p.record_overlapped > 0.0)
+      std::printf(cpu ? "  profile (CPU): of which %.1f %% recording overlapped (on a worker)\n"
+                      : "  profile (wall): %.3f s more recording overlapped the stages, hidden\n",
+                  cpu ? 100 * p.record_overlapped / total : p.record_overlapped);
   }
 }
 

@@ -8,14 +8,18 @@
 //   record  - every record stride: a trajectory sample and the formation error. With a streamed
 //             recording and more than one thread, the sample's writing to the file (formatting
 //             and I/O) runs on a worker beside the next step's physics (box2d: started when its
-//             act pass is done, as Box2D's single-threaded step begins), from the stage's own
-//             copy of the sample, joined right after the advance: the file's bytes, and
-//             everything else, are those of writing it at once. (kinematic: written then.)
+//             act pass is done, as Box2D's single-threaded step begins) and on if need be,
+//             from the stage's own copy of the sample, joined before the next sample is taken:
+//             the file's bytes, and everything else, are those of writing it at once.
+//             (kinematic: written after the advance.)
 // The Scenario is never changed; all mutable state of the run lives in Simulation. Nothing here
 // depends on which law or which backend runs: the law table and the Backend interface say.
 #include "sim/run/simulation.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -152,7 +156,7 @@ class Simulation::Loop {
     control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
     arm_writing();  // the last sample's writing, beside the physics
     act_and_physics(external);
-    finish_writing();
+    write_if_not_started();
     // 5. record: the new state; a trajectory sample every record stride and at the end.
     record_stage();
   }
@@ -162,17 +166,17 @@ class Simulation::Loop {
     using Clock = std::chrono::steady_clock;
     struct Mark {
       Clock::time_point wall;
-      double cpu;
+      double cpu;  // the process's
+      double job;  // of it, the sample writing's beside the stages (writing_cpu())
     };
-    const auto mark = [] {
-      timespec now{};
-      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-      return Mark{Clock::now(),
-                  static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec)};
+    const auto mark = [this] {
+      const double job = writing_cpu();  // (first: the process clock then holds at least it)
+      return Mark{Clock::now(), cpu_seconds(CLOCK_PROCESS_CPUTIME_ID), job};
     };
+    // A stage's CPU seconds: the process's during it, less the writing's on its worker.
     const auto add = [](double& wall, double& cpu, const Mark& a, const Mark& b) {
       wall += std::chrono::duration<double>(b.wall - a.wall).count();
-      cpu += b.cpu - a.cpu;
+      cpu += (b.cpu - a.cpu) - (b.job - a.job);
     };
     const Mark start = mark();
     if (!sensed_) sense();
@@ -185,9 +189,8 @@ class Simulation::Loop {
     arm_writing();
     act_and_physics(external);
     const Mark advanced = mark();
-    const bool beside = finish_writing();
-    const Mark joined = mark();
-    record_stage();
+    write_if_not_started();  // (kinematic: the due sample, written now: record's)
+    record_stage();          // (a wait for the writing beside, if any: record's)
     const Mark recorded = mark();
     StageProfile& p = *profile_;
     add(p.wall.sense, p.cpu.sense, start, sensed);
@@ -199,18 +202,8 @@ class Simulation::Loop {
     p.cpu.act += act_cpu;
     p.wall.physics -= act;
     p.cpu.physics -= act_cpu;
-    if (beside) {
-      // The writing beside the physics: its own thread's seconds, which the process CPU of
-      // [controlled, joined] holds (so not physics'); a wait for it after the advance is
-      // record's wall time.
-      add(p.wall.record, p.cpu.physics, advanced, joined);
-      p.wall.record_beside_physics += writing_wall_;
-      p.cpu.record_beside_physics += writing_cpu_;
-      p.cpu.physics -= writing_cpu_;
-    } else {
-      add(p.wall.record, p.cpu.record, advanced, joined);  // (written here, if due)
-    }
-    add(p.wall.record, p.cpu.record, joined, recorded);
+    add(p.wall.record, p.cpu.record, advanced, recorded);
+    p.cpu.record_overlapped = recorded.job;
   }
 
   /// Stages 3 and 4.
@@ -241,7 +234,8 @@ class Simulation::Loop {
   const Recording& recording() const { return recording_; }
 
   RunResult finish(double wall_seconds) {
-    pool_.join_beside();
+    join_writing();
+    if (profile_) profile_->cpu.record_overlapped = job_cpu_done_;
     if (writing_due_) {  // the last sample (no step after it)
       write_sample();
       writing_due_ = false;
@@ -364,6 +358,7 @@ class Simulation::Loop {
   /// the per-sample series the metrics need (formation_error, heading_error, centroid), so that
   /// a subset or a streamed recording gives the same metrics as a full one in memory.
   void record(double t) {
+    join_writing();  // the last sample's writing reads rows_ and edge_rows_
     const std::span<const RobotState> states = backend_->states();
     recording_.time.push_back(t);
     recording_.formation_error.push_back(formation_error(scenario_, graph_, positions_, nearest_));
@@ -404,7 +399,7 @@ class Simulation::Loop {
     if (sink_) {
       writing_time_ = t;
       writing_due_ = true;
-      if (!overlap_record_) {
+      if (!overlap_record_ || step_ >= scenario_.step_count()) {  // (the last: no step after)
         write_sample();
         writing_due_ = false;
       }
@@ -422,25 +417,50 @@ class Simulation::Loop {
   }
   static void start_writing(void* context) {
     Loop& loop = *static_cast<Loop*>(context);
-    if (loop.profile_)
+    if (loop.profile_) {
+      loop.job_started_ = false;
+      loop.job_ended_ = false;
+      loop.job_running_ = true;
       loop.pool_.beside(loop.timed_writer_);
-    else
+    } else
       loop.pool_.beside(loop.writer_);
     loop.writing_due_ = false;
     loop.writing_started_ = true;
   }
-  /// After the advance: waits for the writing beside the physics (true if it ran there), or
-  /// writes the sample now if the backend never started it (or none was due: false).
-  bool finish_writing() {
-    if (writing_started_) {
-      pool_.join_beside();
-      return true;
-    }
-    if (!writing_due_) return false;
+  /// After the advance: writes the due sample now if the backend did not start it beside its
+  /// physics (kinematic).
+  void write_if_not_started() {
+    if (!writing_due_) return;
     backend_->start_beside_physics(nullptr, nullptr);
     write_sample();
     writing_due_ = false;
-    return false;
+  }
+  /// Waits for the writing beside (if any) and rethrows its failure.
+  void join_writing() {
+    if (!pool_.beside_pending()) return;
+    pool_.join_beside();
+    if (profile_) {
+      profile_->wall.record_overlapped += job_wall_;
+      job_cpu_done_ += job_end_.load() - job_start_.load();
+      job_running_ = false;
+    }
+  }
+
+  static double cpu_seconds(clockid_t clock) {
+    timespec now{};
+    clock_gettime(clock, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+  }
+  /// --profile: the CPU seconds of every sample writing beside the stages so far, the one
+  /// running included (read off its worker's clock: the worker does nothing else meanwhile).
+  double writing_cpu() const {
+    if (!job_running_ || !job_started_.load(std::memory_order_acquire)) return job_cpu_done_;
+    if (job_ended_.load(std::memory_order_acquire))
+      return job_cpu_done_ + (job_end_.load() - job_start_.load());
+    const double now = cpu_seconds(job_clock_);
+    if (job_ended_.load(std::memory_order_acquire))  // (it ended while the clock was read)
+      return job_cpu_done_ + (job_end_.load() - job_start_.load());
+    return job_cpu_done_ + std::max(0.0, now - job_start_.load());
   }
 
   /// The job: write_sample(), and with --profile its wall and thread CPU seconds.
@@ -448,22 +468,27 @@ class Simulation::Loop {
     Loop* loop;
     void operator()() const { loop->write_sample(); }
   };
+  /// With --profile: and the seconds it takes, on its own thread's clock (which the main thread
+  /// reads meanwhile: writing_cpu()).
   struct TimedWriter {
     Loop* loop;
     void operator()() const {
-      const auto cpu = [] {
-        timespec now{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-        return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-      };
+      Loop& l = *loop;
+      pthread_getcpuclockid(pthread_self(), &l.job_clock_);
       const auto wall = std::chrono::steady_clock::now();
-      const double start = cpu();
-      loop->writing_wall_ = 0.0;
-      loop->writing_cpu_ = 0.0;
-      loop->write_sample();
-      loop->writing_cpu_ = cpu() - start;
-      loop->writing_wall_ =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+      l.job_start_ = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+      l.job_started_.store(true, std::memory_order_release);
+      struct End {  // (also when the writing throws)
+        Loop& l;
+        std::chrono::steady_clock::time_point wall;
+        ~End() {
+          l.job_end_ = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+          l.job_wall_ =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+          l.job_ended_.store(true, std::memory_order_release);
+        }
+      } end{l, wall};
+      l.write_sample();
     }
   };
 
@@ -536,10 +561,16 @@ class Simulation::Loop {
   double writing_time_ = 0.0;
   Writer writer_{this};
   TimedWriter timed_writer_{this};
-  double writing_wall_ = 0.0, writing_cpu_ = 0.0;  // the last timed job's seconds
-  std::vector<RecordedEdge> edge_rows_;            // its edges
-  std::vector<double> heading_errors_;             // per sample, over all robots
-  std::vector<Eigen::Vector2d> centroids_;         // per sample: sum of all positions (not yet / n)
+  // --profile: the timed writing beside the stages (TimedWriter sets, writing_cpu() reads).
+  bool job_running_ = false;  // one was started and not yet joined
+  std::atomic<bool> job_started_{false}, job_ended_{false};
+  clockid_t job_clock_{};                              // its worker's CPU clock
+  std::atomic<double> job_start_{0.0}, job_end_{0.0};  // on it, s
+  double job_wall_ = 0.0;
+  double job_cpu_done_ = 0.0;               // of the joined ones, s
+  std::vector<RecordedEdge> edge_rows_;     // its edges
+  std::vector<double> heading_errors_;      // per sample, over all robots
+  std::vector<Eigen::Vector2d> centroids_;  // per sample: sum of all positions (not yet / n)
   Recording recording_;  // time and formation_error always; the samples when keep_samples_
   std::optional<StageProfile> profile_;  // RunOptions::profile
 };

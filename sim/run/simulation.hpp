@@ -33,9 +33,9 @@ struct RunOptions {
   bool keep_recording = true;
   /// Time every stage of every step (RunResult::profile); a few clock reads per step.
   bool profile = false;
-  /// With `sink` and more than one thread: write each sample to the file on a worker beside the
-  /// next step's physics (box2d's b2World::Step; false, or kinematic: in the record stage). The
-  /// same bytes either way.
+  /// With `sink` and more than one thread: write each sample to the file on a worker from the
+  /// next step's physics on (box2d's b2World::Step), joined before the next sample (false, or
+  /// kinematic: in the record stage). The same bytes either way.
   bool overlap_record = true;
 };
 
@@ -46,9 +46,10 @@ struct StageTimes {
   double act = 0.0;
   double physics = 0.0;
   double record = 0.0;
-  /// The record stage's file writing that ran on a worker beside physics (not in
-  /// total(): on the wall clock it is hidden by physics; on the CPU clock it is work besides).
-  double record_beside_physics = 0.0;
+  /// The record stage's file writing that ran on a worker beside the stages (from the start of
+  /// the next physics on; not in total(): on the wall clock it was hidden, but for a wait for it
+  /// before the next sample, which is record's; on the CPU clock it is work besides the stages').
+  double record_overlapped = 0.0;
   double total() const { return sense + control + act + physics + record; }
 };
 
@@ -56,8 +57,8 @@ struct StageTimes {
 /// (every thread) during it, which measure the stage's work even on a machine shared with other
 /// work. act is the backend's separate act pass (box2d's wheel traction and grip); the
 /// kinematic backend's law evaluations inside the period are physics. With the record stage's
-/// writing beside physics (RunOptions::overlap_record), its worker's CPU seconds are
-/// record_beside_physics, not physics; a wait for it after physics is record.
+/// writing beside the stages (RunOptions::overlap_record), its worker's CPU seconds (read off
+/// that thread's own clock) are record_overlapped, taken out of the stages it ran beside.
 struct StageProfile {
   StageTimes wall, cpu;
 };

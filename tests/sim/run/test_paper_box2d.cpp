@@ -277,9 +277,9 @@ TEST(Crowd1200, RecordingWrittenBesidePhysicsHasTheBytesOfWritingItAtOnce) {
           if (profile) {
             ASSERT_TRUE(result.profile) << what;
             if (overlap && std::string(physics) == "box2d")  // (kinematic: no such point)
-              EXPECT_GT(result.profile->cpu.record_beside_physics, 0.0) << what;
+              EXPECT_GT(result.profile->cpu.record_overlapped, 0.0) << what;
             else
-              EXPECT_EQ(result.profile->cpu.record_beside_physics, 0.0) << what;
+              EXPECT_EQ(result.profile->cpu.record_overlapped, 0.0) << what;
           }
         }
     // trajectory.h5 with the time-varying graph's edges at every sample.
