@@ -5,8 +5,9 @@
 #                              the whole ctest suite; leaks inside Mesa's OSMesa are suppressed by
 #                              .ci/lsan-osmesa.supp, nothing else
 #   scripts/sanitize.sh tsan   ThreadSanitizer build (build-tsan) of the tests that use threads
-#                              (sweep workers, the ray sensor's threads, Box2D worlds on threads),
-#                              run whole
+#                              (sweep workers, the ray sensor's threads, Box2D worlds on threads,
+#                              the worker pool and the record stage beside Box2D's step),
+#                              run whole (test_base and test_paper_box2d: their threaded tests)
 #   scripts/sanitize.sh fuzz   clang-14 libFuzzer build (build-fuzz) of tests/fuzz, run for a fixed
 #                              number of inputs from the kept corpus (SWARMBOX_FUZZ_RUNS, 20000)
 # Every UBSan finding is an error (-fno-sanitize-recover), as is every ASan/TSan report.
@@ -44,12 +45,16 @@ case "$mode" in
   tsan)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     configure build-tsan "-fsanitize=thread"
-    targets=(test_sweep test_sweep_cli test_ray_sensor test_box2d swarmbox)
+    targets=(test_sweep test_sweep_cli test_ray_sensor test_box2d test_base test_paper_box2d swarmbox)
     cmake --build build-tsan -j "$jobs" --target "${targets[@]}"
     build-tsan/tests/sim/sweep/test_sweep
     build-tsan/tests/app/test_sweep_cli
     build-tsan/tests/sim/sensing/test_ray_sensor
     build-tsan/tests/sim/physics/test_box2d
+    # The worker pool (blocks, the job beside the caller) and a 1,200-robot run on 1-3 threads
+    # with the record stage's writing beside Box2D's step (and its profile clock reads).
+    build-tsan/tests/sim/base/test_base --gtest_filter='WorkerPool.*'
+    build-tsan/tests/sim/run/test_paper_box2d --gtest_filter='Crowd1200.*'
     ;;
   fuzz)
     configure build-fuzz "-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
