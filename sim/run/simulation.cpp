@@ -5,12 +5,21 @@
 //             evaluator gives the command (control_stage.hpp);
 //   act     - the commands go to the backend (wheel speeds on box2d);
 //   physics - the backend advances one control period dt;
-//   record  - every record stride: a trajectory sample and the formation error.
+//   record  - every record stride: a trajectory sample and the formation error. With a streamed
+//             recording and more than one thread, the sample's writing to the file (formatting
+//             and I/O) runs on a worker beside the next step's physics (box2d: started when its
+//             act pass is done, as Box2D's single-threaded step begins) and on if need be,
+//             from the stage's own copy of the sample, joined before the next sample is taken:
+//             the file's bytes, and everything else, are those of writing it at once.
+//             (kinematic: written after the advance.)
 // The Scenario is never changed; all mutable state of the run lives in Simulation. Nothing here
 // depends on which law or which backend runs: the law table and the Backend interface say.
 #include "sim/run/simulation.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -64,7 +73,7 @@ class Simulation::Loop {
   /// `sink` (may be null) receives every trajectory sample as it is taken; `keep_recording`
   /// keeps them in memory too (recording()); `profile` times each stage (RunResult::profile).
   explicit Loop(const Scenario& scenario, RecordingSink* sink = nullptr, bool keep_recording = true,
-                bool profile = false)
+                bool profile = false, bool overlap_record = true)
       : scenario_(scenario),
         n_(scenario.robot_count()),
         pool_(scenario.threads),
@@ -81,7 +90,8 @@ class Simulation::Loop {
         readings_(n_),
         commands_(n_),
         sink_(sink),
-        keep_samples_(keep_recording) {
+        keep_samples_(keep_recording),
+        overlap_record_(overlap_record && sink != nullptr && scenario.threads > 1) {
     if (scenario.mixed()) {  // min_clearance: each pair's surface gap, by their own radii
       radii_.resize(static_cast<std::size_t>(n_));
       for (int i = 0; i < n_; ++i)
@@ -125,6 +135,16 @@ class Simulation::Loop {
     record(0.0);
   }
 
+  Loop(const Loop&) = delete;
+  Loop& operator=(const Loop&) = delete;
+  ~Loop() {
+    // A run that failed may leave the last sample's writing running: it reads this Loop.
+    try {
+      pool_.join_beside();
+    } catch (...) {  // (the run's own failure is the one reported)
+    }
+  }
+
   /// One step; `external` (when not empty) replaces the law for it (ControlStage::run).
   void step(std::span<const UnicycleCommand> external = {}) {
     if (profile_) return profiled_step(external);
@@ -134,7 +154,9 @@ class Simulation::Loop {
 
     // 2. control: the supervisor of Section V chooses law or avoidance, then each command.
     control_.run(backend_->states(), readings(), ranges(), nearest_, now(), commands_, external);
+    arm_writing();  // the last sample's writing, beside the physics
     act_and_physics(external);
+    write_if_not_started();
     // 5. record: the new state; a trajectory sample every record stride and at the end.
     record_stage();
   }
@@ -144,17 +166,17 @@ class Simulation::Loop {
     using Clock = std::chrono::steady_clock;
     struct Mark {
       Clock::time_point wall;
-      double cpu;
+      double cpu;  // the process's
+      double job;  // of it, the sample writing's beside the stages (writing_cpu())
     };
-    const auto mark = [] {
-      timespec now{};
-      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
-      return Mark{Clock::now(),
-                  static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec)};
+    const auto mark = [this] {
+      const double job = writing_cpu();  // (first: the process clock then holds at least it)
+      return Mark{Clock::now(), cpu_seconds(CLOCK_PROCESS_CPUTIME_ID), job};
     };
+    // A stage's CPU seconds: the process's during it, less the writing's on its worker.
     const auto add = [](double& wall, double& cpu, const Mark& a, const Mark& b) {
       wall += std::chrono::duration<double>(b.wall - a.wall).count();
-      cpu += b.cpu - a.cpu;
+      cpu += (b.cpu - a.cpu) - (b.job - a.job);
     };
     const Mark start = mark();
     if (!sensed_) sense();
@@ -164,9 +186,11 @@ class Simulation::Loop {
     const Mark controlled = mark();
     const double act_before = backend_->act_seconds();
     const double act_cpu_before = backend_->act_cpu_seconds();
+    arm_writing();
     act_and_physics(external);
     const Mark advanced = mark();
-    record_stage();
+    write_if_not_started();  // (kinematic: the due sample, written now: record's)
+    record_stage();          // (a wait for the writing beside, if any: record's)
     const Mark recorded = mark();
     StageProfile& p = *profile_;
     add(p.wall.sense, p.cpu.sense, start, sensed);
@@ -179,6 +203,7 @@ class Simulation::Loop {
     p.wall.physics -= act;
     p.cpu.physics -= act_cpu;
     add(p.wall.record, p.cpu.record, advanced, recorded);
+    p.cpu.record_overlapped = recorded.job;
   }
 
   /// Stages 3 and 4.
@@ -209,6 +234,12 @@ class Simulation::Loop {
   const Recording& recording() const { return recording_; }
 
   RunResult finish(double wall_seconds) {
+    join_writing();
+    if (profile_) profile_->cpu.record_overlapped = job_cpu_done_;
+    if (writing_due_) {  // the last sample (no step after it)
+      write_sample();
+      writing_due_ = false;
+    }
     RunResult result;
     result.steps = step_;
     result.wall_seconds = wall_seconds;
@@ -327,6 +358,7 @@ class Simulation::Loop {
   /// the per-sample series the metrics need (formation_error, heading_error, centroid), so that
   /// a subset or a streamed recording gives the same metrics as a full one in memory.
   void record(double t) {
+    join_writing();  // the last sample's writing reads rows_ and edge_rows_
     const std::span<const RobotState> states = backend_->states();
     recording_.time.push_back(t);
     recording_.formation_error.push_back(formation_error(scenario_, graph_, positions_, nearest_));
@@ -364,8 +396,101 @@ class Simulation::Loop {
         recording_.edge_offsets.push_back(static_cast<std::int64_t>(recording_.edges.size()));
       }
     }
-    if (sink_) sink_->append(t, rows_, edge_rows_);
+    if (sink_) {
+      writing_time_ = t;
+      writing_due_ = true;
+      if (!overlap_record_ || step_ >= scenario_.step_count()) {  // (the last: no step after)
+        write_sample();
+        writing_due_ = false;
+      }
+    }
   }
+
+  /// The latest sample (rows_, edge_rows_ at writing_time_) to the sink.
+  void write_sample() const { sink_->append(writing_time_, rows_, edge_rows_); }
+
+  /// Has the backend start writing the latest sample (if one is due) beside its physics, on a
+  /// worker (start_writing); rows_ and edge_rows_ stay unchanged until finish_writing().
+  void arm_writing() {
+    writing_started_ = false;
+    if (writing_due_) backend_->start_beside_physics(&Loop::start_writing, this);
+  }
+  static void start_writing(void* context) {
+    Loop& loop = *static_cast<Loop*>(context);
+    if (loop.profile_) {
+      loop.job_started_ = false;
+      loop.job_ended_ = false;
+      loop.job_running_ = true;
+      loop.pool_.beside(loop.timed_writer_);
+    } else
+      loop.pool_.beside(loop.writer_);
+    loop.writing_due_ = false;
+    loop.writing_started_ = true;
+  }
+  /// After the advance: writes the due sample now if the backend did not start it beside its
+  /// physics (kinematic).
+  void write_if_not_started() {
+    if (!writing_due_) return;
+    backend_->start_beside_physics(nullptr, nullptr);
+    write_sample();
+    writing_due_ = false;
+  }
+  /// Waits for the writing beside (if any) and rethrows its failure.
+  void join_writing() {
+    if (!pool_.beside_pending()) return;
+    pool_.join_beside();
+    if (profile_) {
+      profile_->wall.record_overlapped += job_wall_;
+      job_cpu_done_ += job_end_.load() - job_start_.load();
+      job_running_ = false;
+    }
+  }
+
+  static double cpu_seconds(clockid_t clock) {
+    timespec now{};
+    clock_gettime(clock, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+  }
+  /// --profile: the CPU seconds of every sample writing beside the stages so far, the one
+  /// running included (read off its worker's clock: the worker does nothing else meanwhile).
+  double writing_cpu() const {
+    if (!job_running_ || !job_started_.load(std::memory_order_acquire)) return job_cpu_done_;
+    if (job_ended_.load(std::memory_order_acquire))
+      return job_cpu_done_ + (job_end_.load() - job_start_.load());
+    const double now = cpu_seconds(job_clock_);
+    if (job_ended_.load(std::memory_order_acquire))  // (it ended while the clock was read)
+      return job_cpu_done_ + (job_end_.load() - job_start_.load());
+    return job_cpu_done_ + std::max(0.0, now - job_start_.load());
+  }
+
+  /// The job: write_sample(), and with --profile its wall and thread CPU seconds.
+  struct Writer {
+    Loop* loop;
+    void operator()() const { loop->write_sample(); }
+  };
+  /// With --profile: and the seconds it takes, on its own thread's clock (which the main thread
+  /// reads meanwhile: writing_cpu()).
+  struct TimedWriter {
+    Loop* loop;
+    void operator()() const {
+      Loop& l = *loop;
+      pthread_getcpuclockid(pthread_self(), &l.job_clock_);
+      const auto wall = std::chrono::steady_clock::now();
+      l.job_start_ = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+      l.job_started_.store(true, std::memory_order_release);
+      struct End {  // (also when the writing throws)
+        Loop& l;
+        std::chrono::steady_clock::time_point wall;
+        ~End() {
+          l.job_end_ = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+          l.job_wall_ =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+          l.job_ended_.store(true, std::memory_order_release);
+        }
+      } end{l, wall};
+      l.write_sample();
+    }
+  };
 
   /// Earliest sample time from which every criterion holds (convergence_time of
   /// formation_metrics.hpp), from the series record() keeps.
@@ -430,6 +555,19 @@ class Simulation::Loop {
   bool record_edges_ = false;      // the time-varying graph's edges per sample (trajectory.h5)
   bool graph_current_ = false;     // graph_ was built from positions_ by record()
   std::vector<RobotSample> rows_;  // one sample of the recorded robots
+  const bool overlap_record_;      // the sample's writing runs beside the next step's physics
+  bool writing_due_ = false;       // rows_ (at writing_time_) is not yet given to the sink
+  bool writing_started_ = false;   // this step's advance started writing it beside its physics
+  double writing_time_ = 0.0;
+  Writer writer_{this};
+  TimedWriter timed_writer_{this};
+  // --profile: the timed writing beside the stages (TimedWriter sets, writing_cpu() reads).
+  bool job_running_ = false;  // one was started and not yet joined
+  std::atomic<bool> job_started_{false}, job_ended_{false};
+  clockid_t job_clock_{};                              // its worker's CPU clock
+  std::atomic<double> job_start_{0.0}, job_end_{0.0};  // on it, s
+  double job_wall_ = 0.0;
+  double job_cpu_done_ = 0.0;               // of the joined ones, s
   std::vector<RecordedEdge> edge_rows_;     // its edges
   std::vector<double> heading_errors_;      // per sample, over all robots
   std::vector<Eigen::Vector2d> centroids_;  // per sample: sum of all positions (not yet / n)
@@ -506,7 +644,8 @@ RunResult Simulation::finish() {
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (scenario.robot_count() == 0) throw InputError("robots: the scenario has no robots");
-  Simulation::Loop simulation(scenario, options.sink, options.keep_recording, options.profile);
+  Simulation::Loop simulation(scenario, options.sink, options.keep_recording, options.profile,
+                              options.overlap_record);
   const std::int64_t steps = scenario.step_count();
   const std::int64_t report_every = std::max<std::int64_t>(1, steps / 200);
   for (std::int64_t k = 0; k < steps; ++k) {
