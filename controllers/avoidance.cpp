@@ -20,6 +20,7 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   // dt: each bound takes the worst bearing of that sweep (a turning robot cannot carry u round
   // onto a hit).
   double nearest_h = inf, nearest_a = 0.0;  // the nearest hit (smallest barrier), its bearing
+  double limit_a = 0.0, limit_b = 0.0;      // the bearings of the hits that set u_max, u_min
   const auto speed_bounds = [&](double sweep, double& u_min, double& u_max) {
     u_max = inf;
     u_min = -inf;
@@ -34,8 +35,14 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
         nearest_h = h;
         nearest_a = ray_angles[k];
       }
-      if (ahead > 1e-9) u_max = std::min(u_max, params.decay * h / ahead);
-      if (behind < -1e-9) u_min = std::max(u_min, params.decay * h / behind);
+      if (ahead > 1e-9 && params.decay * h / ahead < u_max) {
+        u_max = params.decay * h / ahead;
+        limit_a = ray_angles[k];
+      }
+      if (behind < -1e-9 && params.decay * h / behind > u_min) {
+        u_min = params.decay * h / behind;
+        limit_b = ray_angles[k];
+      }
     }
   };
   // First with the largest turn the command may end with (the law's, or the filter's own below,
@@ -56,7 +63,10 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   // The nearest hit's bearing from the direction the law drives in, and how fast the law drives
   // at it (the part of u along it).
   const double motion = reference.u >= 0.0 ? 0.0 : std::numbers::pi;
-  const double beta = std::remainder(nearest_a - motion, 2.0 * std::numbers::pi);
+  // When the law's speed is blocked, the hit that blocks it (at a corner it need not be the
+  // nearest: the nearest beam may lie abeam while the next one ahead holds u at 0).
+  const double turn_a = blocked > 0.0 ? (reference.u >= 0.0 ? limit_a : limit_b) : nearest_a;
+  const double beta = std::remainder(turn_a - motion, 2.0 * std::numbers::pi);
   const double approach = std::max(0.0, std::abs(reference.u) * std::cos(beta));
   const double w = std::clamp(1.0 - nearest_h / params.influence, 0.0, 1.0);
   if (w > 0.0 && (approach > 0.0 || blocked > 0.0)) {
