@@ -1,11 +1,12 @@
 // The cbf safety filter (controllers/avoidance.hpp) on unicycles integrated here, with a ray
-// scan cast here against circles and a wall: a robot driven at a wall never enters it and does
-// not stall; two robots driven head-on keep apart and get past each other; a robot past an
-// obstacle gets its law's command back unchanged.
+// scan cast here against circles, a wall and a box: a robot driven at a wall never enters it and
+// does not stall; a robot at a box corner goes round it; two robots driven head-on keep apart and
+// get past each other; a robot past an obstacle gets its law's command back unchanged.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -55,6 +56,40 @@ std::vector<double> scan(const Pose& me, const std::vector<Circle>& circles, dou
     ranges.push_back(best <= kRange ? best : inf);
   }
   return ranges;
+}
+
+/// Range along a world direction from (x, y) to the axis-aligned box [x0, x1] x [y0, y1], or inf.
+double hit_box(double x, double y, double dx, double dy, double x0, double y0, double x1,
+               double y1) {
+  double t0 = -inf, t1 = inf;
+  const double o[2] = {x, y}, d[2] = {dx, dy}, lo[2] = {x0, y0}, hi[2] = {x1, y1};
+  for (int a = 0; a < 2; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (o[a] < lo[a] || o[a] > hi[a]) return inf;
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1 && t0 >= 0.0 ? t0 : inf;
+}
+
+/// The scan of robot `me` near the box [0, 2] x [0, 2].
+std::vector<double> scan_box(const Pose& me) {
+  std::vector<double> ranges;
+  for (const double a : beam_angles()) {
+    const double r =
+        hit_box(me.x, me.y, std::cos(me.theta + a), std::sin(me.theta + a), 0.0, 0.0, 2.0, 2.0);
+    ranges.push_back(r <= kRange ? r : inf);
+  }
+  return ranges;
+}
+
+/// How far (x, y) is from the box [0, 2] x [0, 2] (0 inside).
+double box_distance(double x, double y) {
+  return std::hypot(std::max({0.0, -x, x - 2.0}), std::max({0.0, -y, y - 2.0}));
 }
 
 void step(Pose& p, const UnicycleCommand& c, double dt) {
@@ -118,6 +153,32 @@ TEST(SafetyFilter, RobotHeldAtTheBarrierBesideAWallStillSlidesAlongIt) {
   // bounds u to about decay * 0.005 m / cos(80 deg) = 0.05 m/s this close to the wall (measured
   // 0.53 m in the 10 s; with the worst-case sweep it did not move at all, 2e-14 m).
   EXPECT_GT(p.y, 0.3) << "the robot stalled at the barrier beside the wall";
+}
+
+TEST(SafetyFilter, RobotAtTheBarrierByAConvexCornerGoesRoundIt) {
+  // The robot is at the barrier beside the left face of the box [0, 2]^2, 0.1 m below its
+  // lower-left corner, heading 45 deg; its law drives it along heading 0, past the box's bottom
+  // face 0.1 m away, i.e. into the box. The nearest beam hits the left face abeam, but the one
+  // that holds u at 0 looks at the corner ahead: the filter must turn away from that one. Turned
+  // along the nearest (abeam) hit, it crept up the left face at a fraction of the law's speed
+  // (1.46 m in 10 s, x stuck at -0.3); turned along the blocking one, it goes round the box
+  // (3.6 m, over its top face).
+  const SafetyFilterParameters q = params();
+  Pose p{-(q.radius + q.clearance), -0.1, pi / 4.0};
+  const Pose start = p;
+  AvoidanceState state;
+  double closest = inf, path = 0.0;
+  for (int k = 0; k < 1000; ++k) {  // 10 s
+    const UnicycleCommand reference{0.5, std::remainder(0.0 - p.theta, 2.0 * pi)};
+    const UnicycleCommand c = safety_filter(reference, scan_box(p), beam_angles(), q, 0.01, state);
+    step(p, c, 0.01);
+    path += std::abs(c.u) * 0.01;
+    closest = std::min(closest, box_distance(p.x, p.y));
+  }
+  EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+  EXPECT_GT(std::hypot(p.x - start.x, p.y - start.y), 2.5) << "held at the corner";
+  EXPECT_GT(path, 2.5) << "held at the corner";
+  EXPECT_GT(p.x, 1.0) << "did not get round the corner";
 }
 
 TEST(SafetyFilter, TwoRobotsHeadOnKeepApartAndPass) {
