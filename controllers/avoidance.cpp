@@ -82,20 +82,67 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
     const double blend = (1.0 - w) * reference.omega + w * follow;
     out.omega =
         state.side < 0 ? std::min(reference.omega, blend) : std::max(reference.omega, blend);
-  } else if (nearest_h >= params.influence) {
+  } else if (nearest_h >= params.influence && !state.following) {
     state.side = 0;  // out of every band: the next surface chooses afresh
+  }
+  double want_u = reference.u;  // the speed the command asks before the barriers
+  if (params.follow_after > 0.0) {
+    // Boundary following with a leave condition (the Bug algorithms' rule). A CBF filter has
+    // equilibria of its own on the barrier, where the law's direction points into what the
+    // robot scans (Reis, Aguiar and Tabuada 2021): the law turns the robot at the surface, the
+    // filter keeps it off, and the robot sits there, slow, while its group moves on (in a
+    // concave pocket between two obstacles, or at one obstacle its neighbours lie behind). A
+    // robot that has been so held for follow_after s (in the band, slower than follow_stall,
+    // the law's direction blocked) follows the surface on its side at follow_speed, the
+    // nearest hit abeam, until the law's direction is clear again. The law's direction is the
+    // way it moves the look-ahead point, atan2(look_ahead omega, u) in the robot's own frame;
+    // it is blocked while a hit within `influence` of the barrier lies within 45 degrees of it.
+    const double law_speed = std::hypot(reference.u, params.look_ahead * reference.omega);
+    const double law_dir = std::atan2(params.look_ahead * reference.omega, reference.u);
+    bool way_blocked = false;  // a law at rest asks for no way
+    for (std::size_t k = 0; k < beams && law_speed >= params.follow_stall && !way_blocked; ++k)
+      way_blocked = std::isfinite(ranges[k]) && ranges[k] - d_s < params.influence &&
+                    std::abs(std::remainder(ray_angles[k] - law_dir, 2.0 * std::numbers::pi)) <
+                        std::numbers::pi / 4.0;
+    const bool clear = !way_blocked;
+    if (!state.following) {
+      const bool held = w > 0.0 && !clear && std::abs(out.u) < params.follow_stall;
+      state.held = held ? state.held + dt : 0.0;
+      if (state.held >= params.follow_after) {
+        state.following = true;
+        state.held = 0.0;
+        state.follow_time = 0.0;
+        state.follow_side = state.side != 0 ? state.side : -1;
+      }
+    } else {
+      state.follow_time += dt;
+      if (clear || state.follow_time >= params.follow_max) state.following = false;
+    }
+    if (state.following) {
+      // Keep the nearest hit abeam on the side away from the turn, a little behind abeam when
+      // nearer than follow_margin (so the robot opens the gap), ahead of it when farther.
+      const double margin = params.follow_margin;
+      const double offset = std::clamp(0.5 * (margin - nearest_h) / margin, -0.5, 0.5);
+      const double bearing = std::remainder(nearest_a, 2.0 * std::numbers::pi);
+      const double turn_max = 1.5 * std::numbers::pi / params.look_ahead;
+      state.side = state.follow_side;
+      out.omega =
+          std::clamp((bearing + state.side * (std::numbers::pi / 2.0 + offset)) / params.look_ahead,
+                     -turn_max, turn_max);
+      want_u = std::max(reference.u, params.follow_speed);
+    }
   }
   // Then the speed again with the turn the held command really makes: a robot sliding along a
   // surface with the hit abeam turns little, and the first, worst-case sweep would count that
   // hit as ahead and leave it no speed at the barrier (a stall at h = 0).
-  if (out.omega != reference.omega || out.u != reference.u) {
+  if (out.omega != reference.omega || out.u != reference.u || want_u != reference.u) {
     speed_bounds(std::abs(out.omega) * dt, u_min, u_max);
-    out.u = u_min <= u_max ? std::clamp(reference.u, u_min, u_max) : 0.0;
+    out.u = u_min <= u_max ? std::clamp(want_u, u_min, u_max) : 0.0;
   }
   const bool changed = out.u != reference.u || out.omega != reference.omega;
   // Within `influence` of something the robot is in avoidance: the control stage holds its
   // command for the period (the barrier bound holds for the command at the period's start).
-  if (active) *active = changed || nearest_h < params.influence;
+  if (active) *active = changed || nearest_h < params.influence || state.following;
   return changed ? out : reference;
 }
 

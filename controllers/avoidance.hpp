@@ -39,11 +39,22 @@ struct SafetyFilterParameters {
   double look_ahead = 0.2;  ///< steering arm, m (> 0): a blocked speed v turns at v / look_ahead
   double decay = 2.0;       ///< gamma, 1/s
   double influence = 1.0;   ///< m of barrier margin within which the robot starts to turn away
+  /// s a robot may be held at a surface (within `influence`, slower than follow_stall, its law's
+  /// direction blocked) before it follows the surface; 0 = never.
+  double follow_after = 1.0;
+  double follow_stall = 0.1;   ///< m/s
+  double follow_speed = 0.25;  ///< m/s, the least speed asked while following
+  double follow_margin = 0.3;  ///< m of barrier margin kept while following
+  double follow_max = 20.0;    ///< s at most in one following
 };
 
 /// Per-robot memory of the filter: the side it turns to (+1 left, -1 right, 0 none yet).
 struct AvoidanceState {
   int side = 0;
+  bool following = false;    ///< following a surface (SafetyFilterParameters::follow_after)
+  double held = 0.0;         ///< s held by the barriers so far
+  double follow_time = 0.0;  ///< s in this following
+  int follow_side = 0;       ///< the side it follows on
 };
 
 /// The filtered command, to be held for `dt`, s. `ranges` / `ray_angles` are the robot's scan in

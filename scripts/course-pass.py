@@ -9,9 +9,16 @@ counts a run as passed when all four hold:
   - past the field: the final centroid lies beyond every obstacle along theta_d (its projection
     on (cos theta_d, sin theta_d) exceeds that of every obstacle point).
 Prints one line per run and the totals, with how many runs failed each condition.
+With --explain, a failed run's line also says what kind of failure it is, from trajectory.csv:
+  - `held`: a robot held at an obstacle: in mode avoid for at least half of the last 20 s and
+    moved less than 2 m in them (its id, where, how far behind the centroid along theta_d, that
+    share, and its mean u_cmd there);
+  - `stall`: the group's centroid moved less than 1 m in the last 20 s;
+  - `other`: neither (e.g. a folded ring travelling on, or converging too late).
+--keep DIR keeps the sweep (DIR/runs/<id>/ has each run's files).
 
   scripts/course-pass.py build/app/swarmbox courses/fig3-course --seeds 100 -j 2
-  scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 20 --set avoidance.r_detection=1
+  scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 20 --set seed=1001 --explain
 
 Exit 0 whatever the outcome (1 when the sweep itself fails).
 """
@@ -77,6 +84,42 @@ def final_centroid(trajectory_csv):
     return (sum(float(r["x"]) for r in last) / len(last), sum(float(r["y"]) for r in last) / len(last))
 
 
+def explain(trajectory_csv, theta_d):
+    """What kind of failure a run is (see the module doc)."""
+    rows = list(csv.DictReader(open(trajectory_csv)))
+    t_end = float(rows[-1]["t"])
+    ux, uy = math.cos(theta_d), math.sin(theta_d)
+    final = {}
+    for r in rows:
+        if r["t"] == rows[-1]["t"]:
+            final[int(r["robot"])] = (float(r["x"]), float(r["y"]))
+    count = len(final)
+    cx = sum(p[0] for p in final.values()) / count
+    cy = sum(p[1] for p in final.values()) / count
+    start = {}
+    for r in rows:
+        if float(r["t"]) >= t_end - 20.0 - 1e-9:
+            start.setdefault(int(r["robot"]), (float(r["x"]), float(r["y"])))
+    sx = sum(p[0] for p in start.values()) / len(start)
+    sy = sum(p[1] for p in start.values()) / len(start)
+    parts = []
+    for i, (x, y) in sorted(final.items()):
+        late = [r for r in rows if int(r["robot"]) == i and float(r["t"]) >= t_end - 20.0]
+        avoid = sum(r["mode"] == "avoid" for r in late) / max(1, len(late))
+        moved = math.hypot(x - start[i][0], y - start[i][1])
+        if avoid < 0.5 or moved > 2.0:
+            continue
+        behind = (cx - x) * ux + (cy - y) * uy
+        u_cmd = sum(float(r["u_cmd"]) for r in late) / max(1, len(late))
+        parts.append(f"robot {i} at ({x:.1f}, {y:.1f}) {behind:.1f} m behind the centroid, "
+                     f"avoid {avoid:.0%}, moved {moved:.2f} m, u_cmd {u_cmd:.2f}")
+    if parts:
+        return "held: " + "; ".join(parts)
+    if math.hypot(cx - sx, cy - sy) < 1.0:
+        return f"stall: centroid at ({cx:.1f}, {cy:.1f}) moved {math.hypot(cx - sx, cy - sy):.2f} m in 20 s"
+    return "other"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("swarmbox")
@@ -85,9 +128,11 @@ def main():
     parser.add_argument("-j", type=int, default=2)
     parser.add_argument("--set", action="append", default=[], help="KEY=VALUE, repeatable")
     parser.add_argument("--quiet", action="store_true", help="totals only")
+    parser.add_argument("--explain", action="store_true", help="say what kind each failure is")
+    parser.add_argument("--keep", metavar="DIR", help="keep the sweep in DIR (a new directory)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as work:
-        out = os.path.join(work, "sweep")
+        out = args.keep if args.keep else os.path.join(work, "sweep")
         command = [args.swarmbox, "sweep", args.scenario, "--seeds", str(args.seeds), "-j",
                    str(args.j), "--save-runs", "-q", "-o", out]
         for value in args.set:
@@ -123,7 +168,10 @@ def main():
                 print(f"seed {row['seed']}: {'pass' if ok else 'FAIL'}  robot_contacts "
                       f"{row['robot_contacts']} obstacle_contacts {row['obstacle_contacts']} "
                       f"converged {row['converged']} centroid {along:.1f} m along theta_d, "
-                      f"field to {reach if reach is None else round(reach, 1)} m")
+                      f"field to {reach if reach is None else round(reach, 1)} m"
+                      + ("" if ok or not args.explain else
+                         "  [" + explain(os.path.join(run, "trajectory.csv"), theta_d)
+                         + "]"))
         print(f"{args.scenario}: {passed}/{len(rows)} passed; failed: contacts {failed['contact']}, "
               f"not converged {failed['converged']}, not past the field {failed['past']}, "
               f"run errors {failed['error']}")
