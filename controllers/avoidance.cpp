@@ -105,8 +105,12 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
                     std::abs(std::remainder(ray_angles[k] - law_dir, 2.0 * std::numbers::pi)) <
                         std::numbers::pi / 4.0;
     const bool clear = !way_blocked;
+    // The law's own speed held back to less than half by the barriers (it drives at something
+    // off its direction's quarter-circle: at the barrier in a corner).
+    const bool law_blocked =
+        law_speed >= params.follow_stall && blocked > 0.5 * std::abs(reference.u);
     if (!state.following) {
-      const bool held = w > 0.0 && !clear && std::abs(out.u) < params.follow_stall;
+      const bool held = w > 0.0 && (!clear || law_blocked) && std::abs(out.u) < params.follow_stall;
       state.held = held ? state.held + dt : 0.0;
       if (state.held >= params.follow_after) {
         state.following = true;
@@ -116,7 +120,8 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
       }
     } else {
       state.follow_time += dt;
-      if (clear || state.follow_time >= params.follow_max) state.following = false;
+      if ((clear && !law_blocked) || state.follow_time >= params.follow_max)
+        state.following = false;
     }
     if (state.following) {
       // Keep the nearest hit abeam on the side away from the turn, a little behind abeam when
