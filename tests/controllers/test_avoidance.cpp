@@ -1,7 +1,8 @@
 // The cbf safety filter (controllers/avoidance.hpp) on unicycles integrated here, with a ray
 // scan cast here against circles, a wall and a box: a robot driven at a wall never enters it and
-// does not stall; a robot at a box corner goes round it; two robots driven head-on keep apart and
-// get past each other; a robot past an obstacle gets its law's command back unchanged.
+// does not stall; a robot at a box corner goes round it, one held in a concave pocket follows
+// its wall out; two robots driven head-on keep apart and get past each other; a robot past an
+// obstacle gets its law's command back unchanged.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -179,6 +180,54 @@ TEST(SafetyFilter, RobotAtTheBarrierByAConvexCornerGoesRoundIt) {
   EXPECT_GT(std::hypot(p.x - start.x, p.y - start.y), 2.5) << "held at the corner";
   EXPECT_GT(path, 2.5) << "held at the corner";
   EXPECT_GT(p.x, 1.0) << "did not get round the corner";
+}
+
+/// A cup open towards -x: a back wall at x = 2 and side walls at y = +-1 from x = 1, each a row
+/// of circles of radius 0.2 a quarter metre apart (they overlap: no gap to pass).
+std::vector<Circle> cup() {
+  std::vector<Circle> c;
+  for (int i = 0; i <= 8; ++i) c.push_back({2.0, -1.0 + 0.25 * i, 0.2});
+  for (int i = 0; i < 5; ++i) {
+    c.push_back({1.0 + 0.25 * i, 1.0, 0.2});
+    c.push_back({1.0 + 0.25 * i, -1.0, 0.2});
+  }
+  return c;
+}
+
+/// Drives a robot from (0, y0) heading theta0 for 60 s with a law steering it at the goal
+/// (5, 0) behind the cup's back wall; returns the end pose and the closest approach.
+Pose drive_at_goal_behind_cup(const SafetyFilterParameters& q, double y0, double theta0,
+                              double& closest) {
+  const std::vector<Circle> walls = cup();
+  Pose p{0.0, y0, theta0};
+  AvoidanceState state;
+  closest = inf;
+  for (int k = 0; k < 6000; ++k) {
+    const double e = std::remainder(std::atan2(0.0 - p.y, 5.0 - p.x) - p.theta, 2.0 * pi);
+    const UnicycleCommand reference{0.5 * std::max(0.0, std::cos(e)), 3.0 * e};
+    step(p, safety_filter(reference, scan(p, walls, inf), beam_angles(), q, 0.01, state), 0.01);
+    for (const Circle& c : walls)
+      closest = std::min(closest, std::hypot(p.x - c.x, p.y - c.y) - c.r);
+  }
+  return p;
+}
+
+TEST(SafetyFilter, RobotHeldInAConcavePocketFollowsItsWallOutAndGoesRound) {
+  // The law drives the robot into a cup at the goal behind its back wall: the filter alone
+  // holds it in a corner of the cup for good (an equilibrium of the filter on the barrier, where
+  // the law's direction points into the surface), with the boundary following it follows the
+  // cup's wall out, round the outside, and leaves once the way to the goal is clear.
+  SafetyFilterParameters alone = params();
+  alone.follow_after = 0.0;
+  const SafetyFilterParameters q = params();
+  for (const auto& [y0, theta0] : {std::pair{0.0, 0.0}, {0.05, 0.0}, {0.0, 0.1}, {0.3, 0.3}}) {
+    double closest = inf;
+    const Pose held = drive_at_goal_behind_cup(alone, y0, theta0, closest);
+    EXPECT_LT(held.x, 2.0) << "the filter alone got out of the cup from y0 " << y0;
+    const Pose out = drive_at_goal_behind_cup(q, y0, theta0, closest);
+    EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+    EXPECT_LT(std::hypot(out.x - 5.0, out.y), 0.1) << "held in the cup from y0 " << y0;
+  }
 }
 
 TEST(SafetyFilter, TwoRobotsHeadOnKeepApartAndPass) {
