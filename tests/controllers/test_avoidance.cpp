@@ -1,11 +1,13 @@
 // The cbf safety filter (controllers/avoidance.hpp) on unicycles integrated here, with a ray
-// scan cast here against circles and a wall: a robot driven at a wall never enters it and does
-// not stall; two robots driven head-on keep apart and get past each other; a robot past an
+// scan cast here against circles, a wall and a box: a robot driven at a wall never enters it and
+// does not stall; a robot at a box corner goes round it, one held in a concave pocket follows
+// its wall out; two robots driven head-on keep apart and get past each other; a robot past an
 // obstacle gets its law's command back unchanged.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -55,6 +57,40 @@ std::vector<double> scan(const Pose& me, const std::vector<Circle>& circles, dou
     ranges.push_back(best <= kRange ? best : inf);
   }
   return ranges;
+}
+
+/// Range along a world direction from (x, y) to the axis-aligned box [x0, x1] x [y0, y1], or inf.
+double hit_box(double x, double y, double dx, double dy, double x0, double y0, double x1,
+               double y1) {
+  double t0 = -inf, t1 = inf;
+  const double o[2] = {x, y}, d[2] = {dx, dy}, lo[2] = {x0, y0}, hi[2] = {x1, y1};
+  for (int a = 0; a < 2; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (o[a] < lo[a] || o[a] > hi[a]) return inf;
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1 && t0 >= 0.0 ? t0 : inf;
+}
+
+/// The scan of robot `me` near the box [0, 2] x [0, 2].
+std::vector<double> scan_box(const Pose& me) {
+  std::vector<double> ranges;
+  for (const double a : beam_angles()) {
+    const double r =
+        hit_box(me.x, me.y, std::cos(me.theta + a), std::sin(me.theta + a), 0.0, 0.0, 2.0, 2.0);
+    ranges.push_back(r <= kRange ? r : inf);
+  }
+  return ranges;
+}
+
+/// How far (x, y) is from the box [0, 2] x [0, 2] (0 inside).
+double box_distance(double x, double y) {
+  return std::hypot(std::max({0.0, -x, x - 2.0}), std::max({0.0, -y, y - 2.0}));
 }
 
 void step(Pose& p, const UnicycleCommand& c, double dt) {
@@ -118,6 +154,80 @@ TEST(SafetyFilter, RobotHeldAtTheBarrierBesideAWallStillSlidesAlongIt) {
   // bounds u to about decay * 0.005 m / cos(80 deg) = 0.05 m/s this close to the wall (measured
   // 0.53 m in the 10 s; with the worst-case sweep it did not move at all, 2e-14 m).
   EXPECT_GT(p.y, 0.3) << "the robot stalled at the barrier beside the wall";
+}
+
+TEST(SafetyFilter, RobotAtTheBarrierByAConvexCornerGoesRoundIt) {
+  // The robot is at the barrier beside the left face of the box [0, 2]^2, 0.1 m below its
+  // lower-left corner, heading 45 deg; its law drives it along heading 0, past the box's bottom
+  // face 0.1 m away, i.e. into the box. The nearest beam hits the left face abeam, but the one
+  // that holds u at 0 looks at the corner ahead: the filter must turn away from that one. Turned
+  // along the nearest (abeam) hit, it crept up the left face at a fraction of the law's speed
+  // (1.46 m in 10 s, x stuck at -0.3); turned along the blocking one, it goes round the box
+  // (3.6 m, over its top face).
+  const SafetyFilterParameters q = params();
+  Pose p{-(q.radius + q.clearance), -0.1, pi / 4.0};
+  const Pose start = p;
+  AvoidanceState state;
+  double closest = inf, path = 0.0;
+  for (int k = 0; k < 1000; ++k) {  // 10 s
+    const UnicycleCommand reference{0.5, std::remainder(0.0 - p.theta, 2.0 * pi)};
+    const UnicycleCommand c = safety_filter(reference, scan_box(p), beam_angles(), q, 0.01, state);
+    step(p, c, 0.01);
+    path += std::abs(c.u) * 0.01;
+    closest = std::min(closest, box_distance(p.x, p.y));
+  }
+  EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+  EXPECT_GT(std::hypot(p.x - start.x, p.y - start.y), 2.5) << "held at the corner";
+  EXPECT_GT(path, 2.5) << "held at the corner";
+  EXPECT_GT(p.x, 1.0) << "did not get round the corner";
+}
+
+/// A cup open towards -x: a back wall at x = 2 and side walls at y = +-1 from x = 1, each a row
+/// of circles of radius 0.2 a quarter metre apart (they overlap: no gap to pass).
+std::vector<Circle> cup() {
+  std::vector<Circle> c;
+  for (int i = 0; i <= 8; ++i) c.push_back({2.0, -1.0 + 0.25 * i, 0.2});
+  for (int i = 0; i < 5; ++i) {
+    c.push_back({1.0 + 0.25 * i, 1.0, 0.2});
+    c.push_back({1.0 + 0.25 * i, -1.0, 0.2});
+  }
+  return c;
+}
+
+/// Drives a robot from (0, y0) heading theta0 for 60 s with a law steering it at the goal
+/// (5, 0) behind the cup's back wall; returns the end pose and the closest approach.
+Pose drive_at_goal_behind_cup(const SafetyFilterParameters& q, double y0, double theta0,
+                              double& closest) {
+  const std::vector<Circle> walls = cup();
+  Pose p{0.0, y0, theta0};
+  AvoidanceState state;
+  closest = inf;
+  for (int k = 0; k < 6000; ++k) {
+    const double e = std::remainder(std::atan2(0.0 - p.y, 5.0 - p.x) - p.theta, 2.0 * pi);
+    const UnicycleCommand reference{0.5 * std::max(0.0, std::cos(e)), 3.0 * e};
+    step(p, safety_filter(reference, scan(p, walls, inf), beam_angles(), q, 0.01, state), 0.01);
+    for (const Circle& c : walls)
+      closest = std::min(closest, std::hypot(p.x - c.x, p.y - c.y) - c.r);
+  }
+  return p;
+}
+
+TEST(SafetyFilter, RobotHeldInAConcavePocketFollowsItsWallOutAndGoesRound) {
+  // The law drives the robot into a cup at the goal behind its back wall: the filter alone
+  // holds it in a corner of the cup for good (an equilibrium of the filter on the barrier, where
+  // the law's direction points into the surface), with the boundary following it follows the
+  // cup's wall out, round the outside, and leaves once the way to the goal is clear.
+  SafetyFilterParameters alone = params();
+  alone.follow_after = 0.0;
+  const SafetyFilterParameters q = params();
+  for (const auto& [y0, theta0] : {std::pair{0.0, 0.0}, {0.05, 0.0}, {0.0, 0.1}, {0.3, 0.3}}) {
+    double closest = inf;
+    const Pose held = drive_at_goal_behind_cup(alone, y0, theta0, closest);
+    EXPECT_LT(held.x, 2.0) << "the filter alone got out of the cup from y0 " << y0;
+    const Pose out = drive_at_goal_behind_cup(q, y0, theta0, closest);
+    EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+    EXPECT_LT(std::hypot(out.x - 5.0, out.y), 0.1) << "held in the cup from y0 " << y0;
+  }
 }
 
 TEST(SafetyFilter, TwoRobotsHeadOnKeepApartAndPass) {
