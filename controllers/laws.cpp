@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace swarmbox {
@@ -140,6 +141,7 @@ UnicycleCommand formation_travel_bounded(const Observation& robot, const LawPara
     correction -= k_d_eq10(d_i.squaredNorm(), neighbour.c, params.gain_limit) * d_i;
   }
   correction *= params.correction_gain;
+  correction += separation_of(robot, params);
   // Bounded: at most kCorrectionCap |u_d| long, and its part against t_d at most
   // correction_bound |u_d|, so v . t_d >= (1 - correction_bound) |u_d| > 0 (for u_d > 0; the
   // mirror image for u_d < 0): every robot always has somewhere to go along theta_d. Sideways
@@ -161,6 +163,48 @@ UnicycleCommand formation_travel_bounded(const Observation& robot, const LawPara
   const double gain = 2.0 * static_cast<double>(std::max<std::size_t>(1, robot.neighbours.size()));
   // The angle from t_i to s v in (-pi, pi]: zero only when facing along s v.
   return {v.dot(t_i), gain * std::atan2(s * v.dot(n_i), s * v.dot(t_i))};
+}
+
+Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& params) {
+  const std::size_t beams = std::min(robot.ranges.size(), robot.ray_angles.size());
+  if (params.separation_gain == 0.0 || beams == 0 || robot.neighbours.empty())
+    return Eigen::Vector2d::Zero();
+  double reach = std::numeric_limits<double>::infinity();
+  for (const NeighbourView& neighbour : robot.neighbours)
+    reach = std::min(reach, neighbour.spacing);
+  if (!(reach > 0.0) || !std::isfinite(reach)) return Eigen::Vector2d::Zero();
+  const double margin2 = kNeighbourMargin * reach * kNeighbourMargin * reach;
+  // The scan measures to a body's surface: a robot whose centre is at the spacing (a robot
+  // that hears this one, at the formation) is seen up to a body radius closer, so only what is
+  // nearer than (1 - kNeighbourMargin) spacing counts.
+  reach *= 1.0 - kNeighbourMargin;
+  const double cos_t = std::cos(robot.theta), sin_t = std::sin(robot.theta);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();  // in the robot's own frame
+  int hits = 0;
+  for (std::size_t k = 0; k < beams; ++k) {
+    const double r = robot.ranges[k];
+    if (!(r < reach)) continue;  // +inf: nothing; NaN: no reading
+    const Eigen::Vector2d e(std::cos(robot.ray_angles[k]), std::sin(robot.ray_angles[k]));
+    const Eigen::Vector2d hit = r * e;
+    bool neighbour_body = false;
+    for (const NeighbourView& neighbour : robot.neighbours) {
+      Eigen::Vector2d q = neighbour.relative;  // local frame laws observe it
+      if (std::isnan(q.x())) {                 // inertial: from the world positions
+        const Eigen::Vector2d w = neighbour.position - robot.position;
+        q = {cos_t * w.x() + sin_t * w.y(), -sin_t * w.x() + cos_t * w.y()};
+      }
+      if ((hit - q).squaredNorm() < margin2) {
+        neighbour_body = true;
+        break;
+      }
+    }
+    if (neighbour_body) continue;
+    sum += (1.0 - r / reach) * e;
+    ++hits;
+  }
+  if (hits == 0) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d push = -params.separation_gain * std::abs(params.u_d) / hits * sum;
+  return {cos_t * push.x() - sin_t * push.y(), sin_t * push.x() + cos_t * push.y()};
 }
 
 UnicycleCommand invariant_eq13(const Observation& robot, const LawParameters& params) {

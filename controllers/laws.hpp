@@ -66,6 +66,13 @@ struct LawParameters {
   /// AngleForm::bounded: the factor on -sum_j k_d d_i (1/s): the formation loop's stiffness,
   /// kept below the heading loop's (2 N_i / s) so the pair does not oscillate.
   double correction_gain = 0.15;
+  /// AngleForm::bounded: the separation from what the robot's ray scan sees closer than its
+  /// smallest edge spacing that is not one of its heard neighbours (a non-neighbour robot, or an
+  /// obstacle), as a fraction of |u_d|: the largest push away it adds to the correction, reached
+  /// at zero range. 0 = off. The ring graph cannot tell the square from a folded rhombus (every
+  /// edge at its spacing); two non-neighbours side by side are only in the folded one
+  /// (docs/reproduction.md #14).
+  double separation_gain = 1.0;
 };
 
 /// AngleForm::bounded: the formation correction's largest length, in units of |u_d|.
@@ -133,8 +140,24 @@ UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParamet
 /// Law (11) in AngleForm::bounded (what formation_travel_eq11 computes for it): track
 /// v_i = u_d t_d + sat(-correction_gain sum_j k_d (r_i - r_j)) (|sat(.)| <= kCorrectionCap |u_d|,
 /// s sat(.) . t_d >= -correction_bound |u_d|), with u_i = v_i . t_i and omega_i = 2 max(1, N_i)
-/// atan2(s v_i . n_i, s v_i . t_i), s = sign(u_d).
+/// atan2(s v_i . n_i, s v_i . t_i), s = sign(u_d). The correction inside sat(.) also holds
+/// separation_of(robot, params) (zero without a scan).
 UnicycleCommand formation_travel_bounded(const Observation& robot, const LawParameters& params);
+
+/// AngleForm::bounded's separation term, m/s, world frame: -separation_gain |u_d| times the mean,
+/// over the beams of the robot's scan that hit something at range r_k below
+/// h = (1 - kNeighbourMargin) s_min (s_min the robot's smallest edge spacing; the scan measures to
+/// a body's surface, so a robot at the spacing is seen up to a body radius closer) and not within
+/// kNeighbourMargin s_min of a heard neighbour's centre, of (1 - r_k / h) e_k (e_k the beam's unit
+/// direction). At most separation_gain |u_d| long; zero with no scan, no neighbour, or nothing
+/// that close. At a regular polygon of N >= 4 every non-neighbour is at least as far as an edge,
+/// so the formation does not feel it (robots smaller than kNeighbourMargin s_min).
+Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& params);
+
+/// separation_of: a beam hit within this fraction of the spacing from a heard neighbour's
+/// centre is that neighbour's body, and one farther than (1 - it) spacing is not close (robots
+/// are much smaller than their spacing).
+inline constexpr double kNeighbourMargin = 0.25;
 
 /// Eq. (13), invariant local law, with phi_i made concrete (docs/reproduction.md #5): for each
 /// sensed neighbour e = unit vector from i to j in i's frame, u_i += k_d (e . t_i), omega_i += e .

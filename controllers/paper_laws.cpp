@@ -83,6 +83,19 @@ ParameterSpec correction_gain_parameter() {
   return p;
 }
 
+ParameterSpec separation_gain_parameter() {
+  ParameterSpec p;
+  p.name = "separation_gain";
+  p.default_value = LawParameters{}.separation_gain;
+  p.min = 0.0;
+  p.max = 4.0;
+  p.description =
+      "form bounded: the largest push away from anything the ray scan sees closer than the "
+      "spacing that is not a heard neighbour (a non-neighbour robot, an obstacle), as a "
+      "fraction of |u_d|; 0 = off. Unfolds a ring folded flat (docs/reproduction.md #14)";
+  return p;
+}
+
 ParameterSpec gain_limit_parameter() {
   ParameterSpec p;
   p.name = "gain_limit";
@@ -137,6 +150,7 @@ LawParameters paper_parameters(const ParameterValues& values) {
   }
   if (values.has("correction_bound")) p.correction_bound = values.number("correction_bound");
   if (values.has("correction_gain")) p.correction_gain = values.number("correction_gain");
+  if (values.has("separation_gain")) p.separation_gain = values.number("separation_gain");
   if (values.has("bearing") && values.choice_name("bearing") == "arctan")
     p.bearing = Bearing::arctan;
   if (values.has("theta_d_sign") && values.choice_name("theta_d_sign") == "printed")
@@ -248,7 +262,8 @@ void register_paper_laws() {
                        theta_d_sign_parameter(),
                        gain_limit_parameter(),
                        correction_bound_parameter(),
-                       correction_gain_parameter()};
+                       correction_gain_parameter(),
+                       separation_gain_parameter()};
   travel.make = make<BearingLaw<formation_travel_eq11>>;
   register_law(std::move(travel));
 

@@ -82,8 +82,9 @@ TEST(LawTable, ThePapersRowsSayWhatThePaperSays) {
   const LawDefinition& invariant = *find_law("invariant");
   EXPECT_EQ(names_of(rendezvous), (Names{"form", "bearing"}));
   EXPECT_EQ(names_of(formation), (Names{"form", "bearing", "gain_limit"}));
-  EXPECT_EQ(names_of(travel), (Names{"u_d", "theta_d", "form", "bearing", "theta_d_sign",
-                                     "gain_limit", "correction_bound", "correction_gain"}));
+  EXPECT_EQ(names_of(travel),
+            (Names{"u_d", "theta_d", "form", "bearing", "theta_d_sign", "gain_limit",
+                   "correction_bound", "correction_gain", "separation_gain"}));
   // Only the travel law is judged on heading and speed (docs/metrics.md).
   EXPECT_EQ(travel.travel_speed_parameter, "u_d");
   EXPECT_EQ(rendezvous.travel_speed_parameter, "");

@@ -1,6 +1,7 @@
 // The laws on hand-built observations: no simulator, no Box2D.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -323,6 +324,168 @@ TEST(FormationTravelBounded, TheCommandDoesNotChangeWhenTheSceneTurns) {
     return formation_travel_eq11(observe(turn * r_i, theta + psi, views), p);
   };
   const UnicycleCommand reference = command_turned(0.0);
+  for (double psi = -7.0; psi < 7.0; psi += 0.25) {
+    const UnicycleCommand turned = command_turned(psi);
+    EXPECT_NEAR(turned.u, reference.u, 1e-12) << "psi = " << psi;
+    EXPECT_NEAR(turned.omega, reference.omega, 1e-12) << "psi = " << psi;
+  }
+}
+
+/// A 36-beam scan over 360 deg (beam k at k * 10 deg from the heading) that sees, at each of
+/// `points` (own frame, m), a disc of radius 0.2 m, and nothing else within 3 m.
+struct Scan {
+  std::vector<double> angles, ranges;
+  explicit Scan(const std::vector<Eigen::Vector2d>& points) {
+    for (int k = 0; k < 36; ++k) {
+      const double a = k * pi / 18;
+      angles.push_back(a > pi ? a - 2 * pi : a);
+      const Eigen::Vector2d e(std::cos(a), std::sin(a));
+      double range = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector2d& p : points) {  // first hit of the ray on the disc
+        const double along = p.dot(e);
+        const double miss2 = p.squaredNorm() - along * along;
+        if (along > 0 && miss2 < 0.04) range = std::min(range, along - std::sqrt(0.04 - miss2));
+      }
+      ranges.push_back(range <= 3.0 ? range : std::numeric_limits<double>::infinity());
+    }
+  }
+};
+
+Observation scanned(Observation o, const Scan& scan) {
+  o.ranges = scan.ranges;
+  o.ray_angles = scan.angles;
+  return o;
+}
+
+/// The Fig. 3 ring folded flat (docs/reproduction.md #14): robot 0 at the origin facing
+/// theta_d = 0, its neighbours 1 and 3 at the spacing ahead-left and behind-left, and robot 2
+/// (not its neighbour) 1.0 m to its left, where the folded rhombus puts it: every edge at
+/// sqrt(c), so the graph's correction is zero.
+struct FoldedRing {
+  double c = 8.0;
+  double s = std::sqrt(8.0);
+  Eigen::Vector2d r1{std::sqrt(8.0 - 0.25), 0.5}, r3{-std::sqrt(8.0 - 0.25), 0.5};
+  Eigen::Vector2d r2{0.0, 1.0};
+  std::vector<NeighbourView> views{at(r1, c), at(r3, c)};
+};
+
+TEST(FormationTravelBounded, ANonNeighbourCloserThanTheSpacingPushesTheRobotAway) {
+  const FoldedRing f;
+  LawParameters params;
+  params.u_d = 0.5;
+  params.form = AngleForm::bounded;
+  const Observation blind = observe({0, 0}, 0.0, f.views);
+  const UnicycleCommand without = formation_travel_eq11(blind, params);
+  EXPECT_NEAR(without.u, 0.5, 1e-12);  // every edge at sqrt(c): the graph sees a formation
+  EXPECT_NEAR(without.omega, 0.0, 1e-12);
+  // The scan sees both neighbours' bodies and robot 2: only robot 2 pushes, to the right.
+  const Scan scan({f.r1, f.r3, f.r2});
+  const Eigen::Vector2d push = separation_of(scanned(blind, scan), params);
+  EXPECT_LT(push.y(), -0.1);         // away from robot 2 (to the left)
+  EXPECT_NEAR(push.x(), 0.0, 1e-9);  // symmetric beams about the y axis
+  EXPECT_LE(push.norm(), params.separation_gain * params.u_d + 1e-12);
+  const UnicycleCommand with = formation_travel_eq11(scanned(blind, scan), params);
+  EXPECT_LT(with.omega, -0.1);  // turns right, away from it
+  // The neighbours' bodies alone push nothing (they are the graph's business), nor does a
+  // non-neighbour at the spacing (robot 2 of the square, 90 deg to the left).
+  EXPECT_EQ(separation_of(scanned(blind, Scan({f.r1, f.r3})), params), Eigen::Vector2d::Zero());
+  EXPECT_EQ(separation_of(scanned(blind, Scan({f.r1, f.r3, {0.0, f.s}})), params),
+            Eigen::Vector2d::Zero());
+  // separation_gain 0 is the law without it.
+  params.separation_gain = 0.0;
+  const UnicycleCommand off = formation_travel_eq11(scanned(blind, scan), params);
+  EXPECT_EQ(off.u, without.u);
+  EXPECT_EQ(off.omega, without.omega);
+}
+
+TEST(FormationTravelBounded, AtTheSquareAndTheRingTheScanChangesNothing) {
+  // In a regular polygon of N >= 4 every non-neighbour is at least an edge away: robot 0 of
+  // the Fig. 3 square (diagonal 4 m) and of a 12-robot ring of spacing 2 m (second neighbours
+  // 3.86 m, beyond a 3 m scan anyway) command exactly what they command blind.
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = 0.0;
+  params.form = AngleForm::bounded;
+  for (int n : {4, 12}) {
+    const double spacing = n == 4 ? std::sqrt(8.0) : 2.0;
+    const double radius = spacing / (2 * std::sin(pi / n));
+    std::vector<Eigen::Vector2d> others;
+    for (int j = 1; j < n; ++j) {
+      const double a = 2 * pi * j / n;
+      others.push_back(radius * Eigen::Vector2d(std::cos(a) - 1, std::sin(a)));
+    }
+    // The ring: robot 0 hears robot 1 only; robot n - 1, which hears it, is a non-neighbour at
+    // the spacing (seen 0.2 m closer, at its surface). Undirected: it hears both.
+    for (int heard : {1, 2}) {
+      std::vector<NeighbourView> views{at(others.front(), spacing * spacing)};
+      if (heard == 2) views.push_back(at(others.back(), spacing * spacing));
+      const Observation blind = observe({0, 0}, 0.0, views);
+      const UnicycleCommand a = formation_travel_eq11(blind, params);
+      const UnicycleCommand b = formation_travel_eq11(scanned(blind, Scan(others)), params);
+      EXPECT_EQ(a.u, b.u) << n << " " << heard;
+      EXPECT_EQ(a.omega, b.omega) << n << " " << heard;
+    }
+  }
+}
+
+TEST(FormationTravelBounded, WithAScanEveryStateStillMovesAlongThetaD) {
+  // Random robots, neighbours, headings and things in the scan: the separation is inside the
+  // bound, so facing its target a robot still moves along theta_d at >= (1 - correction_bound)
+  // u_d, whatever crowds it, and the separation is never longer than separation_gain |u_d|.
+  const double c = 8.0;
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = -1.0;
+  params.form = AngleForm::bounded;
+  params.separation_gain = 4.0;  // the largest allowed
+  std::uint64_t state = 777;
+  auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<NeighbourView> views;
+    const int n = 1 + trial % 3;
+    for (int j = 0; j < n; ++j) views.push_back(at({uniform(-4, 4), uniform(-4, 4)}, c));
+    std::vector<Eigen::Vector2d> things;
+    for (int j = 0; j < 1 + trial % 5; ++j) things.push_back({uniform(-3, 3), uniform(-3, 3)});
+    const Scan scan(things);
+    const Eigen::Vector2d position(uniform(-5, 5), uniform(-5, 5));
+    const double theta = uniform(-10, 10);
+    const Observation o = scanned(observe(position, theta, views), scan);
+    EXPECT_LE(separation_of(o, params).norm(), 4.0 * params.u_d + 1e-12);
+    const UnicycleCommand command = formation_travel_eq11(o, params);
+    const double target = theta + command.omega / (2 * n);
+    // The scan is the robot's own: facing elsewhere, it sees the same things at other angles.
+    Scan turned = scan;
+    for (double& a : turned.angles) a -= target - theta;
+    const Observation f = scanned(observe(position, target, views), turned);
+    const UnicycleCommand facing = formation_travel_eq11(f, params);
+    EXPECT_NEAR(facing.omega, 0.0, 1e-9) << "trial " << trial;
+    EXPECT_GE(facing.u * std::cos(target - params.theta_d),
+              (1.0 - params.correction_bound) * params.u_d - 1e-9)
+        << "trial " << trial;
+  }
+}
+
+TEST(FormationTravelBounded, WithAScanTheCommandDoesNotChangeWhenTheSceneTurns) {
+  // The scan is in the robot's own frame: turning the scene (positions, heading, theta_d)
+  // leaves it as it is, and the command with it.
+  const FoldedRing f;
+  LawParameters params;
+  params.u_d = 0.5;
+  params.theta_d = 0.3;
+  params.form = AngleForm::bounded;
+  const Scan scan({f.r1, f.r3, f.r2});
+  auto command_turned = [&](double psi) {
+    const Eigen::Rotation2Dd turn(psi);
+    std::vector<NeighbourView> views{at(turn * f.r1, f.c), at(turn * f.r3, f.c)};
+    LawParameters p = params;
+    p.theta_d += psi;
+    return formation_travel_eq11(scanned(observe({0, 0}, psi, views), scan), p);
+  };
+  const UnicycleCommand reference = command_turned(0.0);
+  EXPECT_LT(reference.omega, -0.1);
   for (double psi = -7.0; psi < 7.0; psi += 0.25) {
     const UnicycleCommand turned = command_turned(psi);
     EXPECT_NEAR(turned.u, reference.u, 1e-12) << "psi = " << psi;
