@@ -1,7 +1,8 @@
 // docs/reproduction.md #14: law (11) from disturbed starts, no obstacles. The invariant form
 // has stationary equilibria off the formation (every u = 0, headings off theta_d); the bounded
 // form (`controller.form: bounded`) has none, so from the same start it returns to the
-// formation on heading at u_d.
+// formation on heading at u_d. A ring folded flat (two non-neighbours side by side, every edge
+// at sqrt(c)) is unfolded by the bounded form's separation from what its scan sees.
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -62,6 +63,39 @@ TEST(TravelFromDisturbedStart, BoundedFormIsTheDefaultOfLaw11) {
   s.controller.parameters.set("u_d", 0.5);
   s.controller.parameters.set("theta_d", kReversedThetaD);
   EXPECT_TRUE(run_scenario(s).metrics.converged);
+}
+
+/// scripts/disturbed-starts.py start 33 ("folded"): the ring folded flat, robots 0 and 2 (not
+/// neighbours) 1.17 m apart, every ring edge at sqrt(c).
+const std::vector<Pose> kFolded = {
+    {-0.5741901695129221, -0.1267842826399688, 7.678371336381371},
+    {0.5965178341807411, -2.701554713200254, 7.954963516536458},
+    {0.5741901695129221, 0.1267842826399688, 7.872672947556877},
+    {-0.5965178341807411, 2.701554713200254, 5.285219320176031},
+};
+constexpr double kFoldedThetaD = 5.961740310213493;
+
+TEST(TravelFromDisturbedStart, WithAScanTheBoundedFormUnfoldsAFoldedRing) {
+  // box2d, `avoidance: {}` (strategy cbf: the scan sees robots). Without the separation the
+  // robot barrier holds the two non-neighbours side by side and the group travels on folded,
+  // at u_d on heading; with it (the default) the ring opens into the square.
+  for (double gain : {0.0, 1.0}) {
+    Scenario s = disturbed("bounded", kFolded, kFoldedThetaD, Physics::box2d);
+    s.avoidance.enabled = true;
+    if (gain == 0.0) s.controller.parameters.set("separation_gain", gain);
+    const Metrics m = run_scenario(s).metrics;
+    EXPECT_EQ(m.robot_contacts, 0) << gain;
+    ASSERT_TRUE(m.heading_error);
+    if (gain == 0.0) {
+      EXPECT_FALSE(m.converged);
+      EXPECT_GT(m.formation_error, 0.5);  // one ring edge long, two robots side by side
+      EXPECT_LT(*m.heading_error, 0.05);  // on heading: only the shape is wrong
+    } else {
+      EXPECT_TRUE(m.converged);
+      EXPECT_LE(m.formation_error, m.tolerance);
+      EXPECT_GT(*m.min_separation, 1.0);
+    }
+  }
 }
 
 }  // namespace
