@@ -72,7 +72,7 @@ struct LawParameters {
   /// at zero range. 0 = off. The ring graph cannot tell the square from a folded rhombus (every
   /// edge at its spacing); two non-neighbours side by side are only in the folded one
   /// (docs/reproduction.md #14).
-  double separation_gain = 1.0;
+  double separation_gain = 1.5;
 };
 
 /// AngleForm::bounded: the formation correction's largest length, in units of |u_d|.

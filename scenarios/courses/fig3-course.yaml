@@ -6,10 +6,10 @@
 #   scripts/course-pass.py build/app/swarmbox courses/fig3-course --seeds 100 -j 2
 # counts a pass as no contact, `converged` at the end and the centroid past the field.
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
-# Measured 2026-12-18: the defaults pass 77 of seeds 1-100 and 67 of the held-out seeds 1001-1100
-# (`--set seed=1001`), with no run with a contact (law (11) invariant form, filter alone:
-# 32 and 25); `strategy: paper` (Section V's switch (14)) passes 16 of seeds 1-100 (83 with
-# contacts). docs/reproduction.md #13 has the table. Without the obstacles the group passes.
+# Measured 2026-12-18 (main, lead): the defaults pass 100 of seeds 1-100, 99 of 1001-1100, 99 of
+# 2001-2100 and 97-100 of seeds 3001-3100 turned by 0/90/180/270 deg (scripts/rotate-course.py),
+# with no run with a contact; `strategy: paper` (Section V's switch (14)) passes 8 of seeds 1-100
+# (91 with contacts). docs/reproduction.md #13 has the table. Without the obstacles the group passes.
 name: fig3-course
 duration: 90.0
 dt: 0.01

@@ -5,9 +5,11 @@
 # path 8 to 24 m ahead. Each seed is another course:
 #   scripts/course-pass.py build/app/swarmbox courses/ring12-course --seeds 100 -j 2
 # Default model (box2d, 2 m/s wheels) and default avoidance (`avoidance: {}`, strategy cbf).
-# Measured 2026-12-18: the defaults pass 80 of seeds 1-100 and 72 of seeds 1001-1100, with no run
-# with a contact (law (11) invariant form, filter alone: 26 and 25); `strategy: paper`
-# (Section V's switch (14)) passes 0 and 1 (robot contacts in 100 and 99; earlier build).
+# Measured 2026-12-18 (main, lead): the defaults pass 90 of seeds 1-100, 90 of 1001-1100, 90 of
+# 2001-2100, and 83, 90, 83, 85 of seeds 3001-3100 turned by 0/90/180/270 deg
+# (scripts/rotate-course.py), with no run with a contact: 87 % over the 700, the 90 % aim missed on
+# three families (docs/reproduction.md #13); `strategy: paper` (Section V's switch (14)) passes 0
+# (robot contacts in all 100).
 # Without the obstacles the ring passes.
 name: ring12-course
 duration: 120.0
