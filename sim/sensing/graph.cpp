@@ -1,10 +1,13 @@
 #include "sim/sensing/graph.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <set>
+#include <utility>
 
 #include "sim/base/errors.hpp"
 #include "sim/base/number_text.hpp"
@@ -15,6 +18,47 @@ namespace {
 constexpr int kMaxNearest = 64;
 /// Fewer k-nearest rows than this per thread are searched on the calling thread alone.
 constexpr std::size_t kMinRowsPerThread = 512;
+/// Rows of at most this many neighbours are picked from the candidate lists without branches.
+constexpr int kMaxBranchless = 8;
+
+__extension__ typedef unsigned __int128 RankKey;
+
+/// (distance^2, index) as one number that orders as SpatialGrid::nearest ranks: a square is a
+/// non-negative double, whose bits order as its values do.
+inline RankKey rank_key(double d2, int j) {
+  return (static_cast<RankKey>(std::bit_cast<std::uint64_t>(d2)) << 32) |
+         static_cast<std::uint32_t>(j);
+}
+
+/// The K best of `list` (count >= K distinct robots) by rank_key, into row, without a branch
+/// on the data: each candidate goes through a fixed merge into the sorted best K (slot s
+/// becomes the middle of best[s - 1], the candidate and best[s]).
+template <int K>
+void select_nearest(const Eigen::Vector2d* positions, const Eigen::Vector2d& p, const int* list,
+                    int count, int* row) {
+  RankKey best[K];
+  for (int s = 0; s < K; ++s) best[s] = ~RankKey{0};
+  for (int c = 0; c < count; ++c) {
+    const int j = list[c];
+    const RankKey key = rank_key((positions[j] - p).squaredNorm(), j);
+    for (int s = K - 1; s > 0; --s) {
+      const RankKey low = std::min(key, best[s]);
+      best[s] = std::max(best[s - 1], low);
+    }
+    best[0] = std::min(key, best[0]);
+  }
+  for (int s = 0; s < K; ++s) row[s] = static_cast<int>(static_cast<std::uint32_t>(best[s]));
+}
+
+using SelectNearest = void (*)(const Eigen::Vector2d*, const Eigen::Vector2d&, const int*, int,
+                               int*);
+
+template <int... K>
+constexpr SelectNearest select_for(int k, std::integer_sequence<int, K...>) {
+  SelectNearest chosen = nullptr;
+  ((k == K + 1 ? (chosen = &select_nearest<K + 1>, 0) : 0), ...);
+  return chosen;
+}
 }  // namespace
 
 CommunicationGraph::CommunicationGraph(const Scenario& scenario)
@@ -120,6 +164,7 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
       return;
     }
     if (any_overflow_) grid_.build(positions);
+    const SelectNearest select = select_for(k_, std::make_integer_sequence<int, kMaxBranchless>{});
     const auto rows = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
       int hint[kMaxNearest];
       double best_d2[kMaxNearest];
@@ -135,6 +180,10 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
         // The k best of the list by (distance^2, index), as SpatialGrid::nearest ranks them.
         const Eigen::Vector2d& p = positions[i];
         const int* list = candidates_.data() + static_cast<std::size_t>(i) * slots_;
+        if (select && count >= k_) {
+          select(positions.data(), p, list, count, row);
+          continue;
+        }
         int found = 0;
         for (int c = 0; c < count; ++c) {
           const int j = list[c];

@@ -152,7 +152,7 @@ TEST(Graph, KNearestRowsFromCandidateListsMatchBruteForceOverManyUpdates) {
   const int n = static_cast<int>(start.size());
   for (const int threads : {1, 2}) {
     WorkerPool pool(threads);
-    for (const int k : {1, 4, 7}) {
+    for (const int k : {1, 4, 7, 12}) {  // (12: more than the branchless selection takes)
       Scenario s;
       for (const auto& p : start) s.poses.push_back({p.x(), p.y(), 0.0});
       s.graph.kind = GraphKind::k_nearest;
