@@ -224,23 +224,61 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
 void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> positions) {
   const int n = robot_count_;
   grid_.build(positions);
-  // 1. The rows, from the grid (each row's k nearest of the last update bound the search:
-  // SpatialGrid::nearest with a hint gives the same rows as a search from scratch).
+  // 1. The rows. With the rows of the last update and small k, each robot gathers every robot
+  // within its old row's farthest + 4 old skins (a superset of its k nearest, ties included,
+  // and most often of its new candidate list) and picks its row from those; otherwise the
+  // grid's search, bounded by the old row (SpatialGrid::nearest with a hint gives the same rows
+  // as a search from scratch).
   const bool hinted = rows_filled_;
+  const SelectNearest select =
+      hinted && candidates_ready_
+          ? select_for(k_, std::make_integer_sequence<int, kMaxBranchless>{})
+          : nullptr;
+  const double old_skin = skin_;
+  const std::size_t wide_slots = 3 * (4 * static_cast<std::size_t>(k_) + 8);
+  if (select) {
+    wide_.resize(static_cast<std::size_t>(n) * wide_slots);
+    wide_count_.resize(static_cast<std::size_t>(n));
+    wide_reach_.resize(static_cast<std::size_t>(n));
+  }
   kth_distance_.resize(static_cast<std::size_t>(n));
   const auto rows = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
     int hint[kMaxNearest];
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
       int* row = targets_.data() + offsets_[i];
       const std::span<int> out(row, static_cast<std::size_t>(k_));
-      if (hinted) {
-        std::copy(row, row + k_, hint);
-        grid_.nearest(i, k_, out, {hint, static_cast<std::size_t>(k_)});
-      } else {
-        grid_.nearest(i, k_, out);
+      const Eigen::Vector2d& p = positions[i];
+      bool done = false;
+      if (select) {
+        const auto at = static_cast<std::size_t>(i);
+        double farthest2 = 0.0;
+        for (int r = 0; r < k_; ++r)
+          farthest2 = std::max(farthest2, (positions[row[r]] - p).squaredNorm());
+        const double reach = (std::sqrt(farthest2) + 4.0 * old_skin) * (1.0 + 1e-9) + 1e-12;
+        int* list = wide_.data() + at * wide_slots;
+        std::size_t count = 0;
+        grid_.for_each_within(i, reach, [&](int j) {
+          if (count < wide_slots) list[count] = j;
+          ++count;
+        });
+        const bool fits = count <= wide_slots && count >= static_cast<std::size_t>(k_);
+        wide_count_[at] = fits ? static_cast<int>(count) : -1;
+        wide_reach_[at] = reach;
+        if (fits) {
+          select(positions.data(), p, list, static_cast<int>(count), row);
+          done = true;
+        }
+      }
+      if (!done) {
+        if (hinted) {
+          std::copy(row, row + k_, hint);
+          grid_.nearest(i, k_, out, {hint, static_cast<std::size_t>(k_)});
+        } else {
+          grid_.nearest(i, k_, out);
+        }
       }
       kth_distance_[static_cast<std::size_t>(i)] =
-          k_ > 0 ? (positions[row[k_ - 1]] - positions[i]).norm() : 0.0;
+          k_ > 0 ? (positions[row[k_ - 1]] - p).norm() : 0.0;
     }
   };
   if (pool_)
@@ -261,17 +299,27 @@ void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> pos
   anchor_.assign(positions.begin(), positions.end());
   const auto lists = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
+      const auto at = static_cast<std::size_t>(i);
       // (slack: rounding in the distance tests can drop no robot the bound keeps)
-      const double reach =
-          (kth_distance_[static_cast<std::size_t>(i)] + 4.0 * skin_) * (1.0 + 1e-9) + 1e-12;
-      int* list = candidates_.data() + static_cast<std::size_t>(i) * slots_;
+      const double reach = (kth_distance_[at] + 4.0 * skin_) * (1.0 + 1e-9) + 1e-12;
+      int* list = candidates_.data() + at * slots_;
       std::size_t count = 0;
-      grid_.for_each_within(i, reach, [&](int j) {
+      const auto keep = [&](int j) {
         if (count < slots_) list[count] = j;
         ++count;
-      });
-      candidate_count_[static_cast<std::size_t>(i)] =
-          count <= slots_ ? static_cast<int>(count) : -1;
+      };
+      if (select && wide_count_[at] >= 0 && reach <= wide_reach_[at]) {
+        // The robots the gathering found within this reach, in its order: those the grid's
+        // for_each_within(i, reach) visits (the same distance test), so the same list.
+        const Eigen::Vector2d& p = positions[i];
+        const double reach2 = reach * reach;
+        const int* wide = wide_.data() + at * wide_slots;
+        for (int c = 0; c < wide_count_[at]; ++c)
+          if ((positions[wide[c]] - p).squaredNorm() <= reach2) keep(wide[c]);
+      } else {
+        grid_.for_each_within(i, reach, keep);
+      }
+      candidate_count_[at] = count <= slots_ ? static_cast<int>(count) : -1;
     }
   };
   if (pool_)

@@ -76,6 +76,11 @@ class CommunicationGraph {
   std::vector<int> candidates_;
   std::vector<int> candidate_count_;
   std::vector<double> kth_distance_;  // per robot, at the last rebuild
+  // rebuild_candidates(): robot i's gathered robots wide_[i * 3 slots_ ...], count
+  // wide_count_[i] (-1: too many), all within wide_reach_[i].
+  std::vector<int> wide_;
+  std::vector<int> wide_count_;
+  std::vector<double> wide_reach_;
   std::size_t slots_ = 0;
   double skin_ = 0.0;
   bool candidates_ready_ = false;
