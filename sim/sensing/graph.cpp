@@ -20,6 +20,10 @@ constexpr int kMaxNearest = 64;
 constexpr std::size_t kMinRowsPerThread = 512;
 /// Rows of at most this many neighbours are picked from the candidate lists without branches.
 constexpr int kMaxBranchless = 8;
+/// Room a robot has for what a rebuild gathers (three candidate lists' worth).
+constexpr std::size_t wide_slots_for(int k) {
+  return 3 * (4 * static_cast<std::size_t>(k) + 8);
+}
 
 __extension__ typedef unsigned __int128 RankKey;
 
@@ -121,6 +125,11 @@ CommunicationGraph::CommunicationGraph(const Scenario& scenario)
       edge_c_.assign(targets_.size(), default_c_);
       for (int i = 0; i <= n; ++i) offsets_[i] = i * k_;
       scratch_.resize(kMaxNearest);
+      if (k_ >= 1 && k_ <= kMaxBranchless) {  // (rebuild_candidates' gathering, made once here)
+        wide_.resize(static_cast<std::size_t>(n) * wide_slots_for(k_));
+        wide_count_.resize(static_cast<std::size_t>(n));
+        wide_reach_.resize(static_cast<std::size_t>(n));
+      }
       break;
     case GraphKind::disk:
       targets_.reserve(static_cast<std::size_t>(n) * 8);
@@ -235,7 +244,7 @@ void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> pos
           ? select_for(k_, std::make_integer_sequence<int, kMaxBranchless>{})
           : nullptr;
   const double old_skin = skin_;
-  const std::size_t wide_slots = 3 * (4 * static_cast<std::size_t>(k_) + 8);
+  const std::size_t wide_slots = wide_slots_for(k_);
   if (select) {
     wide_.resize(static_cast<std::size_t>(n) * wide_slots);
     wide_count_.resize(static_cast<std::size_t>(n));
