@@ -1,10 +1,13 @@
 #include "sim/sensing/graph.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <set>
+#include <utility>
 
 #include "sim/base/errors.hpp"
 #include "sim/base/number_text.hpp"
@@ -15,6 +18,51 @@ namespace {
 constexpr int kMaxNearest = 64;
 /// Fewer k-nearest rows than this per thread are searched on the calling thread alone.
 constexpr std::size_t kMinRowsPerThread = 512;
+/// Rows of at most this many neighbours are picked from the candidate lists without branches.
+constexpr int kMaxBranchless = 8;
+/// Room a robot has for what a rebuild gathers (three candidate lists' worth).
+constexpr std::size_t wide_slots_for(int k) {
+  return 3 * (4 * static_cast<std::size_t>(k) + 8);
+}
+
+__extension__ typedef unsigned __int128 RankKey;
+
+/// (distance^2, index) as one number that orders as SpatialGrid::nearest ranks: a square is a
+/// non-negative double, whose bits order as its values do.
+inline RankKey rank_key(double d2, int j) {
+  return (static_cast<RankKey>(std::bit_cast<std::uint64_t>(d2)) << 32) |
+         static_cast<std::uint32_t>(j);
+}
+
+/// The K best of `list` (count >= K distinct robots) by rank_key, into row, without a branch
+/// on the data: each candidate goes through a fixed merge into the sorted best K (slot s
+/// becomes the middle of best[s - 1], the candidate and best[s]).
+template <int K>
+void select_nearest(const Eigen::Vector2d* positions, const Eigen::Vector2d& p, const int* list,
+                    int count, int* row) {
+  RankKey best[K];
+  for (int s = 0; s < K; ++s) best[s] = ~RankKey{0};
+  for (int c = 0; c < count; ++c) {
+    const int j = list[c];
+    const RankKey key = rank_key((positions[j] - p).squaredNorm(), j);
+    for (int s = K - 1; s > 0; --s) {
+      const RankKey low = std::min(key, best[s]);
+      best[s] = std::max(best[s - 1], low);
+    }
+    best[0] = std::min(key, best[0]);
+  }
+  for (int s = 0; s < K; ++s) row[s] = static_cast<int>(static_cast<std::uint32_t>(best[s]));
+}
+
+using SelectNearest = void (*)(const Eigen::Vector2d*, const Eigen::Vector2d&, const int*, int,
+                               int*);
+
+template <int... K>
+constexpr SelectNearest select_for(int k, std::integer_sequence<int, K...>) {
+  SelectNearest chosen = nullptr;
+  ((k == K + 1 ? (chosen = &select_nearest<K + 1>, 0) : 0), ...);
+  return chosen;
+}
 }  // namespace
 
 CommunicationGraph::CommunicationGraph(const Scenario& scenario)
@@ -77,6 +125,11 @@ CommunicationGraph::CommunicationGraph(const Scenario& scenario)
       edge_c_.assign(targets_.size(), default_c_);
       for (int i = 0; i <= n; ++i) offsets_[i] = i * k_;
       scratch_.resize(kMaxNearest);
+      if (k_ >= 1 && k_ <= kMaxBranchless) {  // (rebuild_candidates' gathering, made once here)
+        wide_.resize(static_cast<std::size_t>(n) * wide_slots_for(k_));
+        wide_count_.resize(static_cast<std::size_t>(n));
+        wide_reach_.resize(static_cast<std::size_t>(n));
+      }
       break;
     case GraphKind::disk:
       targets_.reserve(static_cast<std::size_t>(n) * 8);
@@ -120,6 +173,7 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
       return;
     }
     if (any_overflow_) grid_.build(positions);
+    const SelectNearest select = select_for(k_, std::make_integer_sequence<int, kMaxBranchless>{});
     const auto rows = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
       int hint[kMaxNearest];
       double best_d2[kMaxNearest];
@@ -135,6 +189,10 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
         // The k best of the list by (distance^2, index), as SpatialGrid::nearest ranks them.
         const Eigen::Vector2d& p = positions[i];
         const int* list = candidates_.data() + static_cast<std::size_t>(i) * slots_;
+        if (select && count >= k_) {
+          select(positions.data(), p, list, count, row);
+          continue;
+        }
         int found = 0;
         for (int c = 0; c < count; ++c) {
           const int j = list[c];
@@ -175,23 +233,61 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
 void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> positions) {
   const int n = robot_count_;
   grid_.build(positions);
-  // 1. The rows, from the grid (each row's k nearest of the last update bound the search:
-  // SpatialGrid::nearest with a hint gives the same rows as a search from scratch).
+  // 1. The rows. With the rows of the last update and small k, each robot gathers every robot
+  // within its old row's farthest + 4 old skins (a superset of its k nearest, ties included,
+  // and most often of its new candidate list) and picks its row from those; otherwise the
+  // grid's search, bounded by the old row (SpatialGrid::nearest with a hint gives the same rows
+  // as a search from scratch).
   const bool hinted = rows_filled_;
+  const SelectNearest select =
+      hinted && candidates_ready_
+          ? select_for(k_, std::make_integer_sequence<int, kMaxBranchless>{})
+          : nullptr;
+  const double old_skin = skin_;
+  const std::size_t wide_slots = wide_slots_for(k_);
+  if (select) {
+    wide_.resize(static_cast<std::size_t>(n) * wide_slots);
+    wide_count_.resize(static_cast<std::size_t>(n));
+    wide_reach_.resize(static_cast<std::size_t>(n));
+  }
   kth_distance_.resize(static_cast<std::size_t>(n));
   const auto rows = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
     int hint[kMaxNearest];
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
       int* row = targets_.data() + offsets_[i];
       const std::span<int> out(row, static_cast<std::size_t>(k_));
-      if (hinted) {
-        std::copy(row, row + k_, hint);
-        grid_.nearest(i, k_, out, {hint, static_cast<std::size_t>(k_)});
-      } else {
-        grid_.nearest(i, k_, out);
+      const Eigen::Vector2d& p = positions[i];
+      bool done = false;
+      if (select) {
+        const auto at = static_cast<std::size_t>(i);
+        double farthest2 = 0.0;
+        for (int r = 0; r < k_; ++r)
+          farthest2 = std::max(farthest2, (positions[row[r]] - p).squaredNorm());
+        const double reach = (std::sqrt(farthest2) + 4.0 * old_skin) * (1.0 + 1e-9) + 1e-12;
+        int* list = wide_.data() + at * wide_slots;
+        std::size_t count = 0;
+        grid_.for_each_within(i, reach, [&](int j) {
+          if (count < wide_slots) list[count] = j;
+          ++count;
+        });
+        const bool fits = count <= wide_slots && count >= static_cast<std::size_t>(k_);
+        wide_count_[at] = fits ? static_cast<int>(count) : -1;
+        wide_reach_[at] = reach;
+        if (fits) {
+          select(positions.data(), p, list, static_cast<int>(count), row);
+          done = true;
+        }
+      }
+      if (!done) {
+        if (hinted) {
+          std::copy(row, row + k_, hint);
+          grid_.nearest(i, k_, out, {hint, static_cast<std::size_t>(k_)});
+        } else {
+          grid_.nearest(i, k_, out);
+        }
       }
       kth_distance_[static_cast<std::size_t>(i)] =
-          k_ > 0 ? (positions[row[k_ - 1]] - positions[i]).norm() : 0.0;
+          k_ > 0 ? (positions[row[k_ - 1]] - p).norm() : 0.0;
     }
   };
   if (pool_)
@@ -212,17 +308,27 @@ void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> pos
   anchor_.assign(positions.begin(), positions.end());
   const auto lists = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i) {
+      const auto at = static_cast<std::size_t>(i);
       // (slack: rounding in the distance tests can drop no robot the bound keeps)
-      const double reach =
-          (kth_distance_[static_cast<std::size_t>(i)] + 4.0 * skin_) * (1.0 + 1e-9) + 1e-12;
-      int* list = candidates_.data() + static_cast<std::size_t>(i) * slots_;
+      const double reach = (kth_distance_[at] + 4.0 * skin_) * (1.0 + 1e-9) + 1e-12;
+      int* list = candidates_.data() + at * slots_;
       std::size_t count = 0;
-      grid_.for_each_within(i, reach, [&](int j) {
+      const auto keep = [&](int j) {
         if (count < slots_) list[count] = j;
         ++count;
-      });
-      candidate_count_[static_cast<std::size_t>(i)] =
-          count <= slots_ ? static_cast<int>(count) : -1;
+      };
+      if (select && wide_count_[at] >= 0 && reach <= wide_reach_[at]) {
+        // The robots the gathering found within this reach, in its order: those the grid's
+        // for_each_within(i, reach) visits (the same distance test), so the same list.
+        const Eigen::Vector2d& p = positions[i];
+        const double reach2 = reach * reach;
+        const int* wide = wide_.data() + at * wide_slots;
+        for (int c = 0; c < wide_count_[at]; ++c)
+          if ((positions[wide[c]] - p).squaredNorm() <= reach2) keep(wide[c]);
+      } else {
+        grid_.for_each_within(i, reach, keep);
+      }
+      candidate_count_[at] = count <= slots_ ? static_cast<int>(count) : -1;
     }
   };
   if (pool_)
