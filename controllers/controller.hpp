@@ -70,6 +70,11 @@ struct Observation {
   /// the paper's laws use theta_i - phi_ij on the raw angle). NaN for local-frame laws.
   Eigen::Vector2d position{kNotObserved, kNotObserved};
   double theta = kNotObserved;
+  /// cos(theta) and sin(theta) when the caller has them at hand (the kinematic backend computes
+  /// them for its own derivative); NaN = not given, a law computes them from theta. Exactly
+  /// std::cos(theta) and std::sin(theta) when given, so a law may use either.
+  double cos_theta = kNotObserved;
+  double sin_theta = kNotObserved;
   /// The neighbours it hears (graph row) or senses (`sensing: nearest`), with each edge's
   /// desired spacing: valid only during the call.
   std::span<const NeighbourView> neighbours;

@@ -13,6 +13,13 @@ Eigen::Vector2d heading_vector(double theta) {
   return {std::cos(theta), std::sin(theta)};
 }
 
+/// t_i of the observing robot: the cosine and sine its caller gave (Observation::cos_theta), or
+/// computed from theta_i; the same numbers either way.
+Eigen::Vector2d heading_of(const Observation& robot) {
+  if (!std::isnan(robot.cos_theta)) return {robot.cos_theta, robot.sin_theta};
+  return heading_vector(robot.theta);
+}
+
 /// phi_ij of eq. (4) on the branch the caller holds (see NeighbourView::branch).
 double phi_of(const Observation& robot, const NeighbourView& neighbour,
               const LawParameters& params) {
@@ -80,7 +87,7 @@ double k_d_eq10(double squared_distance, double c, std::optional<double> gain_li
 }
 
 UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& params) {
-  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  const Eigen::Vector2d t_i = heading_of(robot);
   UnicycleCommand command;
   for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
@@ -96,7 +103,7 @@ UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& pa
 }
 
 UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& params) {
-  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  const Eigen::Vector2d t_i = heading_of(robot);
   UnicycleCommand command;
   for (const NeighbourView& neighbour : robot.neighbours) {
     const Eigen::Vector2d d_i = robot.position - neighbour.position;
@@ -110,7 +117,7 @@ UnicycleCommand formation_eq9(const Observation& robot, const LawParameters& par
 
 UnicycleCommand formation_travel_eq11(const Observation& robot, const LawParameters& params) {
   if (bounded_travel(params)) return formation_travel_bounded(robot, params);
-  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  const Eigen::Vector2d t_i = heading_of(robot);
   const double sign = params.theta_d_sign == ThetaDSign::corrected ? 1.0 : -1.0;
   UnicycleCommand command;
   command.u = params.u_d;
@@ -156,7 +163,7 @@ UnicycleCommand formation_travel_bounded(const Observation& robot, const LawPara
   const double floor = -params.correction_bound * speed;
   if (along < floor) correction += s * (floor - along) * t_d;
   const Eigen::Vector2d v = params.u_d * t_d + correction;
-  const Eigen::Vector2d t_i = heading_vector(robot.theta);
+  const Eigen::Vector2d t_i = heading_of(robot);
   const Eigen::Vector2d n_i(-t_i.y(), t_i.x());
   // The heading loop: 2/s per heard neighbour, as the stiffness of the correction grows with
   // the number of edges summed (docs/reproduction.md #14).
@@ -178,7 +185,8 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
   // that hears this one, at the formation) is seen up to a body radius closer, so only what is
   // nearer than (1 - kNeighbourMargin) spacing counts.
   reach *= 1.0 - kNeighbourMargin;
-  const double cos_t = std::cos(robot.theta), sin_t = std::sin(robot.theta);
+  const Eigen::Vector2d t_i = heading_of(robot);
+  const double cos_t = t_i.x(), sin_t = t_i.y();
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();  // in the robot's own frame
   int hits = 0;
   for (std::size_t k = 0; k < beams; ++k) {

@@ -34,6 +34,15 @@ class ClosedLoop {
   /// Writes the command of every robot for poses (x, y, theta) given in `states`.
   virtual void commands(std::span<const RobotState> states,
                         std::span<UnicycleCommand> out) const = 0;
+  /// The same, given each pose's heading cosine and sine (cos_theta[i] = cos(states[i].theta),
+  /// sin_theta[i] likewise), which the caller computes anyway: a loop may use them rather than
+  /// compute them again (the same numbers, so the same commands). Default: commands().
+  virtual void commands_at_headings(std::span<const RobotState> states,
+                                    std::span<const double> /*cos_theta*/,
+                                    std::span<const double> /*sin_theta*/,
+                                    std::span<UnicycleCommand> out) const {
+    commands(states, out);
+  }
   /// The loop holds the branch of its discontinuous terms (the jump of eq. (4)'s bearing when a
   /// neighbour crosses a ray) so that it is smooth between rebranch() calls. An integrator asks
   /// whether a jump is due at these poses, locates it in time, then takes it with rebranch().

@@ -198,6 +198,8 @@ class Observer {
     const NeighbourInformation* info;    // `noise` / `comm`; nullptr = exact current states
     std::span<const double> ranges;      // robots x beams, or empty (no sensor)
     std::span<const double> ray_angles;  // beams
+    const double* cos_theta;             // kInertial: of each state's heading; nullptr = none
+    const double* sin_theta;
   };
   explicit Observer(const Inputs& in) : in_(in) {}
 
@@ -230,6 +232,10 @@ class Observer {
     if constexpr (kInertial) {
       o.position = {me.x, me.y};
       o.theta = me.theta;
+      if (in_.cos_theta) {
+        o.cos_theta = in_.cos_theta[i];
+        o.sin_theta = in_.sin_theta[i];
+      }
     } else {
       cos_t = std::cos(me.theta);
       sin_t = std::sin(me.theta);
@@ -336,14 +342,18 @@ class Observer {
 
 template <class Visit>
 void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& visit,
-                                  std::size_t first, std::size_t last, std::size_t scratch) const {
+                                  std::size_t first, std::size_t last, std::size_t scratch,
+                                  Headings headings) const {
   last = std::min(last, states.size());
+  const bool given =
+      headings.cos_theta.size() == states.size() && headings.sin_theta.size() == states.size();
   NeighbourView* views = views_.data() + scratch * most_neighbours();
   const auto pass = [&]<bool kInertial, bool kNearest, bool kHold>() {
     using Builder = Observer<kInertial, kNearest, kHold>;
     const Builder observe(typename Builder::Inputs{
         states, &graph_, nearest_.data(), &c_, &spacing_, branch_.data(), views, time_,
-        scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_});
+        scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_,
+        given ? headings.cos_theta.data() : nullptr, given ? headings.sin_theta.data() : nullptr});
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i)
       if (!visit(i, observe)) return;
   };
@@ -359,8 +369,8 @@ void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& vi
   return pass.template operator()<false, true, false>();
 }
 
-void ControlStage::law_commands(std::span<const RobotState> states,
-                                std::span<UnicycleCommand> out) const {
+void ControlStage::law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out,
+                                Headings headings) const {
   // Each robot's command depends only on the states and its own inputs: split over the pool,
   // each block with its own neighbour scratch.
   const auto block = [&](std::size_t scratch, std::size_t first, std::size_t last) {
@@ -392,7 +402,7 @@ void ControlStage::law_commands(std::span<const RobotState> states,
           out[i] = controller_->command(o);
           return true;
         },
-        first, last, scratch);
+        first, last, scratch, headings);
   };
   if (pool_)
     pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
@@ -408,7 +418,14 @@ void ControlStage::use_pool(WorkerPool* pool) {
 
 void ControlStage::commands(std::span<const RobotState> states,
                             std::span<UnicycleCommand> out) const {
-  law_commands(states, out);
+  commands_at_headings(states, {}, {}, out);
+}
+
+void ControlStage::commands_at_headings(std::span<const RobotState> states,
+                                        std::span<const double> cos_theta,
+                                        std::span<const double> sin_theta,
+                                        std::span<UnicycleCommand> out) const {
+  law_commands(states, out, {cos_theta, sin_theta});
   if (info_.wheel_noise())
     for (std::size_t i = 0; i < out.size(); ++i)
       out[i] = info_.actuated(static_cast<int>(i), out[i]);
@@ -459,7 +476,7 @@ Observation ControlStage::observe(std::span<const RobotState> states,
     using Builder = Observer<kInertial, kNearest, false>;
     const Builder observe(typename Builder::Inputs{states, &graph_, nearest.data(), &c_, &spacing_,
                                                    nullptr, neighbours.data(), time, scenario_.dt,
-                                                   nullptr, ranges, ray_angles_});
+                                                   nullptr, ranges, ray_angles_, nullptr, nullptr});
     return observe(i);
   };
   const bool inertial = law_.frame == ObservationFrame::inertial;

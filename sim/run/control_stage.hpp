@@ -66,6 +66,9 @@ class ControlStage final : public ClosedLoop {
 
   // ClosedLoop
   void commands(std::span<const RobotState> states, std::span<UnicycleCommand> out) const override;
+  void commands_at_headings(std::span<const RobotState> states, std::span<const double> cos_theta,
+                            std::span<const double> sin_theta,
+                            std::span<UnicycleCommand> out) const override;
   bool jump_due(std::span<const RobotState> states) const override;
   void rebranch(std::span<const RobotState> states) override;
 
@@ -73,17 +76,22 @@ class ControlStage final : public ClosedLoop {
   /// visit(i, observe) for every robot i while it returns true; observe(i) is robot i's
   /// Observation at these states (its neighbours live in views_ until the next call).
   /// Robots [first, last) only, with neighbour scratch number `scratch` (one per pool thread).
+  /// The cosine and sine of every state's heading, when the caller has them (both empty = not).
+  struct Headings {
+    std::span<const double> cos_theta, sin_theta;
+  };
   template <class Visit>
   void for_each_robot(std::span<const RobotState> states, Visit&& visit, std::size_t first = 0,
-                      std::size_t last = static_cast<std::size_t>(-1),
-                      std::size_t scratch = 0) const;
+                      std::size_t last = static_cast<std::size_t>(-1), std::size_t scratch = 0,
+                      Headings headings = {}) const;
   /// Strategy cbf: every robot's command through the safety filter (controllers/avoidance.hpp).
   void filter(std::span<const RobotState> states, std::span<UnicycleCommand> commands);
   /// Strategy cbf: which of each robot's edges its law sees at rest this period (relaxed_): the
   /// occluded ones (avoidance.occlusion), and all of an escaping robot's (avoidance.escape_after).
   void relax_edges(std::span<const RobotState> states);
   /// Every robot's command at these states: the law's, or the held one in avoidance.
-  void law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out) const;
+  void law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out,
+                    Headings headings = {}) const;
 
   const Scenario& scenario_;
   const CommunicationGraph& graph_;

@@ -169,6 +169,28 @@ Observation turned(const Observation& o, std::vector<NeighbourView>& views, doub
   return t;
 }
 
+TEST(FormationTravelEq11, GivenHeadingCosineAndSineGiveTheSameCommandAsTheta) {
+  // Observation::cos_theta / sin_theta (given by the kinematic backend) stand for theta's own.
+  const std::vector<NeighbourView> two = {at({0.4, 0.3}, 0.25), at({-0.2, 0.5}, 0.25)};
+  for (const AngleForm form : {AngleForm::printed, AngleForm::invariant, AngleForm::bounded}) {
+    LawParameters params;
+    params.form = form;
+    params.u_d = 0.3;
+    params.theta_d = 0.4;
+    Observation o = observe({0.1, -0.1}, 2.3, two);
+    const UnicycleCommand computed = formation_travel_eq11(o, params);
+    o.cos_theta = std::cos(o.theta);
+    o.sin_theta = std::sin(o.theta);
+    const UnicycleCommand given = formation_travel_eq11(o, params);
+    EXPECT_EQ(given.u, computed.u);
+    EXPECT_EQ(given.omega, computed.omega);
+    // And they are what the law uses: other numbers give another command.
+    o.cos_theta = 1.0;
+    o.sin_theta = 0.0;
+    EXPECT_NE(formation_travel_eq11(o, params).u, computed.u);
+  }
+}
+
 TEST(FormationTravelEq11, PrintedFormChangesWhenTheSceneTurnsInvariantFormDoesNot) {
   // docs/reproduction.md #9. The neighbour lies just short of the bearing's cut at +-pi; turning
   // the scene by 0.2 rad carries its bearing across the cut: the printed form's phi_ij drops by

@@ -302,7 +302,7 @@ class KinematicBackend final : public Backend {
         if (jump) {     // ... unless a bearing jumped: then the law changes here
           ++jumps;
           loop.rebranch(publish(y_, scratch_states_));
-          commands_at(y_, loop);
+          commands_at(y_, cos_, sin_, loop);
           for (int i = 0; i < n_; ++i) derivative(i, commands_[i], cos_, sin_, k1_);
         }
         // A last step cut short to end the period must not shrink the carried step size.
@@ -380,9 +380,11 @@ class KinematicBackend final : public Backend {
     return out;
   }
 
-  /// The closed loop's (group-limited) commands at y, into commands_.
-  void commands_at(const std::vector<double>& y, const ClosedLoop& loop) {
-    loop.commands(publish(y, scratch_states_), commands_);
+  /// The closed loop's (group-limited) commands at y, into commands_; y's headings' cosines and
+  /// sines are cos_theta / sin_theta (the loop need not compute them again).
+  void commands_at(const std::vector<double>& y, const std::vector<double>& cos_theta,
+                   const std::vector<double>& sin_theta, const ClosedLoop& loop) {
+    loop.commands_at_headings(publish(y, scratch_states_), cos_theta, sin_theta, commands_);
     set_group_scale(commands_);
   }
 
@@ -390,8 +392,8 @@ class KinematicBackend final : public Backend {
   /// cos_theta / sin_theta.
   void evaluate(const std::vector<double>& y, const ClosedLoop& loop, std::vector<double>& out,
                 std::vector<double>& cos_theta, std::vector<double>& sin_theta) {
-    commands_at(y, loop);
     remember_headings(y, cos_theta, sin_theta);
+    commands_at(y, cos_theta, sin_theta, loop);
     for (int i = 0; i < n_; ++i) derivative(i, commands_[i], cos_theta, sin_theta, out);
   }
 
