@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -120,7 +121,16 @@ class Controller {
 /// and the control stage call it for every edge at every evaluation.
 inline double angle_on_branch(double angle, double branch, double period) {
   if (std::isnan(branch)) return angle;
-  return angle - period * std::round((angle - branch) / period);
+  const double turns = (angle - branch) / period;
+  // std::round(turns) without the library call (it is not inlined on baseline x86-64): the
+  // truncation and the fraction are exact below 2^52, halves go away from zero, and the sign of
+  // a zero result is the sign of turns, as std::round's.
+  if (!(std::abs(turns) < 0x1p52)) return angle - period * std::round(turns);
+  double whole = static_cast<double>(static_cast<std::int64_t>(turns));
+  const double fraction = turns - whole;
+  if (fraction >= 0.5) whole += 1.0;
+  if (fraction <= -0.5) whole -= 1.0;
+  return angle - period * std::copysign(whole, turns);
 }
 
 /// One parameter of a law: a key of the scenario's `controller` map.

@@ -204,6 +204,24 @@ TEST(LawTable, BranchHoldingMovesAnAngleByWholePeriods) {
   EXPECT_DOUBLE_EQ(bearing_on_branch(-pi + 0.1, pi - 0.1, Bearing::atan2), pi + 0.1);
 }
 
+TEST(LawTable, BranchHoldingRoundsExactlyAsStdRound) {
+  // angle_on_branch rounds without the library call: the same numbers as std::round, halves
+  // away from zero and the sign of a zero result included.
+  const auto reference = [](double angle, double branch, double period) {
+    return angle - period * std::round((angle - branch) / period);
+  };
+  for (const double period : {pi, 2 * pi, 1.0})
+    for (const double turns : {0.0, -0.0, 0.25, -0.25, 0.5, -0.5, 0.4999999999999999, 1.5, -1.5,
+                               2.5, -2.5, 3.7, -3.7, 1e15 + 0.5, 1e17, -1e300})
+      for (const double angle : {0.0, -0.0, 0.3, -2.9}) {
+        const double branch = angle - turns * period;
+        const double expected = reference(angle, branch, period);
+        const double got = angle_on_branch(angle, branch, period);
+        EXPECT_EQ(got, expected) << angle << " " << turns << " " << period;
+        EXPECT_EQ(std::signbit(got), std::signbit(expected)) << angle << " " << turns;
+      }
+}
+
 // ---------------------------------------------------------------------------------------------
 // ParameterValues
 
