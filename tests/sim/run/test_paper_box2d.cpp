@@ -183,23 +183,29 @@ TEST(Fig7Crowd, ResultsDoNotDependOnTheSensorThreadCount) {
   EXPECT_EQ(trajectory_csv(one), trajectory_csv(two));
 }
 
+/// A k-nearest formation of 1,200 robots among fig7's obstacles, with avoidance, on `physics`,
+/// for `duration` s, a sample every `record_every` s.
+Scenario crowd1200(const char* physics, const char* duration, const char* record_every) {
+  return load_scenario_file(
+      kFig7, {{"robots",
+               "{model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0},"
+               " generate: {count: 1200, layout: random_disk, radius: 40, center: [20, 28],"
+               " min_spacing: 1.2}}"},
+              {"graph", "{k_nearest: 4}"},
+              {"controller", "{law: formation, c: 2.25}"},
+              {"physics", physics},
+              {"duration", duration},
+              {"record.every", record_every},
+              {"avoidance.r_detection", "2.0"}});
+}
+
 // The graph search, the law's evaluation and box2d's wheels (traction, grip with its skid count
 // and largest slip, the states read back) split over the threads above 1,024 robots (512 a
 // thread): a k-nearest formation of 1,200 robots among fig7's obstacles, with avoidance, on both
 // backends (kinematic above kinematic.adaptive_up_to too), gives the same bytes on 1, 2 and 3.
 TEST(Crowd1200, ResultsDoNotDependOnTheThreadCount) {
   for (const char* physics : {"box2d", "kinematic"}) {
-    Scenario crowd = load_scenario_file(
-        kFig7, {{"robots",
-                 "{model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0},"
-                 " generate: {count: 1200, layout: random_disk, radius: 40, center: [20, 28],"
-                 " min_spacing: 1.2}}"},
-                {"graph", "{k_nearest: 4}"},
-                {"controller", "{law: formation, c: 2.25}"},
-                {"physics", physics},
-                {"duration", "0.5"},
-                {"record.every", "0.05"},
-                {"avoidance.r_detection", "2.0"}});
+    Scenario crowd = crowd1200(physics, "0.5", "0.05");
     crowd.threads = 1;
     const RunResult one = run_scenario(crowd);
     EXPECT_GT(one.metrics.time_in_avoidance, 0.0) << physics;
@@ -244,17 +250,7 @@ TEST(Crowd1200, RecordingWrittenBesidePhysicsHasTheBytesOfWritingItAtOnce) {
       (std::filesystem::temp_directory_path() / ("swarmbox_beside_" + std::to_string(::getpid())))
           .string();
   for (const char* physics : {"box2d", "kinematic"}) {
-    Scenario crowd = load_scenario_file(
-        kFig7, {{"robots",
-                 "{model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0},"
-                 " generate: {count: 1200, layout: random_disk, radius: 40, center: [20, 28],"
-                 " min_spacing: 1.2}}"},
-                {"graph", "{k_nearest: 4}"},
-                {"controller", "{law: formation, c: 2.25}"},
-                {"physics", physics},
-                {"duration", "0.2"},
-                {"record.every", "0.01"},
-                {"avoidance.r_detection", "2.0"}});
+    Scenario crowd = crowd1200(physics, "0.2", "0.01");
     crowd.threads = 1;
     const std::string expected = trajectory_csv(run_scenario(crowd));
     RunResult once;
