@@ -16,6 +16,15 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 /// A neighbour at world position r_j with squared spacing c (inertial laws).
+/// Uniform draws in [lo, hi) from a small LCG: deterministic, no <random> state.
+struct UniformDraws {
+  std::uint64_t state;
+  double operator()(double lo, double hi) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  }
+};
+
 NeighbourView at(Eigen::Vector2d position, double c) {
   NeighbourView view;
   view.position = position;
@@ -280,11 +289,7 @@ TEST(FormationTravelBounded, EveryStateHasATargetAlongThetaDAndNoStop) {
   params.u_d = 0.5;
   params.theta_d = 2.0;
   params.form = AngleForm::bounded;
-  std::uint64_t state = 12345;
-  auto uniform = [&state](double lo, double hi) {  // a small LCG: deterministic, no <random> state
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  UniformDraws uniform{12345};
   for (int trial = 0; trial < 500; ++trial) {
     std::vector<NeighbourView> views;
     const int n = 1 + trial % 3;
@@ -460,11 +465,7 @@ TEST(FormationTravelBounded, WithAScanEveryStateStillMovesAlongThetaD) {
   params.theta_d = -1.0;
   params.form = AngleForm::bounded;
   params.separation_gain = 4.0;  // the largest allowed
-  std::uint64_t state = 777;
-  auto uniform = [&state](double lo, double hi) {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  UniformDraws uniform{777};
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<NeighbourView> views;
     const int n = 1 + trial % 3;
