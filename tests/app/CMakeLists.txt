@@ -37,3 +37,19 @@ echo \"$out\" | grep -q 'file=libc.so' || { echo 'LD_DEBUG gave no list'; exit 1
 ! echo \"$out\" | grep -E 'file=lib(avcodec|avformat|swscale|avutil)'"
             $<TARGET_FILE:swarmbox>)
 endif()
+
+# A machine without the video libraries (an LD_PRELOAD shim makes their dlopen fail): runs still
+# work, and `render --video F.mp4` says which library is missing and what to install, exit 1,
+# writing nothing.
+if(TARGET PkgConfig::LIBAV)
+  add_library(no_libav_preload MODULE no_libav_preload.cpp)
+  target_link_libraries(no_libav_preload PRIVATE ${CMAKE_DL_LIBS})
+  # Plain code in the sanitizer jobs too: it is loaded before their runtimes.
+  target_compile_options(no_libav_preload PRIVATE -fno-sanitize=all)
+  add_test(NAME RenderVideoWithoutLibavSaysWhatToInstall
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_libav_test.sh $<TARGET_FILE:swarmbox>
+            $<TARGET_FILE:no_libav_preload>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(RenderVideoWithoutLibavSaysWhatToInstall PROPERTIES
+    ENVIRONMENT "SWARMBOX_SCENARIOS=${PROJECT_SOURCE_DIR}/scenarios")
+endif()
