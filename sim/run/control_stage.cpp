@@ -1,7 +1,9 @@
 #include "sim/run/control_stage.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 
 #include "controllers/laws.hpp"
 
@@ -70,55 +72,93 @@ void ControlStage::run(std::span<const RobotState> states,
                        std::span<const UnicycleCommand> external) {
   const double dt = scenario_.dt;
   const int n = static_cast<int>(states.size());
-  // Section V's supervisor: a robot in avoidance holds law (14)'s command for the period. Each
-  // robot's supervisor is its own: split over the pool, each block counting its switches and
-  // avoiding robots, added in block order (the time in avoidance is dt added once per avoiding
-  // robot, the same sum in any order).
-  if (!readings.empty() && !cbf_) {
-    const auto block = [&](std::size_t b, std::size_t first, std::size_t last) {
-      std::int64_t switches = 0, avoiding = 0;
-      for (std::size_t i = first; i < last; ++i) {
-        const ObstacleReading& reading = readings[i];
-        double alpha_o = alpha_o_of(reading.d_o, states[i].theta);
-        if (scenario_.avoidance.alpha == AlphaConvention::obstacle_to_heading) alpha_o = -alpha_o;
-        if (update_supervisor(supervisors_[i], reading.detected, reading.distance, states[i].u,
-                              alpha_o, supervisor_params_, dt))
-          ++switches;
-        avoiding_[i] = supervisors_[i].avoiding;
-        if (avoiding_[i]) {
-          commands[i] = avoidance_eq14(alpha_o, scenario_.avoidance.k_u);
-          ++avoiding;
-        }
-      }
-      block_counts_[b] = {switches, avoiding};
-    };
-    const std::size_t blocks = pool_ ? pool_->blocks(states.size(), kMinRobotsPerThread) : 1;
-    if (pool_)
-      pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
-    else
-      block(0, 0, states.size());
-    for (std::size_t b = 0; b < blocks; ++b) {
-      avoidance_switches_ += block_counts_[b].first;
-      for (std::int64_t k = 0; k < block_counts_[b].second; ++k) time_in_avoidance_ += dt;
-    }
-  }
   time_ = time;
   nearest_ = nearest;
+  // (Before the supervisor: neither reads what the other writes.)
   if (info_.active() || info_.wheel_noise())
     info_.receive(std::llround(time / dt), states, graph_,
                   nearest_sensing_ ? nearest : std::span<const int>());
   ranges_ = ranges;
   held_ = commands;
+  // Section V's supervisor: a robot in avoidance holds law (14)'s command for the period.
+  const bool supervise = !readings.empty() && !cbf_;
   if (cbf_) std::fill(avoiding_.begin(), avoiding_.end(), 0);  // the law first, then the filter
-  if (!external.empty()) {  // a controller outside swarmbox: no law, no branch to hold
-    for (int i = 0; i < n; ++i)
-      if (!avoiding_[i]) commands[i] = external[i];
+  if (hold_branches_ && external.empty())
+    branch_.resize(nearest_sensing_ ? states.size() : graph_.edge_count());
+  const std::size_t blocks = pool_ ? pool_->blocks(states.size(), kMinRobotsPerThread) : 1;
+  if (!external.empty() || !relaxed_.empty()) {
+    // A controller outside swarmbox (no law, no branch to hold), or strategy cbf's relaxed
+    // edges (made over all robots between the branches and the law): pass by pass.
+    if (supervise) {
+      const auto block = [&](std::size_t b, std::size_t first, std::size_t last) {
+        supervise_block(states, readings, commands, b, first, last);
+      };
+      if (pool_)
+        pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
+      else
+        block(0, 0, states.size());
+    }
+    if (!external.empty()) {
+      for (int i = 0; i < n; ++i)
+        if (!avoiding_[i]) commands[i] = external[i];
+    } else {
+      rebranch(states);                // the branches at the period's start
+      relax_edges(states);             // (cbf) the edges the law sees at rest this period
+      law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
+    }
   } else {
-    rebranch(states);                // the branches at the period's start
-    relax_edges(states);             // (cbf) the edges the law sees at rest this period
-    law_commands(states, commands);  // (avoiding robots keep theirs: held_ is `commands`)
+    // Each robot's mode, branches and command depend only on the states and its own inputs,
+    // and each is written only for its own robot: the three passes in one split over the
+    // pool (one wake-up), block by block, each block with its own neighbour scratch.
+    const std::size_t known = hold_branches_ ? remembered_edges(states) : 0;
+    const auto block = [&](std::size_t b, std::size_t first, std::size_t last) {
+      if (supervise) supervise_block(states, readings, commands, b, first, last);
+      if (hold_branches_) rebranch_block(states, first, last, b, known);
+      law_block(states, commands, {}, b, first, last);
+    };
+    if (pool_)
+      pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
+    else
+      block(0, 0, states.size());
   }
+  // The blocks' switches and avoiding robots, added in block order (the time in avoidance is
+  // dt added once per avoiding robot, the same sum in any order).
+  if (supervise)
+    for (std::size_t b = 0; b < blocks; ++b) {
+      avoidance_switches_ += block_counts_[b].first;
+      for (std::int64_t k = 0; k < block_counts_[b].second; ++k) time_in_avoidance_ += dt;
+    }
   if (cbf_ && !ranges.empty()) filter(states, commands);
+}
+
+void ControlStage::supervise_block(std::span<const RobotState> states,
+                                   std::span<const ObstacleReading> readings,
+                                   std::span<UnicycleCommand> commands, std::size_t b,
+                                   std::size_t first, std::size_t last) {
+  const double dt = scenario_.dt;
+  const bool flip = scenario_.avoidance.alpha == AlphaConvention::obstacle_to_heading;
+  std::int64_t switches = 0, avoiding = 0;
+  for (std::size_t i = first; i < last; ++i) {
+    const ObstacleReading& reading = readings[i];
+    // alpha_o (an atan2) only where it is used: the predicate reads it only for an obstacle in
+    // range (detection_sec5 tests the distance first), and law (14) only in avoidance.
+    const auto alpha_of = [&] {
+      const double alpha_o = alpha_o_of(reading.d_o, states[i].theta);
+      return flip ? -alpha_o : alpha_o;
+    };
+    const bool in_range = reading.detected && (reading.distance <= supervisor_params_.r_detection ||
+                                               reading.distance <= supervisor_params_.r_exit);
+    const double alpha_o = in_range ? alpha_of() : std::numeric_limits<double>::quiet_NaN();
+    if (update_supervisor(supervisors_[i], reading.detected, reading.distance, states[i].u,
+                          alpha_o, supervisor_params_, dt))
+      ++switches;
+    avoiding_[i] = supervisors_[i].avoiding;
+    if (avoiding_[i]) {
+      commands[i] = avoidance_eq14(in_range ? alpha_o : alpha_of(), scenario_.avoidance.k_u);
+      ++avoiding;
+    }
+  }
+  block_counts_[b] = {switches, avoiding};
 }
 
 void ControlStage::relax_edges(std::span<const RobotState> states) {
@@ -369,40 +409,46 @@ void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& vi
   return pass.template operator()<false, true, false>();
 }
 
+void ControlStage::law_block(std::span<const RobotState> states, std::span<UnicycleCommand> out,
+                             Headings headings, std::size_t scratch, std::size_t first,
+                             std::size_t last) const {
+  NeighbourView* views = views_.data() + scratch * most_neighbours();
+  for_each_robot(
+      states,
+      [&](int i, const auto& observe) {
+        if (avoiding_[i]) {
+          out[i] = held_[i];
+          return true;
+        }
+        const Observation o = observe(i);
+        if (!relaxed_.empty()) {
+          // An edge at rest: the neighbour where it is seen, at the edge's spacing (k_d = 0).
+          const char* flags = relaxed_.data() + static_cast<std::size_t>(i) * most_neighbours_;
+          for (std::size_t e = 0; e < o.neighbours.size(); ++e) {
+            if (!flags[e]) continue;
+            NeighbourView& view = views[e];
+            if (!std::isnan(view.relative.x())) {
+              const double d = view.relative.norm();
+              if (d > 0.0) view.relative *= view.spacing / d;
+            } else {
+              const Eigen::Vector2d w = view.position - o.position;
+              const double d = w.norm();
+              if (d > 0.0) view.position = o.position + w * (view.spacing / d);
+            }
+          }
+        }
+        out[i] = controller_->command(o);
+        return true;
+      },
+      first, last, scratch, headings);
+}
+
 void ControlStage::law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out,
                                 Headings headings) const {
   // Each robot's command depends only on the states and its own inputs: split over the pool,
   // each block with its own neighbour scratch.
   const auto block = [&](std::size_t scratch, std::size_t first, std::size_t last) {
-    NeighbourView* views = views_.data() + scratch * most_neighbours();
-    for_each_robot(
-        states,
-        [&](int i, const auto& observe) {
-          if (avoiding_[i]) {
-            out[i] = held_[i];
-            return true;
-          }
-          const Observation o = observe(i);
-          if (!relaxed_.empty()) {
-            // An edge at rest: the neighbour where it is seen, at the edge's spacing (k_d = 0).
-            const char* flags = relaxed_.data() + static_cast<std::size_t>(i) * most_neighbours_;
-            for (std::size_t e = 0; e < o.neighbours.size(); ++e) {
-              if (!flags[e]) continue;
-              NeighbourView& view = views[e];
-              if (!std::isnan(view.relative.x())) {
-                const double d = view.relative.norm();
-                if (d > 0.0) view.relative *= view.spacing / d;
-              } else {
-                const Eigen::Vector2d w = view.position - o.position;
-                const double d = w.norm();
-                if (d > 0.0) view.position = o.position + w * (view.spacing / d);
-              }
-            }
-          }
-          out[i] = controller_->command(o);
-          return true;
-        },
-        first, last, scratch, headings);
+    law_block(states, out, headings, scratch, first, last);
   };
   if (pool_)
     pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
@@ -440,32 +486,90 @@ std::span<const UnicycleCommand> ControlStage::actuated(std::span<const Unicycle
 
 bool ControlStage::jump_due(std::span<const RobotState> states) const {
   if (!hold_branches_) return false;
+  // Every angle computed here is kept for the next rebranch(), which is most often at these
+  // very poses (the period's last step ends here, the next period starts here): see
+  // remembered_edges().
+  const std::size_t slots = nearest_sensing_ ? states.size() : graph_.edge_count();
+  if (remembered_.size() < slots) remembered_.resize(slots);
+  if (remembered_poses_.size() != states.size()) remembered_poses_.resize(states.size());
+  Pose* poses = remembered_poses_.data();
+  for (std::size_t i = 0; i < states.size(); ++i)
+    poses[i] = {states[i].x, states[i].y, states[i].theta};
+  RememberedAngle* remembered = remembered_.data();
+  std::size_t edges = slots;  // all of them, unless a jump stops the search
   bool due = false;
   for_each_robot(states, [&](int i, const auto& observe) {
     const Observation o = observe(i);
-    for (const NeighbourView& view : o.neighbours) {
+    const std::size_t slot = nearest_sensing_ ? static_cast<std::size_t>(i) : graph_.row_start(i);
+    for (std::size_t e = 0; e < o.neighbours.size(); ++e) {
+      const NeighbourView& view = o.neighbours[e];
       const double raw = controller_->branch_angle(o, view);
+      remembered[slot + e] = {raw, i, view.id};
       if (angle_on_branch(raw, view.branch, branch_period_) != raw) {
+        edges = slot + e + 1;
         due = true;
         return false;  // stop: one jump is enough
       }
     }
     return true;
   });
+  remembered_edges_ = edges;
   return due;
+}
+
+std::size_t ControlStage::remembered_edges(std::span<const RobotState> states) const {
+  const std::size_t edges = remembered_edges_;
+  remembered_edges_ = 0;  // (used once)
+  if (info_.active() || edges == 0 || remembered_poses_.size() != states.size()) return 0;
+  // The same bits (a signed zero differs, as its angle may).
+  const auto same = [](double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  };
+  const Pose* poses = remembered_poses_.data();
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (!same(poses[i].x, states[i].x) || !same(poses[i].y, states[i].y) ||
+        !same(poses[i].theta, states[i].theta))
+      return 0;
+  return edges;
 }
 
 void ControlStage::rebranch(std::span<const RobotState> states) {
   if (!hold_branches_) return;  // evaluated as is: once per period, or no angle that jumps
   branch_.resize(nearest_sensing_ ? states.size() : graph_.edge_count());
-  for_each_robot(states, [&](int i, const auto& observe) {
-    const Observation o = observe(i);
-    double* branch =
-        branch_.data() + (nearest_sensing_ ? static_cast<std::size_t>(i) : graph_.row_start(i));
-    for (std::size_t e = 0; e < o.neighbours.size(); ++e)
-      branch[e] = controller_->branch_angle(o, o.neighbours[e]);
-    return true;
-  });
+  rebranch_block(states, 0, states.size(), 0, remembered_edges(states));
+}
+
+void ControlStage::rebranch_block(std::span<const RobotState> states, std::size_t first,
+                                  std::size_t last, std::size_t scratch, std::size_t known) {
+  for_each_robot(
+      states,
+      [&](int i, const auto& observe) {
+        const std::size_t slot =
+            nearest_sensing_ ? static_cast<std::size_t>(i) : graph_.row_start(i);
+        double* branch = branch_.data() + slot;
+        if (slot < known) {
+          // The last jump_due() computed this robot's angles at these poses: kept if it did
+          // all of them (it stops at the first jump) for the neighbours heard now (a
+          // time-varying graph may have changed the rows since).
+          std::span<const int> ids;
+          if (!nearest_sensing_)
+            ids = graph_.neighbours(i);
+          else if (nearest_[slot] >= 0)
+            ids = nearest_.subspan(slot, 1);
+          bool kept = slot + ids.size() <= known;
+          for (std::size_t e = 0; kept && e < ids.size(); ++e)
+            kept = remembered_[slot + e].robot == i && remembered_[slot + e].id == ids[e];
+          if (kept) {
+            for (std::size_t e = 0; e < ids.size(); ++e) branch[e] = remembered_[slot + e].angle;
+            return true;
+          }
+        }
+        const Observation o = observe(i);
+        for (std::size_t e = 0; e < o.neighbours.size(); ++e)
+          branch[e] = controller_->branch_angle(o, o.neighbours[e]);
+        return true;
+      },
+      first, last, scratch);
 }
 
 Observation ControlStage::observe(std::span<const RobotState> states,

@@ -92,6 +92,27 @@ class ControlStage final : public ClosedLoop {
   /// Every robot's command at these states: the law's, or the held one in avoidance.
   void law_commands(std::span<const RobotState> states, std::span<UnicycleCommand> out,
                     Headings headings = {}) const;
+  /// law_commands() for robots [first, last) only, with neighbour scratch number `scratch`.
+  void law_block(std::span<const RobotState> states, std::span<UnicycleCommand> out,
+                 Headings headings, std::size_t scratch, std::size_t first,
+                 std::size_t last) const;
+  /// Section V's supervisor for robots [first, last): their modes from the readings, law (14)'s
+  /// command into `commands` for those in avoidance, and the block's counts into
+  /// block_counts_[b].
+  void supervise_block(std::span<const RobotState> states,
+                       std::span<const ObstacleReading> readings,
+                       std::span<UnicycleCommand> commands, std::size_t b, std::size_t first,
+                       std::size_t last);
+  /// rebranch() for robots [first, last) only (branch_ already sized), with scratch `scratch`;
+  /// the angles of edges [0, known) may be taken from remembered_ (remembered_edges()).
+  void rebranch_block(std::span<const RobotState> states, std::size_t first, std::size_t last,
+                      std::size_t scratch, std::size_t known);
+  /// How many of the last jump_due()'s angles (edges [0, n)) hold at these states: all it
+  /// computed when it was asked at the same poses, else 0. Forgets them (they are used once).
+  /// Controller::branch_angle of the paper's laws (the only ones that hold a branch) reads the
+  /// two robots' positions only, so the angle at the same poses is the same whatever else the
+  /// observation carries (its time: the next period starts at the poses the last one ended at).
+  std::size_t remembered_edges(std::span<const RobotState> states) const;
 
   const Scenario& scenario_;
   const CommunicationGraph& graph_;
@@ -112,6 +133,16 @@ class ControlStage final : public ClosedLoop {
   std::span<const UnicycleCommand> held_;
   std::span<const double> ranges_;
   std::vector<double> branch_;  // per sensed edge (graph edge, or robot for nearest), rad
+  // The raw angles (and neighbour) of the edges [0, remembered_edges_) that the last
+  // jump_due() computed, at remembered_poses_ (one per robot); rebranch() reuses them
+  // at the same poses. Not with `noise` / `comm` (info_.active(): noisy, step-keyed views).
+  struct RememberedAngle {
+    double angle;
+    int robot, id;  // the edge robot <- id
+  };
+  mutable std::vector<RememberedAngle> remembered_;
+  mutable std::vector<Pose> remembered_poses_;
+  mutable std::size_t remembered_edges_ = 0;
 
   // Per-robot state of the supervisor.
   std::vector<SupervisorState> supervisors_;

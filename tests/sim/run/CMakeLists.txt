@@ -15,3 +15,6 @@ swarmbox_add_test(test_travel_disturbed SOURCES test_travel_disturbed.cpp LIBS s
 swarmbox_add_test(test_mixed_robots SOURCES test_mixed_robots.cpp LIBS swarmbox_run box2d::box2d)
 # avoidance.strategy cbf (docs/avoidance.md): a small course without contacts, a crowd without any.
 swarmbox_add_test(test_avoidance_course SOURCES test_avoidance_course.cpp LIBS swarmbox_run)
+# The control stage's shortcuts (angles reused from jump_due, alpha_o only where read) against
+# the plain evaluation.
+swarmbox_add_test(test_control_stage SOURCES test_control_stage.cpp LIBS swarmbox_run)
