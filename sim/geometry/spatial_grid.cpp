@@ -196,6 +196,34 @@ int SpatialGrid::nearest(int index, int k, std::span<int> out, std::span<const i
   return found;
 }
 
+void SpatialGrid::nearest_of_each(std::span<const Eigen::Vector2d> points, std::span<int> out) {
+  const int n = static_cast<int>(points.size());
+  if (n > kDirectUpTo) {
+    build(points);
+    nearest_of_each(out);
+    return;
+  }
+  // Every pair once, (a, b) with a < b in order: each point meets its candidates in increasing
+  // index, so keeping only a strictly nearer one breaks ties to the lower index as nearest()
+  // does, and d2 is the grid's (q - p).squaredNorm() (the same for p - q: negation is exact).
+  double best_d2[kDirectUpTo];
+  const auto offer = [&](int i, int j, double d2) {
+    int& best = out[static_cast<std::size_t>(i)];
+    if (best < 0 || d2 < best_d2[i]) {
+      best = j;
+      best_d2[i] = d2;
+    }
+  };
+  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = -1;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      const double d2 = (points[static_cast<std::size_t>(b)] - points[static_cast<std::size_t>(a)])
+                            .squaredNorm();
+      offer(a, b, d2);
+      offer(b, a, d2);
+    }
+}
+
 void SpatialGrid::nearest_of_each(std::span<int> out) const {
   for (int i = 0; i < static_cast<int>(points_.size()); ++i)
     if (nearest(i, 1, out.subspan(static_cast<std::size_t>(i), 1)) == 0) out[i] = -1;

@@ -51,6 +51,12 @@ class SpatialGrid {
 
   /// out[i] = the nearest other point of every point i (ties: lower index), -1 with one point.
   void nearest_of_each(std::span<int> out) const;
+  /// The same answer as build(points) then nearest_of_each(out), found the cheaper way: up to
+  /// kDirectUpTo points by comparing every pair (a small team's grid costs more to build and
+  /// search than its n (n - 1) / 2 distances; the grid is then left as it was), else through
+  /// the grid.
+  void nearest_of_each(std::span<const Eigen::Vector2d> points, std::span<int> out);
+  static constexpr int kDirectUpTo = 16;
 
   /// Calls visit(j) for every other point j with ||p_j - p_index|| <= radius (in the fixed
   /// order above).

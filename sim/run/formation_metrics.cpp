@@ -188,8 +188,7 @@ std::vector<double> formation_error_series(const Scenario& scenario, const Recor
     graph.update(positions);
     if (scenario.controller.law().error_kind == FormationErrorKind::edge_spacing &&
         scenario.controller.sensing == Sensing::nearest) {
-      grid.build(positions);
-      grid.nearest_of_each(nearest);
+      grid.nearest_of_each(positions, nearest);
     }
     series.push_back(formation_error(scenario, graph, positions, nearest));
   }

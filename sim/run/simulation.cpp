@@ -330,8 +330,7 @@ class Simulation::Loop {
       for (int i = 0; i < n_; ++i) nearest_[i] = graph_.neighbours(i)[0];
       return;
     }
-    grid_.build(positions_);
-    grid_.nearest_of_each(nearest_);
+    grid_.nearest_of_each(positions_, nearest_);
   }
 
   /// min_separation from nearest_; with mixed robots also min_clearance, the smallest

@@ -72,7 +72,8 @@ namespace {
 /// radius whose centres are closer than two radii (with mixed robots, the pair's two radii).
 /// The pairs are looked for among candidates (a Verlet list): the pairs closer than the contact
 /// distance plus a skin when the list was made, which holds every overlapping pair until some
-/// robot has moved half the skin; only then is the list made again (a grid search). The pairs
+/// robot has moved half the skin; only then is the list made again (a grid search). A team of
+/// up to SpatialGrid::kDirectUpTo robots takes every pair as a candidate, once. The pairs
 /// found are those of a search at every call, in the same (sorted) order.
 class OverlapCounter {
  public:
@@ -120,6 +121,7 @@ class OverlapCounter {
   /// pair overlapping now was then closer than the contact distance plus the skin).
   bool candidates_valid() const {
     if (!found_) return false;
+    if (all_pairs_) return true;
     const double limit2 = 0.45 * skin_ * 0.45 * skin_;
     for (std::size_t i = 0; i < positions_.size(); ++i)
       if (!((positions_[i] - anchors_[i]).squaredNorm() <= limit2)) return false;
@@ -127,8 +129,17 @@ class OverlapCounter {
   }
 
   void find_candidates() {
-    grid_.build(positions_);
     candidates_.clear();
+    const int n = static_cast<int>(positions_.size());
+    if (n <= SpatialGrid::kDirectUpTo) {  // a small team: every pair, for good (no grid)
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          candidates_.push_back(static_cast<std::uint64_t>(i) << 32 |
+                                static_cast<std::uint32_t>(j));
+      all_pairs_ = found_ = true;
+      return;
+    }
+    grid_.build(positions_);
     const double reach = contact_distance_ + skin_;
     for (int i = 0; i < static_cast<int>(positions_.size()); ++i)
       grid_.for_each_within(i, reach, [&](int j) {
@@ -148,6 +159,7 @@ class OverlapCounter {
   std::vector<Eigen::Vector2d> anchors_;  // positions when the candidates were found
   SpatialGrid grid_;
   bool found_ = false;
+  bool all_pairs_ = false;  // the candidates are every pair (up to SpatialGrid::kDirectUpTo robots)
   std::vector<std::uint64_t> candidates_;  // sorted pairs (i < j), i << 32 | j
   std::vector<std::uint64_t> previous_, current_;
   std::int64_t begin_events_ = 0;

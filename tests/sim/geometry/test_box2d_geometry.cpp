@@ -394,6 +394,49 @@ TEST(SpatialGrid, KNearestFromScratchAndFromAHintMatchBruteForce) {
   }
 }
 
+// nearest_of_each(points, out), which compares every pair up to kDirectUpTo points, gives the
+// grid's answer (build then nearest_of_each) at every size across the threshold: random points,
+// and lattices where most nearest distances tie (the lower index wins), also with duplicates.
+TEST(SpatialGrid, NearestOfEachDirectForSmallSetsMatchesTheGrid) {
+  std::mt19937_64 rng(17);
+  int direct_sets = 0;
+  for (int n = 0; n <= SpatialGrid::kDirectUpTo + 3; ++n) {
+    std::vector<Vector2d> lattice, doubled;
+    for (int i = 0; i < n; ++i) lattice.emplace_back(0.5 * (i % 3), 0.5 * (i / 3));
+    for (int i = 0; i < n; ++i) doubled.push_back(lattice[static_cast<std::size_t>(i / 2)]);
+    for (const std::vector<Vector2d>& points : {random_points(rng, n, 3.0), lattice, doubled}) {
+      SpatialGrid reference, direct;
+      reference.build(points);
+      std::vector<int> expected(static_cast<std::size_t>(n), -7), found(expected);
+      reference.nearest_of_each(expected);
+      direct.nearest_of_each(points, found);
+      ASSERT_EQ(found, expected) << "n " << n;
+      if (n >= 2) {
+        for (int i = 0; i < n; ++i) {  // and it is the nearest by (distance^2, index)
+          const int j = found[static_cast<std::size_t>(i)];
+          ASSERT_NE(j, i);
+          for (int m = 0; m < n; ++m) {
+            if (m == i) continue;
+            const double dm = (points[m] - points[i]).squaredNorm();
+            const double dj = (points[j] - points[i]).squaredNorm();
+            ASSERT_TRUE(dj < dm || (dj == dm && j <= m)) << "n " << n << " i " << i;
+          }
+        }
+      } else if (n == 1) {
+        EXPECT_EQ(found[0], -1);
+      }
+      // Up to the threshold no grid is built (the direct path was taken).
+      if (n <= SpatialGrid::kDirectUpTo) {
+        EXPECT_EQ(direct.size(), 0);
+        ++direct_sets;
+      } else {
+        EXPECT_EQ(direct.size(), n);
+      }
+    }
+  }
+  EXPECT_EQ(direct_sets, 3 * (SpatialGrid::kDirectUpTo + 1));
+}
+
 TEST(SpatialGrid, InsertedPointsAreFoundAsBuiltOnesAre) {
   std::mt19937_64 rng(9);
   const auto points = random_points(rng, 400, 10.0);
