@@ -217,8 +217,8 @@ void SpatialGrid::nearest_of_each(std::span<const Eigen::Vector2d> points, std::
   for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = -1;
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
-      const double d2 = (points[static_cast<std::size_t>(b)] - points[static_cast<std::size_t>(a)])
-                            .squaredNorm();
+      const double d2 =
+          (points[static_cast<std::size_t>(b)] - points[static_cast<std::size_t>(a)]).squaredNorm();
       offer(a, b, d2);
       offer(b, a, d2);
     }
