@@ -73,7 +73,7 @@ std::string metric_axis_label(const std::string& metric) {
   static const std::map<std::string, std::string> units{
       {"formation_error", "m"},  {"heading_error", "rad"}, {"convergence_time", "s"},
       {"tolerance", "m"},        {"min_separation", "m"},  {"time_in_avoidance", "robot\xC2\xB7s"},
-      {"centroid_speed", "m/s"}, {"max_slip", "m/s"},
+      {"centroid_speed", "m/s"}, {"max_slip", "m/s"},      {"min_clearance", "m"},
   };
   if (metric == "converged") return "converged (fraction of runs)";
   const auto unit = units.find(metric);

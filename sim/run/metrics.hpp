@@ -30,7 +30,8 @@ struct Metrics {
   std::int64_t skid_events = 0;         ///< wheel grip saturations entered (box2d)
   /// m, smallest surface gap d_ij - r_i - r_j over the run (< 0: overlap), each pair by its own
   /// radii; only with mixed robots (robots.groups), where summary.json adds it to its metrics.
-  /// Not one of metric_fields (results.csv columns stay those of every scenario).
+  /// Not one of metric_fields (a single-model summary.json stays as it was); a sweep's
+  /// results.csv has it as its last metric column, empty without mixed robots.
   std::optional<double> min_clearance;
 };
 

@@ -28,11 +28,20 @@ std::string format_wall(double seconds) {
   return shortest_number(std::round(seconds * 1e6) / 1e6);
 }
 
+/// A row's metric cells: summary.json's metrics (metric_fields), then min_clearance, which
+/// summary.json has only with mixed robots (robots.groups) and a row has as an empty cell
+/// otherwise, so that a sweep over radii can compare surface gaps.
+std::vector<MetricField> row_fields(const Metrics& metrics) {
+  std::vector<MetricField> fields = metric_fields(metrics);
+  fields.push_back({"min_clearance", metrics.min_clearance});
+  return fields;
+}
+
 }  // namespace
 
 std::vector<std::string> metric_names() {
   std::vector<std::string> names;
-  for (const auto& field : metric_fields(Metrics{})) names.push_back(field.name);
+  for (const auto& field : row_fields(Metrics{})) names.push_back(field.name);
   return names;
 }
 
@@ -48,7 +57,7 @@ std::vector<std::string> results_header(const SweepPlan& plan) {
 ResultRow ok_row(const PlannedRun& run, const Metrics& metrics, double wall_seconds) {
   ResultRow row{run.id, run.values, std::to_string(run.seed), {}, format_wall(wall_seconds),
                 true,   {}};
-  for (const auto& field : metric_fields(metrics))
+  for (const auto& field : row_fields(metrics))
     row.metrics.push_back(field.value ? shortest_number(*field.value) : std::string());
   return row;
 }

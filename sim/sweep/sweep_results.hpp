@@ -1,5 +1,7 @@
 // results.csv of a sweep: one row per finished run, appended in finish order, header
-//   run_id,<swept keys...>,seed,<every metric of metric_fields()>,wall_seconds,status,error
+//   run_id,<swept keys...>,seed,<every metric of metric_fields()>,min_clearance,wall_seconds,
+//   status,error
+// (min_clearance: summary.json's, which it has only with mixed robots; else an empty cell).
 // Metric cells are shortest round-trip numbers (empty = null); booleans are 0/1.
 #pragma once
 
@@ -21,7 +23,7 @@ struct ResultRow {
   std::string error;                 ///< one line; empty when ok
 };
 
-/// The metric columns, in metric_fields() order.
+/// The metric columns: metric_fields() in order, then min_clearance.
 std::vector<std::string> metric_names();
 
 std::vector<std::string> results_header(const SweepPlan& plan);

@@ -551,3 +551,56 @@ TEST_F(SweepCli, SummaryPassFractionsAreTheShareOfConvergedAndContactFreeOkRuns)
   EXPECT_NE(result.err.find(line), std::string::npos) << result.err << "\nwanted:" << line;
   EXPECT_NE(result.err.find("\n-1        0   -"), std::string::npos) << result.err;
 }
+
+// min_clearance is a results.csv column: each run's own summary.json value with mixed robots
+// (here the group-1 radius is swept, so the gaps differ by the radii), an empty cell with one
+// model; sweep_summary.csv averages it like every metric.
+TEST_F(SweepCli, MinClearanceIsAResultsColumnEqualToEachRunsSummary) {
+  const fs::path file = dir("mixed.yaml");
+  std::ofstream(file) << "physics: kinematic\nduration: 0.5\ncontroller: {law: rendezvous}\n"
+                         "robots:\n  groups:\n    - {model: {radius: 0.1}, poses: [[0, 0, 0]]}\n"
+                         "    - {model: {radius: 0.3, wheel_base: 0.5}, poses: [[2, 0, 0]]}\n";
+  const auto result =
+      run_swarmbox({"sweep", file.string(), "--param", "robots.groups.1.model.radius=0.2,0.4",
+                    "--save-runs", "--plot", "min_clearance", "-q", "-o", dir("mixed").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(dir("mixed") / "plot_min_clearance.png"));
+  const auto table = read_results(dir("mixed"));
+  ASSERT_EQ(table.rows.size(), 2u);
+  // The column sits after the last summary.json metric, before wall_seconds.
+  const auto at = std::find(table.header.begin(), table.header.end(), "min_clearance");
+  ASSERT_NE(at, table.header.end());
+  EXPECT_EQ(*(at - 1), "skid_events");
+  EXPECT_EQ(*(at + 1), "wall_seconds");
+  std::map<std::string, double> gap;
+  for (const auto& row : table.rows) {
+    const std::string cell = table.column(row, "min_clearance");
+    ASSERT_FALSE(cell.empty());
+    const std::string json = read_file(dir("mixed") / "runs" / row[0] / "summary.json");
+    const std::string key = "\"min_clearance\": ";
+    const auto from = json.find(key);
+    ASSERT_NE(from, std::string::npos) << json;
+    EXPECT_EQ(std::stod(cell), std::stod(json.substr(from + key.size()))) << row[0];
+    gap[table.column(row, "robots.groups.1.model.radius")] = std::stod(cell);
+  }
+  ASSERT_EQ(gap.size(), 2u);
+  EXPECT_LT(gap["0.4"], gap["0.2"]);  // a larger robot leaves a smaller gap
+  EXPECT_LT(gap["0.2"], 2.0 - 0.1 - 0.2 + 1e-9);
+  std::ifstream in(dir("mixed") / "sweep_summary.csv", std::ios::binary);
+  Table summary;
+  summary.header = swarmbox::read_csv_record(in).value_or(Strings{});
+  while (auto row = swarmbox::read_csv_record(in)) summary.rows.push_back(*row);
+  ASSERT_EQ(summary.rows.size(), 2u);
+  for (const auto& row : summary.rows) {
+    const std::string mean = summary.column(row, "min_clearance_mean");
+    ASSERT_FALSE(mean.empty() || mean[0] == '<') << mean;
+    EXPECT_EQ(std::stod(mean), gap[summary.column(row, "robots.groups.1.model.radius")]);
+  }
+  // One model: the column is there, empty.
+  const auto plain = run_swarmbox({"sweep", "paper/fig3", "--set", "duration=1", "--param",
+                                   "controller.u_d=0.5", "-q", "-o", dir("plain").string()});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto one = read_results(dir("plain"));
+  ASSERT_EQ(one.rows.size(), 1u);
+  EXPECT_EQ(one.column(one.rows[0], "min_clearance"), "");
+}

@@ -270,7 +270,8 @@ TEST(SweepRun, GivesOneOkRowPerRunWithSweptColumns) {
   ASSERT_TRUE(header);
   Strings expected{"run_id", "controller.c", "controller.u_d", "seed"};
   for (const auto& field : metric_fields(Metrics{})) expected.push_back(field.name);
-  for (const char* name : {"wall_seconds", "status", "error"}) expected.emplace_back(name);
+  for (const char* name : {"min_clearance", "wall_seconds", "status", "error"})
+    expected.emplace_back(name);
   EXPECT_EQ(*header, expected);
 
   const auto rows = read_sweep_rows(temp / "out", plan);
