@@ -87,10 +87,10 @@ class Backend {
   double act_seconds() const { return act_seconds_; }
   double act_cpu_seconds() const { return act_cpu_seconds_; }  ///< of the whole process
   /// The next advance() calls start(context) once, when its act pass is done and its
-  /// single-threaded physics begins (box2d: right before the first b2World::Step), so that work
-  /// the caller hands to a worker runs beside that step. A backend without such a point
-  /// (kinematic) never calls it: the caller clears the hook after advance() (nullptr) and does
-  /// the work itself.
+  /// single-threaded physics begins (box2d: right before the first b2World::Step; kinematic: at
+  /// the start of its advance), so that work the caller hands to a worker runs beside that step.
+  /// A backend without such a point would never call it: the caller clears the hook after
+  /// advance() (nullptr) and does the work itself.
   void start_beside_physics(void (*start)(void*), void* context) {
     beside_start_ = start;
     beside_context_ = context;

@@ -11,7 +11,7 @@
 //             act pass is done, as Box2D's single-threaded step begins) and on if need be,
 //             from the stage's own copy of the sample, joined before the next sample is taken:
 //             the file's bytes, and everything else, are those of writing it at once.
-//             (kinematic: written after the advance.)
+//             (kinematic: started at the beginning of its advance, beside the integration.)
 // The Scenario is never changed; all mutable state of the run lives in Simulation. Nothing here
 // depends on which law or which backend runs: the law table and the Backend interface say.
 #include "sim/run/simulation.hpp"
@@ -189,7 +189,7 @@ class Simulation::Loop {
     arm_writing();
     act_and_physics(external);
     const Mark advanced = mark();
-    write_if_not_started();  // (kinematic: the due sample, written now: record's)
+    write_if_not_started();  // (a due sample not started beside, written now: record's)
     record_stage();          // (a wait for the writing beside, if any: record's)
     const Mark recorded = mark();
     StageProfile& p = *profile_;
@@ -427,7 +427,7 @@ class Simulation::Loop {
     loop.writing_started_ = true;
   }
   /// After the advance: writes the due sample now if the backend did not start it beside its
-  /// physics (kinematic).
+  /// physics (both shipped backends do, when overlap_record_ lets them).
   void write_if_not_started() {
     if (!writing_due_) return;
     backend_->start_beside_physics(nullptr, nullptr);

@@ -222,6 +222,9 @@ class KinematicBackend final : public Backend {
   }
 
   void advance(double dt, std::span<const UnicycleCommand> commands, ClosedLoop& loop) override {
+    // Work the caller hands to a worker (the record stage's writing of the last sample) starts
+    // now and runs beside the whole integration: it reads none of the backend's state.
+    physics_begins();
     set_group_scale(commands);
     if (integrator_ == KinematicIntegrator::hold) return hold(dt, commands);
     // k1 at the period's start is the command the step loop already computed (at y_, whose

@@ -243,8 +243,8 @@ std::string streamed_run(const Scenario& scenario, const std::string& dir, RunOp
 // stages split too), on both backends: the file has the bytes of the in-memory run's CSV on 1
 // thread, and the same bytes (trajectory.h5: the same samples and edges read back) with the
 // writing beside physics or not, on 2 and 3 threads, profiled or not; the profile counts the
-// writing beside physics only when it ran there (box2d's step; the kinematic backend has no
-// single-threaded physics to write beside, and writes it after the advance).
+// writing beside physics exactly when it ran there (box2d: from its first b2World::Step; the
+// kinematic backend: from the start of its advance, beside the whole integration).
 TEST(Crowd1200, RecordingWrittenBesidePhysicsHasTheBytesOfWritingItAtOnce) {
   const std::string tmp =
       (std::filesystem::temp_directory_path() / ("swarmbox_beside_" + std::to_string(::getpid())))
@@ -272,7 +272,7 @@ TEST(Crowd1200, RecordingWrittenBesidePhysicsHasTheBytesOfWritingItAtOnce) {
           EXPECT_EQ(result.metrics.min_separation, once.metrics.min_separation) << what;
           if (profile) {
             ASSERT_TRUE(result.profile) << what;
-            if (overlap && std::string(physics) == "box2d")  // (kinematic: no such point)
+            if (overlap)
               EXPECT_GT(result.profile->cpu.record_overlapped, 0.0) << what;
             else
               EXPECT_EQ(result.profile->cpu.record_overlapped, 0.0) << what;
