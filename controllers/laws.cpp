@@ -20,10 +20,40 @@ Eigen::Vector2d heading_of(const Observation& robot) {
   return heading_vector(robot.theta);
 }
 
+/// bearing_eq4, here so that the laws' edge loops inline it: the layers are compiled
+/// position-independent (-fPIC), where GCC does not inline a call to a function with external
+/// linkage (it could be interposed), so each public helper cost a call per edge.
+inline double bearing_of(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Bearing bearing) {
+  const double dx = r_j.x() - r_i.x();
+  const double dy = r_j.y() - r_i.y();
+  if (bearing == Bearing::atan2) return std::atan2(dy, dx);  // atan2(0, 0) = 0
+  // As printed: arctan of the slope, a line direction in [-pi/2, pi/2].
+  if (dx == 0.0) {
+    if (dy == 0.0) return 0.0;  // arctan(0/0) := 0, the paper's convention from [3]
+    return dy > 0.0 ? std::numbers::pi / 2 : -std::numbers::pi / 2;
+  }
+  return std::atan(dy / dx);
+}
+
+/// law_bearing, inlined likewise. For atan2 and theta_d = +0 (laws (6) and (9), and (11) at
+/// theta_d 0) a bearing in (-pi, pi) is already within half a period of the reference:
+/// angle_on_branch would give phi - 2 pi (+-0), the turns' sign, which is phi + 0.0 (-0 made +0)
+/// for every such phi, so that is returned without its division (byte-identical; the test
+/// LawBearing.InvariantShortcutIsAngleOnBranch checks it bit for bit).
+inline double law_bearing_of(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j,
+                             const LawParameters& params) {
+  const double phi = bearing_of(r_i, r_j, params.bearing);
+  if (params.form == AngleForm::printed) return phi;
+  if (params.bearing == Bearing::atan2 && params.theta_d == 0.0 && !std::signbit(params.theta_d) &&
+      std::abs(phi) < std::numbers::pi)
+    return phi + 0.0;
+  return bearing_on_branch(phi, params.theta_d, params.bearing);
+}
+
 /// phi_ij of eq. (4) on the branch the caller holds (see NeighbourView::branch).
 double phi_of(const Observation& robot, const NeighbourView& neighbour,
               const LawParameters& params) {
-  return bearing_on_branch(law_bearing(robot.position, neighbour.position, params),
+  return bearing_on_branch(law_bearing_of(robot.position, neighbour.position, params),
                            neighbour.branch, params.bearing);
 }
 
@@ -44,32 +74,17 @@ Angles angles_of(const Observation& robot, const NeighbourView& neighbour,
 }  // namespace
 
 double bearing_eq4(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j, Bearing bearing) {
-  const double dx = r_j.x() - r_i.x();
-  const double dy = r_j.y() - r_i.y();
-  if (bearing == Bearing::atan2) return std::atan2(dy, dx);  // atan2(0, 0) = 0
-  // As printed: arctan of the slope, a line direction in [-pi/2, pi/2].
-  if (dx == 0.0) {
-    if (dy == 0.0) return 0.0;  // arctan(0/0) := 0, the paper's convention from [3]
-    return dy > 0.0 ? std::numbers::pi / 2 : -std::numbers::pi / 2;
-  }
-  return std::atan(dy / dx);
+  return bearing_of(r_i, r_j, bearing);
 }
 
 double law_bearing(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j,
                    const LawParameters& params) {
-  const double phi = bearing_eq4(r_i, r_j, params.bearing);
-  if (params.form == AngleForm::printed) return phi;
-  return bearing_on_branch(phi, params.theta_d, params.bearing);
+  return law_bearing_of(r_i, r_j, params);
 }
 
 double start_heading(double theta, const LawParameters& params) {
   if (params.form == AngleForm::printed) return theta;
   return params.theta_d + wrap_angle(theta - params.theta_d);
-}
-
-double bearing_on_branch(double phi, double branch, Bearing bearing) {
-  if (std::isnan(branch)) return phi;  // first: box2d's laws never hold a branch
-  return angle_on_branch(phi, branch, bearing_period(bearing));
 }
 
 double attractive_potential_eq5(const Eigen::Vector2d& d) {
@@ -78,12 +93,6 @@ double attractive_potential_eq5(const Eigen::Vector2d& d) {
 
 double repulsive_potential_eq8(const Eigen::Vector2d& d, double c) {
   return 0.5 * std::exp(c - d.squaredNorm());
-}
-
-double k_d_eq10(double squared_distance, double c, std::optional<double> gain_limit) {
-  const double k_d = 1.0 - std::exp(c - squared_distance);
-  if (!gain_limit) return k_d;
-  return std::clamp(k_d, -*gain_limit, *gain_limit);
 }
 
 UnicycleCommand rendezvous_eq6(const Observation& robot, const LawParameters& params) {

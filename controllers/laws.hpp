@@ -9,6 +9,8 @@
 // heard neighbour j the difference d_i = r_i - r_j.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <optional>
 
@@ -94,8 +96,11 @@ inline double bearing_period(Bearing bearing) {
 }
 
 /// phi (from bearing_eq4) moved by whole periods of the bearing (2 pi for atan2, pi for arctan)
-/// to lie within half a period of `branch`; phi itself when branch is NaN.
-double bearing_on_branch(double phi, double branch, Bearing bearing);
+/// to lie within half a period of `branch`; phi itself when branch is NaN (tested first: box2d's
+/// laws never hold a branch). Inline: the laws call it for every edge at every evaluation.
+inline double bearing_on_branch(double phi, double branch, Bearing bearing) {
+  return angle_on_branch(phi, branch, bearing_period(bearing));
+}
 
 /// The reference heading of AngleForm::invariant is params.theta_d: the desired heading of
 /// law (11), and 0 for (6) and (9), whose rows have no theta_d (their headings converge to the
@@ -119,7 +124,12 @@ double repulsive_potential_eq8(const Eigen::Vector2d& d, double c);
 
 /// Eq. (10): k_d = 1 - exp(c - ||d||^2); zero at ||d||^2 = c, -> 1 far away, very negative when
 /// two robots are close. Clamped to [-gain_limit, gain_limit] when a limit is given.
-double k_d_eq10(double squared_distance, double c, std::optional<double> gain_limit = {});
+/// Inline: the laws call it for every edge at every evaluation.
+inline double k_d_eq10(double squared_distance, double c, std::optional<double> gain_limit = {}) {
+  const double k_d = 1.0 - std::exp(c - squared_distance);
+  if (!gain_limit) return k_d;
+  return std::clamp(k_d, -*gain_limit, *gain_limit);
+}
 
 /// Eq. (6), rendezvous: u_i = -sum_j d_i . t_i,  omega_i = -sum_j (theta_i - phi_ij).
 /// In AngleForm::invariant (6), (9) and (11) compute omega from theta_i - theta_d and

@@ -1,4 +1,5 @@
 // The laws on hand-built observations: no simulator, no Box2D.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -540,6 +541,41 @@ TEST(LawBearing, InvariantFormTakesTheBearingWithinHalfAPeriodOfThetaD) {
   EXPECT_NEAR(law_bearing({0, 0}, behind_left, params), pi + std::atan(0.1), 1e-12);
   params.bearing = Bearing::arctan;  // period pi: within pi/2 of theta_d
   EXPECT_NEAR(law_bearing({0, 0}, behind_left, params), pi + std::atan(0.1), 1e-12);
+}
+
+// law_bearing skips angle_on_branch's division for atan2 at theta_d = +0 when the bearing is
+// inside (-pi, pi): the shortcut must give the very bits angle_on_branch gives, -0 and +-pi
+// included (the runs' outputs stay byte-identical).
+TEST(LawBearing, InvariantShortcutIsAngleOnBranch) {
+  const double zero = 0.0, negative_zero = -0.0;
+  std::vector<Eigen::Vector2d> deltas = {
+      {1.0, zero},  {1.0, negative_zero}, {-1.0, zero}, {-1.0, negative_zero}, {zero, zero},
+      {negative_zero, negative_zero}, {zero, 1.0}, {zero, -1.0}, {-1.0, 1e-300}, {-1.0, -1e-300},
+      {1.0, 1e-320}, {1.0, -1e-320}, {-1e300, 1.0}, {-1.0, std::nextafter(0.0, 1.0)}};
+  UniformDraws draw{13};
+  for (int k = 0; k < 2000; ++k) deltas.emplace_back(draw(-3.0, 3.0), draw(-3.0, 3.0));
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (const double theta_d : {zero, negative_zero, 1e-300, 3.0, -2.0}) {
+    LawParameters params;
+    params.theta_d = theta_d;
+    for (const Eigen::Vector2d& delta : deltas) {
+      // r_i = (0, 0) or (0, -0): r_j - r_i keeps delta's signed zeros, or makes them +0.
+      for (const Eigen::Vector2d& r_i : {Eigen::Vector2d(zero, zero),
+                                         Eigen::Vector2d(negative_zero, negative_zero)}) {
+        const Eigen::Vector2d r_j = r_i + delta;
+        const double raw = std::atan2(r_j.y() - r_i.y(), r_j.x() - r_i.x());
+        const double expected = angle_on_branch(raw, theta_d, 2 * pi);
+        EXPECT_EQ(bits(law_bearing(r_i, r_j, params)), bits(expected))
+            << "theta_d " << theta_d << " delta " << delta.transpose() << " raw " << raw;
+      }
+    }
+  }
+  // The cases that decide it: -0 becomes +0 at theta_d = +0, stays -0 at theta_d = -0, and pi
+  // (behind) turns to -pi: the shortcut covers only the open interval.
+  LawParameters params;
+  EXPECT_TRUE(std::signbit(angle_on_branch(-0.0, -0.0, 2 * pi)));
+  EXPECT_EQ(bits(law_bearing({0, 0}, {1.0, negative_zero}, params)), bits(0.0));
+  EXPECT_EQ(law_bearing({0, 0}, {-1.0, zero}, params), -pi);
 }
 
 TEST(StartHeading, InvariantFormStartsWithinPiOfThetaDPrintedAsGiven) {
