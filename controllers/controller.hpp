@@ -87,6 +87,12 @@ struct Observation {
   /// off). Valid only during the call.
   std::span<const double> ranges;
   std::span<const double> ray_angles;
+  /// Per beam of `ranges`, 1 when the first body the beam meets is another robot and 0 when it
+  /// is an obstacle or nothing: a proximity sense of robots apart from obstacles (a real robot's
+  /// range-and-bearing board, e.g. the e-puck's or foot-bot's in ARGoS). Given with the ray scan
+  /// of both backends; empty = not given (a law then cannot tell robots from obstacles). Valid
+  /// only during the call.
+  std::span<const std::uint8_t> robot_hits;
 };
 
 /// A law's evaluator, made once per run from the law's parameter values.

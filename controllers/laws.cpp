@@ -187,11 +187,15 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
   reach *= 1.0 - kNeighbourMargin;
   const Eigen::Vector2d t_i = heading_of(robot);
   const double cos_t = t_i.x(), sin_t = t_i.y();
+  // Robots only: the beams marked as meeting a robot (a scan without marks: every beam).
+  const bool robots_only =
+      params.separate_from == SeparateFrom::robots && robot.robot_hits.size() >= beams;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();  // in the robot's own frame
   int hits = 0;
   for (std::size_t k = 0; k < beams; ++k) {
     const double r = robot.ranges[k];
     if (!(r < reach)) continue;  // +inf: nothing; NaN: no reading
+    if (robots_only && robot.robot_hits[k] == 0) continue;  // an obstacle
     const Eigen::Vector2d e(std::cos(robot.ray_angles[k]), std::sin(robot.ray_angles[k]));
     const Eigen::Vector2d hit = r * e;
     bool neighbour_body = false;

@@ -51,6 +51,16 @@ enum class AngleForm {
   bounded,
 };
 
+/// What AngleForm::bounded's separation (separation_of) pushes away from.
+enum class SeparateFrom {
+  /// Only beams the sensor marks as meeting a robot (Observation::robot_hits): robots keep apart
+  /// without being pushed off obstacles (the safety filter keeps them clear of those). A scan
+  /// without marks counts every hit, as `all`.
+  robots,
+  /// Every beam hit, robot or obstacle (the scan cannot tell them apart).
+  all,
+};
+
 /// The parameters of the paper's laws; each law's row lists those it reads (paper_laws.cpp).
 struct LawParameters {
   AngleForm form = AngleForm::invariant;
@@ -73,6 +83,8 @@ struct LawParameters {
   /// edge at its spacing); two non-neighbours side by side are only in the folded one
   /// (docs/reproduction.md #14).
   double separation_gain = 1.5;
+  /// AngleForm::bounded: what the separation pushes away from.
+  SeparateFrom separate_from = SeparateFrom::robots;
 };
 
 /// AngleForm::bounded: the formation correction's largest length, in units of |u_d|.

@@ -96,6 +96,19 @@ ParameterSpec separation_gain_parameter() {
   return p;
 }
 
+ParameterSpec separate_from_parameter() {
+  ParameterSpec p;
+  p.name = "separate_from";
+  p.kind = Kind::choice;
+  p.choices = {"robots", "all"};  // the order of enum SeparateFrom
+  p.default_value = static_cast<double>(LawParameters{}.separate_from);
+  p.description =
+      "form bounded: what the separation pushes away from: robots = only the beams the sensor "
+      "marks as meeting a robot (its proximity sense of robots), all = every scan hit, robot or "
+      "obstacle (docs/reproduction.md #14)";
+  return p;
+}
+
 ParameterSpec gain_limit_parameter() {
   ParameterSpec p;
   p.name = "gain_limit";
@@ -151,6 +164,8 @@ LawParameters paper_parameters(const ParameterValues& values) {
   if (values.has("correction_bound")) p.correction_bound = values.number("correction_bound");
   if (values.has("correction_gain")) p.correction_gain = values.number("correction_gain");
   if (values.has("separation_gain")) p.separation_gain = values.number("separation_gain");
+  if (values.has("separate_from") && values.choice_name("separate_from") == "all")
+    p.separate_from = SeparateFrom::all;
   if (values.has("bearing") && values.choice_name("bearing") == "arctan")
     p.bearing = Bearing::arctan;
   if (values.has("theta_d_sign") && values.choice_name("theta_d_sign") == "printed")
@@ -263,7 +278,8 @@ void register_paper_laws() {
                        gain_limit_parameter(),
                        correction_bound_parameter(),
                        correction_gain_parameter(),
-                       separation_gain_parameter()};
+                       separation_gain_parameter(),
+                       separate_from_parameter()};
   travel.make = make<BearingLaw<formation_travel_eq11>>;
   register_law(std::move(travel));
 

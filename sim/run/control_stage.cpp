@@ -198,6 +198,7 @@ class Observer {
     const NeighbourInformation* info;    // `noise` / `comm`; nullptr = exact current states
     std::span<const double> ranges;      // robots x beams, or empty (no sensor)
     std::span<const double> ray_angles;  // beams
+    std::span<const std::uint8_t> robot_hits;  // robots x beams, or empty
     const double* cos_theta;             // kInertial: of each state's heading; nullptr = none
     const double* sin_theta;
   };
@@ -333,6 +334,9 @@ class Observer {
     o.ranges = in_.ranges.subspan(static_cast<std::size_t>(i) * in_.ray_angles.size(),
                                   in_.ray_angles.size());
     o.ray_angles = in_.ray_angles;
+    if (in_.robot_hits.size() == in_.ranges.size())
+      o.robot_hits = in_.robot_hits.subspan(static_cast<std::size_t>(i) * in_.ray_angles.size(),
+                                            in_.ray_angles.size());
   }
 
   Inputs in_;
@@ -352,7 +356,7 @@ void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& vi
     using Builder = Observer<kInertial, kNearest, kHold>;
     const Builder observe(typename Builder::Inputs{
         states, &graph_, nearest_.data(), &c_, &spacing_, branch_.data(), views, time_,
-        scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_,
+        scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_, robot_hits_,
         given ? headings.cos_theta.data() : nullptr, given ? headings.sin_theta.data() : nullptr});
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i)
       if (!visit(i, observe)) return;
@@ -476,7 +480,8 @@ Observation ControlStage::observe(std::span<const RobotState> states,
     using Builder = Observer<kInertial, kNearest, false>;
     const Builder observe(typename Builder::Inputs{states, &graph_, nearest.data(), &c_, &spacing_,
                                                    nullptr, neighbours.data(), time, scenario_.dt,
-                                                   nullptr, ranges, ray_angles_, nullptr, nullptr});
+                                                   nullptr, ranges, ray_angles_, robot_hits_, nullptr,
+                                                   nullptr});
     return observe(i);
   };
   const bool inertial = law_.frame == ObservationFrame::inertial;

@@ -55,6 +55,9 @@ class ControlStage final : public ClosedLoop {
   void use_pool(WorkerPool* pool);
   /// Beam angles of the sensor, rad from the heading (Observation::ray_angles).
   std::span<const double> ray_angles() const { return ray_angles_; }
+  /// The latest scan's robot marks (Observation::robot_hits; robots x beams like `ranges`),
+  /// given once: the buffer must stay valid and is read at every run and observe.
+  void use_robot_hits(std::span<const std::uint8_t> robot_hits) { robot_hits_ = robot_hits; }
 
   /// What the backend is told to hold: `commands` itself, or with noise.wheel_std the commands
   /// as each robot's noisy wheels carry them out this period (in the stage's own buffer).
@@ -136,6 +139,7 @@ class ControlStage final : public ClosedLoop {
   std::vector<std::pair<std::int64_t, std::int64_t>> block_counts_ =
       std::vector<std::pair<std::int64_t, std::int64_t>>(1);
   std::vector<double> ray_angles_;  // of the sensor's beams; empty without a sensor
+  std::span<const std::uint8_t> robot_hits_;  // robots x beams, or empty (use_robot_hits)
 
   // `noise` and `comm`: held messages, delay line and draws (inactive when all are zero).
   NeighbourInformation info_;

@@ -25,6 +25,10 @@ using Eigen::Vector2d;
 /// Fewer robots than this per thread are scanned on the calling thread alone.
 constexpr std::size_t kMinRobotsPerThread = 256;
 
+/// What a beam's nearest entry is (Scratch::hit; 0 = nothing yet).
+constexpr std::uint8_t kObstacle = 1;
+constexpr std::uint8_t kRobot = 2;
+
 double box_distance(const Aabb& box, const Vector2d& p) {
   const Vector2d outside = (box.min - p).cwiseMax(p - box.max).cwiseMax(Vector2d::Zero());
   return outside.norm();
@@ -98,14 +102,14 @@ struct RaySensor::Impl {
   /// Scans robots [first, last) with the scratch space `space`.
   void scan_range(std::span<const RobotState> robots, std::int64_t step, std::size_t first,
                   std::size_t last, std::span<ObstacleReading> out, std::span<double> ranges,
-                  Scratch& space) const {
+                  std::span<std::uint8_t> robot_hits, Scratch& space) const {
     std::vector<int>& candidates = space.candidates;
     std::vector<const ConvexPiece*>& shapes = space.shapes;
     std::vector<Vector2d>& others = space.others;
     std::vector<double>& other_radii = space.other_radii;
     std::vector<Vector2d>& world_directions = space.world_directions;
     std::vector<double>& nearest = space.nearest;
-    std::vector<std::uint8_t>& hit = space.hit;
+    std::vector<std::uint8_t>& hit = space.hit;  // 0 nothing, kObstacle, kRobot
     const double range = spec.range;
     for (std::size_t i = first; i < last; ++i) {
       const RobotState& robot = robots[i];
@@ -139,6 +143,9 @@ struct RaySensor::Impl {
       double* beam_ranges = ranges.empty() ? nullptr : ranges.data() + i * directions.size();
       if (beam_ranges)
         std::fill_n(beam_ranges, directions.size(), std::numeric_limits<double>::infinity());
+      std::uint8_t* beam_robots =
+          robot_hits.empty() ? nullptr : robot_hits.data() + i * directions.size();
+      if (beam_robots) std::fill_n(beam_robots, directions.size(), std::uint8_t{0});
       if (!shapes.empty() || !others.empty()) {
         const double c = std::cos(robot.theta), s = std::sin(robot.theta);
         const std::size_t rays = directions.size();
@@ -151,22 +158,23 @@ struct RaySensor::Impl {
         }
         // Each shape is tried only by the beams inside the angular sector of its bounding
         // circle; the nearest entry of each beam is then the same as trying every shape.
-        auto cast = [&](const Vector2d& center, double bound, auto&& entry) {
+        // (kind: what the beam's nearest entry so far is, an obstacle or a robot.)
+        auto cast = [&](const Vector2d& center, double bound, std::uint8_t kind, auto&& entry) {
           for_each_beam_near(world_directions, p, center, bound, [&](std::size_t k) {
             if (const auto t = entry(world_directions[k], nearest[k])) {
               nearest[k] = *t;
-              hit[k] = 1;
+              hit[k] = kind;
             }
           });
         };
         for (const ConvexPiece* shape : shapes)
-          cast(shape->center, shape->radius, [&](const Vector2d& direction, double limit) {
+          cast(shape->center, shape->radius, kObstacle, [&](const Vector2d& direction, double limit) {
             return ray_entry_distance(*shape, p, direction, limit);
           });
         for (std::size_t o = 0; o < others.size(); ++o) {
           const Vector2d& other = others[o];
           const double r = other_radii[o];
-          cast(other, r, [&](const Vector2d& direction, double limit) {
+          cast(other, r, kRobot, [&](const Vector2d& direction, double limit) {
             return ray_circle_entry(other, r, p, direction, limit);
           });
         }
@@ -180,6 +188,7 @@ struct RaySensor::Impl {
             measured = std::clamp(measured, 0.0, range);
           }
           if (beam_ranges) beam_ranges[k] = measured;
+          if (beam_robots) beam_robots[k] = hit[k] == kRobot ? 1 : 0;
           if (!reading.detected || measured < reading.distance) {
             reading.detected = true;
             reading.distance = measured;
@@ -231,21 +240,23 @@ void RaySensor::use_pool(WorkerPool* pool) {
 }
 
 void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
-                     std::span<ObstacleReading> out, std::span<double> ranges) {
+                     std::span<ObstacleReading> out, std::span<double> ranges,
+                     std::span<std::uint8_t> robot_hits) {
   assert(robots.size() == out.size());
   assert(ranges.empty() || ranges.size() == robots.size() * impl_->directions.size());
+  assert(robot_hits.empty() || robot_hits.size() == robots.size() * impl_->directions.size());
   Impl& impl = *impl_;
   if (impl.spec.detect_robots) impl.index_robots(robots);
   const std::size_t n = robots.size();
   if (!impl.pool) {
-    impl.scan_range(robots, step, 0, n, out, ranges, impl.scratch[0]);
+    impl.scan_range(robots, step, 0, n, out, ranges, robot_hits, impl.scratch[0]);
     return;
   }
   // Contiguous blocks; each robot's reading depends only on the pre-step states and its own
   // random stream, so the split cannot change the results.
   impl.pool->for_blocks(
       n, kMinRobotsPerThread, [&](std::size_t block, std::size_t first, std::size_t last) {
-        impl.scan_range(robots, step, first, last, out, ranges, impl.scratch[block]);
+        impl.scan_range(robots, step, first, last, out, ranges, robot_hits, impl.scratch[block]);
       });
 }
 

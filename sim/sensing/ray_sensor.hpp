@@ -36,9 +36,12 @@ class RaySensor {
   /// Scans from every robot's pose, all from the same pre-step states. `step` selects the noise
   /// draw, so results depend only on (seed, robot, step), never on thread count or order.
   /// `ranges`, when not empty (robots x sensor.rays, robot-major), gets every beam's measured
-  /// range, m, +infinity for a beam that hits nothing (Observation::ranges).
+  /// range, m, +infinity for a beam that hits nothing (Observation::ranges). `robot_hits`, when
+  /// not empty (the same layout), gets 1 for every beam whose first hit is another robot's body
+  /// and 0 for one that hits an obstacle or nothing (Observation::robot_hits: the proximity sense
+  /// of robots apart from obstacles, as a range-and-bearing board gives a real robot).
   void scan(std::span<const RobotState> robots, std::int64_t step, std::span<ObstacleReading> out,
-            std::span<double> ranges = {});
+            std::span<double> ranges = {}, std::span<std::uint8_t> robot_hits = {});
 
   /// Worker threads for scan, in a pool of the sensor's own (default: none, the calling thread
   /// alone; results never depend on it).

@@ -425,6 +425,42 @@ TEST(FormationTravelBounded, ANonNeighbourCloserThanTheSpacingPushesTheRobotAway
   EXPECT_EQ(off.omega, without.omega);
 }
 
+TEST(FormationTravelBounded, SeparateFromRobotsIgnoresWhatTheSensorMarksAsAnObstacle) {
+  // The folded ring's robot 2 to the left, and an obstacle as close to the right (the same
+  // disc, mirrored): with `all` the two pushes cancel; with `robots` (the default) and the
+  // sensor's marks only robot 2 pushes, to the right.
+  const FoldedRing f;
+  LawParameters params;
+  params.u_d = 0.5;
+  params.form = AngleForm::bounded;
+  EXPECT_EQ(params.separate_from, SeparateFrom::robots);
+  const Eigen::Vector2d obstacle(0.0, -1.0);
+  const Scan robots_only({f.r1, f.r3, f.r2});
+  const Scan scan({f.r1, f.r3, f.r2, obstacle});
+  std::vector<std::uint8_t> marks(scan.ranges.size(), 0);
+  for (std::size_t k = 0; k < marks.size(); ++k)  // a robot where the scan without it is the same
+    marks[k] = std::isfinite(scan.ranges[k]) && scan.ranges[k] == robots_only.ranges[k] ? 1 : 0;
+  Observation o = scanned(observe({0, 0}, 0.0, f.views), scan);
+  o.robot_hits = marks;
+  const Eigen::Vector2d from_robots = separation_of(o, params);
+  EXPECT_LT(from_robots.y(), -0.1);  // away from robot 2 only
+  EXPECT_NEAR(from_robots.x(), 0.0, 1e-9);
+  // The same push as a scan that saw robot 2 alone.
+  const Eigen::Vector2d alone = separation_of(scanned(observe({0, 0}, 0.0, f.views), robots_only), params);
+  EXPECT_NEAR((from_robots - alone).norm(), 0.0, 1e-12);
+  // `all`: the obstacle pushes too, and the mirror-image pushes cancel.
+  params.separate_from = SeparateFrom::all;
+  EXPECT_NEAR(separation_of(o, params).norm(), 0.0, 1e-9);
+  // `robots` without marks (a scan from elsewhere): every hit counts, as `all`.
+  params.separate_from = SeparateFrom::robots;
+  o.robot_hits = {};
+  EXPECT_NEAR(separation_of(o, params).norm(), 0.0, 1e-9);
+  // Marks that say all are obstacles: nothing pushes.
+  std::vector<std::uint8_t> none(marks.size(), 0);
+  o.robot_hits = none;
+  EXPECT_EQ(separation_of(o, params), Eigen::Vector2d::Zero());
+}
+
 TEST(FormationTravelBounded, AtTheSquareAndTheRingTheScanChangesNothing) {
   // In a regular polygon of N >= 4 every non-neighbour is at least an edge away: robot 0 of
   // the Fig. 3 square (diagonal 4 m) and of a 12-robot ring of spacing 2 m (second neighbours

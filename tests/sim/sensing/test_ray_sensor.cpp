@@ -99,6 +99,45 @@ TEST(RaySensor, OtherRobotsAreInvisibleUnlessAsked) {
   EXPECT_NEAR(readings[1].d_o.x(), -0.8, 1e-9);
 }
 
+TEST(RaySensor, MarksTheBeamsThatMeetARobot) {
+  // Robot 0 at the origin facing +x: robot 1 at 1 m ahead (+x), a box 1.5 m to its left (+y),
+  // and behind robot 1, 2 m ahead, a box the beam along +x does not reach. 36 beams: beam 0
+  // along +x, beam 9 along +y, beam 18 along -x.
+  Scenario scenario;
+  scenario.sensor.detect_robots = true;
+  scenario.obstacles.push_back(box_at({0.0, 1.8}, {1.0, 0.6}));   // near face at y = 1.5
+  scenario.obstacles.push_back(box_at({2.5, 0.0}, {0.6, 0.6}));   // behind robot 1
+  RaySensor sensor(scenario);
+  const std::vector<RobotState> robots{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+  const std::size_t beams = static_cast<std::size_t>(scenario.sensor.rays);
+  ASSERT_EQ(beams, 36u);
+  std::vector<ObstacleReading> out(robots.size());
+  std::vector<double> ranges(robots.size() * beams);
+  std::vector<std::uint8_t> robot_hits(robots.size() * beams, 7);
+  sensor.scan(robots, 0, out, ranges, robot_hits);
+  EXPECT_NEAR(ranges[0], 1.0 - scenario.model.radius, 1e-9);  // robot 1's body, before the box
+  EXPECT_EQ(robot_hits[0], 1);
+  EXPECT_NEAR(ranges[9], 1.5, 1e-9);  // the box to the left
+  EXPECT_EQ(robot_hits[9], 0);
+  EXPECT_TRUE(std::isinf(ranges[18]));  // nothing behind
+  EXPECT_EQ(robot_hits[18], 0);
+  // Robot 1 sees robot 0 behind it (beam 18) and the box ahead (beam 0).
+  EXPECT_EQ(robot_hits[beams + 18], 1);
+  EXPECT_NEAR(ranges[beams + 0], 1.2, 1e-9);
+  EXPECT_EQ(robot_hits[beams + 0], 0);
+  // Every mark is a 0 or a 1, and a 1 only where the beam hit something.
+  for (std::size_t k = 0; k < robot_hits.size(); ++k) {
+    EXPECT_LE(robot_hits[k], 1) << k;
+    if (robot_hits[k]) {
+      EXPECT_TRUE(std::isfinite(ranges[k])) << k;
+    }
+  }
+  // The same ranges as a scan without marks.
+  std::vector<double> plain(ranges.size());
+  sensor.scan(robots, 0, out, plain);
+  EXPECT_EQ(plain, ranges);
+}
+
 TEST(RaySensor, FieldOfViewLimitsTheBeams) {
   Scenario scenario;
   scenario.sensor.fov = kPi / 2;
