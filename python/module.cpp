@@ -5,7 +5,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -167,6 +169,7 @@ class PySimulation {
     std::vector<NeighbourView> flat;
     std::vector<std::int64_t> offsets{0};
     std::vector<double> ranges;
+    std::vector<std::uint8_t> robot_hits;  // per beam: its first hit is a robot
     py::array_t<double> position({static_cast<py::ssize_t>(n), py::ssize_t{2}});
     py::array_t<double> theta(n);
     auto P = position.mutable_unchecked<2>();
@@ -180,6 +183,12 @@ class PySimulation {
       flat.insert(flat.end(), o.neighbours.begin(), o.neighbours.end());
       offsets.push_back(static_cast<std::int64_t>(flat.size()));
       if (o.ranges.size() == beams) ranges.insert(ranges.end(), o.ranges.begin(), o.ranges.end());
+      if (o.ranges.size() == beams) {
+        if (o.robot_hits.size() == beams)
+          robot_hits.insert(robot_hits.end(), o.robot_hits.begin(), o.robot_hits.end());
+        else
+          robot_hits.insert(robot_hits.end(), beams, 0);
+      }
     }
     const auto m = static_cast<py::ssize_t>(flat.size());
     py::array_t<std::int64_t> id(m);
@@ -200,6 +209,10 @@ class PySimulation {
     py::array_t<double> scan(
         {static_cast<py::ssize_t>(ranges.empty() ? 0 : n), static_cast<py::ssize_t>(beams)});
     std::copy(ranges.begin(), ranges.end(), scan.mutable_data());
+    py::array_t<bool> robots_seen(
+        {static_cast<py::ssize_t>(ranges.empty() ? 0 : n), static_cast<py::ssize_t>(beams)});
+    std::transform(robot_hits.begin(), robot_hits.end(), robots_seen.mutable_data(),
+                   [](std::uint8_t hit) { return hit != 0; });
     const auto angles = simulation_->ray_angles();
     py::dict neighbours;
     neighbours["offsets"] =
@@ -216,6 +229,7 @@ class PySimulation {
     out["theta"] = theta;
     out["neighbours"] = neighbours;
     out["ranges"] = scan;
+    out["robot_hits"] = robots_seen;
     out["ray_angles"] = py::array_t<double>(static_cast<py::ssize_t>(angles.size()), angles.data());
     return out;
   }

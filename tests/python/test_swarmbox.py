@@ -152,6 +152,21 @@ def test_observe_gives_the_ray_scan_and_changes_nothing():
     np.testing.assert_array_equal(sim.state(), plain.state())
     no_sensor = swarmbox.Simulation("paper/fig2").observe()
     assert no_sensor["ranges"].shape[0] == 0 and len(no_sensor["ray_angles"]) == 0
+    assert no_sensor["robot_hits"].shape == no_sensor["ranges"].shape
+    # fig7 (strategy paper) scans obstacles only: no beam is marked as meeting a robot.
+    assert probe.observe()["robot_hits"].shape == ranges.shape
+    assert not probe.observe()["robot_hits"].any()
+
+
+def test_observe_marks_the_beams_that_meet_a_robot():
+    # The ring at its start, 2 m apart, no obstacle within the 3 m range: every beam that hits
+    # something hits a robot, and each robot sees its two ring neighbours.
+    sim = swarmbox.Simulation("courses/ring12-course")
+    obs = sim.observe()
+    hits, ranges = obs["robot_hits"], obs["ranges"]
+    assert hits.dtype == bool and hits.shape == ranges.shape == (12, 36)
+    np.testing.assert_array_equal(hits, np.isfinite(ranges))
+    assert hits.any(axis=1).all()
 
 
 def test_commands_replace_the_law():
