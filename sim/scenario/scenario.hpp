@@ -164,6 +164,12 @@ struct AvoidanceSpec {
   /// then drives its law with every edge at rest (the travel term alone) through the filter,
   /// until nothing has been within `influence` for 1 s. 0 = never.
   double escape_after = 0.0;
+  /// Boundary following (controllers/avoidance.hpp SafetyFilterParameters): s a robot may be
+  /// held at a surface before it follows it (0 = never), the least speed asked while following,
+  /// m/s, and the longest one following may last, s.
+  double follow_after = 1.0;
+  double follow_speed = 0.25;
+  double follow_max = 20.0;
   // strategy paper (Section V):
   double r_detection = 2.0;  ///< enter avoidance when ||d_o|| <= r_detection (and u cos a_o > 0), m
   double k_u = 0.5;          ///< eq. (14) speed, m/s

@@ -82,10 +82,12 @@ constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "
 // The controller's keys depend on its law (controller_keys below): the law table says them.
 constexpr std::string_view kAvoidanceKeys[] = {
     "enabled",      "strategy",    "clearance", "look_ahead", "decay",     "influence", "occlusion",
-    "escape_after", "r_detection", "k_u",       "r_exit",     "min_dwell", "alpha"};
+    "escape_after", "follow_after", "follow_speed", "follow_max", "r_detection", "k_u",
+    "r_exit",       "min_dwell",    "alpha"};
 /// The keys only one strategy reads: given with the other, they are an error (not ignored).
-constexpr std::string_view kCbfKeys[] = {"clearance", "look_ahead", "decay",
-                                         "influence", "occlusion",  "escape_after"};
+constexpr std::string_view kCbfKeys[] = {"clearance",    "look_ahead",   "decay",
+                                         "influence",    "occlusion",    "escape_after",
+                                         "follow_after", "follow_speed", "follow_max"};
 constexpr std::string_view kPaperKeys[] = {"r_detection", "k_u", "r_exit", "min_dwell", "alpha"};
 constexpr std::string_view kSensorKeys[] = {"rays",      "range",         "fov",
                                             "noise_std", "detect_robots", "period"};
@@ -714,6 +716,9 @@ void read_avoidance(const MapReader& m, AvoidanceSpec& avoidance) {
   m.number("influence", avoidance.influence, Limits::positive(kMaxLength));
   m.boolean("occlusion", avoidance.occlusion);
   m.number("escape_after", avoidance.escape_after, Limits::non_negative(kMaxDuration));
+  m.number("follow_after", avoidance.follow_after, Limits::non_negative(kMaxDuration));
+  m.number("follow_speed", avoidance.follow_speed, Limits::positive(kMaxSpeed));
+  m.number("follow_max", avoidance.follow_max, Limits::positive(kMaxDuration));
   m.number("r_detection", avoidance.r_detection, Limits::positive(kMaxLength));
   m.number("k_u", avoidance.k_u, Limits::positive(kMaxSpeed));
   m.optional_number("r_exit", avoidance.r_exit, Limits::positive(kMaxLength));

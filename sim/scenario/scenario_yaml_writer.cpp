@@ -182,6 +182,9 @@ std::string write_scenario_yaml(const Scenario& s) {
     out << "  influence: " << number_text(a.influence) << "  # m\n";
     out << "  occlusion: " << bool_text(a.occlusion) << "\n";
     out << "  escape_after: " << number_text(a.escape_after) << "  # s, 0 = never\n";
+    out << "  follow_after: " << number_text(a.follow_after) << "  # s, 0 = never\n";
+    out << "  follow_speed: " << number_text(a.follow_speed) << "  # m/s\n";
+    out << "  follow_max: " << number_text(a.follow_max) << "  # s\n";
   } else {
     out << "  r_detection: " << number_text(a.r_detection) << "  # m\n";
     out << "  k_u: " << number_text(a.k_u) << "  # m/s\n";

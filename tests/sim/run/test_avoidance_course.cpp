@@ -101,6 +101,25 @@ TEST(AvoidanceCourse, Fig3CourseSeedThatDeadlockedGetsThrough) {
   EXPECT_GT(through.past, 0.0) << "the centroid ended short of the field's far side";
 }
 
+TEST(AvoidanceCourse, BoundaryFollowingKeysReachTheFilter) {
+  // ring12-course seed 1011: robot 11 is held at a polygon from about 35 s (its filter chatters
+  // with its law, docs/reproduction.md #13) and, with the default follow_after of 1 s, never
+  // starts following; with avoidance.follow_after 0.01 s it does, and the run changes.
+  const auto final_states = [](const std::vector<Override>& extra) {
+    std::vector<Override> overrides{{"seed", "1011"}, {"duration", "50"}};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    Simulation sim(
+        load_scenario_file(SWARMBOX_SCENARIO_DIR "/courses/ring12-course.yaml", overrides));
+    while (!sim.done()) sim.step();
+    std::vector<double> out;
+    for (const RobotState& r : sim.states()) out.insert(out.end(), {r.x, r.y, r.theta});
+    return out;
+  };
+  const std::vector<double> by_default = final_states({});
+  EXPECT_EQ(final_states({{"avoidance.follow_after", "1"}}), by_default);  // the default is 1 s
+  EXPECT_NE(final_states({{"avoidance.follow_after", "0.01"}}), by_default);
+}
+
 TEST(AvoidanceCourse, GeneratedCrowdHasNoRobotContacts) {
   // 200 robots packed on a disk, 2-nearest graphs: robots that are not neighbours cross paths.
   const std::string text = R"(name: crowd

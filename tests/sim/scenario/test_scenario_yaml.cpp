@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "controllers/avoidance.hpp"
+
 #include "sim/base/errors.hpp"
 #include "sim/scenario/layout.hpp"
 #include "sim/scenario/scenario_geometry.hpp"
@@ -466,6 +468,35 @@ TEST(ScenarioYamlErrors, AvoidanceStrategyAndItsKeys) {
   const Scenario p =
       load_scenario_text(std::string(kTwoRobots) + "avoidance: {strategy: paper}\n", "t.yaml");
   EXPECT_FALSE(scan_detects_robots(p));
+}
+
+TEST(ScenarioYamlErrors, BoundaryFollowingKeys) {
+  // Defaults are the filter's own constants; values are read; bad ones are file:line:col errors.
+  const Scenario d = load_scenario_text(std::string(kTwoRobots) + "avoidance: {}\n", "t.yaml");
+  EXPECT_EQ(d.avoidance.follow_after, SafetyFilterParameters{}.follow_after);
+  EXPECT_EQ(d.avoidance.follow_speed, SafetyFilterParameters{}.follow_speed);
+  EXPECT_EQ(d.avoidance.follow_max, SafetyFilterParameters{}.follow_max);
+  const Scenario s = load_scenario_text(
+      std::string(kTwoRobots) + "avoidance: {follow_after: 0.5, follow_speed: 0.3, follow_max: 5}\n",
+      "t.yaml");
+  EXPECT_EQ(s.avoidance.follow_after, 0.5);
+  EXPECT_EQ(s.avoidance.follow_speed, 0.3);
+  EXPECT_EQ(s.avoidance.follow_max, 5.0);
+  EXPECT_EQ(load_scenario_text(std::string(kTwoRobots) + "avoidance: {follow_after: 0}\n", "t.yaml")
+                .avoidance.follow_after,
+            0.0);  // 0 = never follow
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {follow_after: -1}\n",
+                      "test.yaml:5:27: avoidance.follow_after: expected a number >= 0");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {follow_speed: 0}\n",
+                      "test.yaml:5:27: avoidance.follow_speed: expected a number > 0");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {follow_max: fast}\n",
+                      "test.yaml:5:25: avoidance.follow_max: expected a number, got");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {follow_mx: 5}\n",
+                      "test.yaml:5:13: avoidance.follow_mx: unknown key, did you mean "
+                      "`follow_max`?");
+  expect_single_error(std::string(kTwoRobots) + "avoidance: {strategy: paper, follow_max: 5}\n",
+                      "test.yaml:5:42: avoidance.follow_max: follow_max is read only by strategy "
+                      "cbf, not by strategy paper");
 }
 
 TEST(ScenarioYamlErrors, BadObstacles) {
