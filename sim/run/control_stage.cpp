@@ -39,7 +39,9 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
       cbf_(scenario.avoidance.enabled && scenario.avoidance.strategy == AvoidanceStrategy::cbf),
       filter_params_{body_radius(scenario.model), scenario.avoidance.clearance,
                      scenario.avoidance.look_ahead, scenario.avoidance.decay,
-                     scenario.avoidance.influence},
+                     scenario.avoidance.influence, scenario.avoidance.follow_after,
+                     SafetyFilterParameters{}.follow_stall, scenario.avoidance.follow_speed,
+                     SafetyFilterParameters{}.follow_margin, scenario.avoidance.follow_max},
       supervisors_(static_cast<std::size_t>(scenario.robot_count())),
       avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
       occlusion_(cbf_ && scenario.avoidance.occlusion),
@@ -238,6 +240,7 @@ class Observer {
     const NeighbourInformation* info;    // `noise` / `comm`; nullptr = exact current states
     std::span<const double> ranges;      // robots x beams, or empty (no sensor)
     std::span<const double> ray_angles;  // beams
+    std::span<const std::uint8_t> robot_hits;  // robots x beams, or empty
     const double* cos_theta;             // kInertial: of each state's heading; nullptr = none
     const double* sin_theta;
   };
@@ -373,6 +376,9 @@ class Observer {
     o.ranges = in_.ranges.subspan(static_cast<std::size_t>(i) * in_.ray_angles.size(),
                                   in_.ray_angles.size());
     o.ray_angles = in_.ray_angles;
+    if (in_.robot_hits.size() == in_.ranges.size())
+      o.robot_hits = in_.robot_hits.subspan(static_cast<std::size_t>(i) * in_.ray_angles.size(),
+                                            in_.ray_angles.size());
   }
 
   Inputs in_;
@@ -392,7 +398,7 @@ void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& vi
     using Builder = Observer<kInertial, kNearest, kHold>;
     const Builder observe(typename Builder::Inputs{
         states, &graph_, nearest_.data(), &c_, &spacing_, branch_.data(), views, time_,
-        scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_,
+        scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_, robot_hits_,
         given ? headings.cos_theta.data() : nullptr, given ? headings.sin_theta.data() : nullptr});
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i)
       if (!visit(i, observe)) return;
@@ -580,7 +586,8 @@ Observation ControlStage::observe(std::span<const RobotState> states,
     using Builder = Observer<kInertial, kNearest, false>;
     const Builder observe(typename Builder::Inputs{states, &graph_, nearest.data(), &c_, &spacing_,
                                                    nullptr, neighbours.data(), time, scenario_.dt,
-                                                   nullptr, ranges, ray_angles_, nullptr, nullptr});
+                                                   nullptr, ranges, ray_angles_, robot_hits_, nullptr,
+                                                   nullptr});
     return observe(i);
   };
   const bool inertial = law_.frame == ObservationFrame::inertial;
