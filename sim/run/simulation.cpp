@@ -41,6 +41,13 @@ namespace swarmbox {
 
 namespace {
 
+/// Fewer robots than this: a due sample is written after the advance, not on the worker beside
+/// it. A small sample writes in microseconds, less than handing it to the worker and joining it:
+/// paper/fig3 (4 robots, kinematic) ran 7 % slower with the hand-off (perf stat -r 30: 81.3 ms
+/// against 76.2 ms), 100 robots broke even, 1,000 ran 3 % faster. The bytes are the same either
+/// way.
+constexpr int kOverlapRecordMinRobots = 100;
+
 /// The scenario the backend starts from: every pose's heading at the representative the law
 /// integrates from (Controller::start_heading: within pi of theta_d in the invariant form of
 /// (6), (9), (11); as given otherwise). Positions and everything else as in `scenario`.
@@ -91,7 +98,8 @@ class Simulation::Loop {
         commands_(n_),
         sink_(sink),
         keep_samples_(keep_recording),
-        overlap_record_(overlap_record && sink != nullptr && scenario.threads > 1) {
+        overlap_record_(overlap_record && sink != nullptr && scenario.threads > 1 &&
+                        n_ >= kOverlapRecordMinRobots) {
     if (scenario.mixed()) {  // min_clearance: each pair's surface gap, by their own radii
       radii_.resize(static_cast<std::size_t>(n_));
       for (int i = 0; i < n_; ++i)
@@ -541,7 +549,7 @@ class Simulation::Loop {
   std::vector<ObstacleReading> readings_;
   std::vector<double> ranges_;  // the latest scan's beam ranges, robots x beams (no sensor: empty)
   std::vector<std::uint8_t> robot_hits_;  // and per beam whether it hit a robot (the same layout)
-  bool sensed_ = false;         // the coming step's sense stage ran already (observe())
+  bool sensed_ = false;                   // the coming step's sense stage ran already (observe())
   std::vector<UnicycleCommand> commands_;
   SpatialGrid grid_;
   double min_separation_ = std::numeric_limits<double>::infinity();
