@@ -203,7 +203,7 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
   int hits = 0;
   for (std::size_t k = 0; k < beams; ++k) {
     const double r = robot.ranges[k];
-    if (!(r < reach)) continue;  // +inf: nothing; NaN: no reading
+    if (!(r < reach)) continue;                             // +inf: nothing; NaN: no reading
     if (robots_only && robot.robot_hits[k] == 0) continue;  // an obstacle
     const Eigen::Vector2d e(std::cos(robot.ray_angles[k]), std::sin(robot.ray_angles[k]));
     const Eigen::Vector2d hit = r * e;

@@ -37,11 +37,16 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
                          scenario.avoidance.r_exit.value_or(scenario.avoidance.r_detection),
                          scenario.avoidance.min_dwell},
       cbf_(scenario.avoidance.enabled && scenario.avoidance.strategy == AvoidanceStrategy::cbf),
-      filter_params_{body_radius(scenario.model), scenario.avoidance.clearance,
-                     scenario.avoidance.look_ahead, scenario.avoidance.decay,
-                     scenario.avoidance.influence, scenario.avoidance.follow_after,
-                     SafetyFilterParameters{}.follow_stall, scenario.avoidance.follow_speed,
-                     SafetyFilterParameters{}.follow_margin, scenario.avoidance.follow_max},
+      filter_params_{body_radius(scenario.model),
+                     scenario.avoidance.clearance,
+                     scenario.avoidance.look_ahead,
+                     scenario.avoidance.decay,
+                     scenario.avoidance.influence,
+                     scenario.avoidance.follow_after,
+                     SafetyFilterParameters{}.follow_stall,
+                     scenario.avoidance.follow_speed,
+                     SafetyFilterParameters{}.follow_margin,
+                     scenario.avoidance.follow_max},
       supervisors_(static_cast<std::size_t>(scenario.robot_count())),
       avoiding_(static_cast<std::size_t>(scenario.robot_count()), 0),
       occlusion_(cbf_ && scenario.avoidance.occlusion),
@@ -151,8 +156,8 @@ void ControlStage::supervise_block(std::span<const RobotState> states,
     const bool in_range = reading.detected && (reading.distance <= supervisor_params_.r_detection ||
                                                reading.distance <= supervisor_params_.r_exit);
     const double alpha_o = in_range ? alpha_of() : std::numeric_limits<double>::quiet_NaN();
-    if (update_supervisor(supervisors_[i], reading.detected, reading.distance, states[i].u,
-                          alpha_o, supervisor_params_, dt))
+    if (update_supervisor(supervisors_[i], reading.detected, reading.distance, states[i].u, alpha_o,
+                          supervisor_params_, dt))
       ++switches;
     avoiding_[i] = supervisors_[i].avoiding;
     if (avoiding_[i]) {
@@ -237,11 +242,11 @@ class Observer {
     const double* branches;  // kHold: per sensed edge (graph edge, or robot for nearest)
     NeighbourView* views;    // scratch, the fields the frame does not observe NaN
     double time, dt;
-    const NeighbourInformation* info;    // `noise` / `comm`; nullptr = exact current states
-    std::span<const double> ranges;      // robots x beams, or empty (no sensor)
-    std::span<const double> ray_angles;  // beams
+    const NeighbourInformation* info;          // `noise` / `comm`; nullptr = exact current states
+    std::span<const double> ranges;            // robots x beams, or empty (no sensor)
+    std::span<const double> ray_angles;        // beams
     std::span<const std::uint8_t> robot_hits;  // robots x beams, or empty
-    const double* cos_theta;             // kInertial: of each state's heading; nullptr = none
+    const double* cos_theta;                   // kInertial: of each state's heading; nullptr = none
     const double* sin_theta;
   };
   explicit Observer(const Inputs& in) : in_(in) {}
@@ -584,10 +589,9 @@ Observation ControlStage::observe(std::span<const RobotState> states,
   std::fill(neighbours.begin(), neighbours.end(), NeighbourView{});  // unobserved fields NaN
   const auto one = [&]<bool kInertial, bool kNearest>() {
     using Builder = Observer<kInertial, kNearest, false>;
-    const Builder observe(typename Builder::Inputs{states, &graph_, nearest.data(), &c_, &spacing_,
-                                                   nullptr, neighbours.data(), time, scenario_.dt,
-                                                   nullptr, ranges, ray_angles_, robot_hits_, nullptr,
-                                                   nullptr});
+    const Builder observe(typename Builder::Inputs{
+        states, &graph_, nearest.data(), &c_, &spacing_, nullptr, neighbours.data(), time,
+        scenario_.dt, nullptr, ranges, ray_angles_, robot_hits_, nullptr, nullptr});
     return observe(i);
   };
   const bool inertial = law_.frame == ObservationFrame::inertial;

@@ -97,8 +97,7 @@ class ControlStage final : public ClosedLoop {
                     Headings headings = {}) const;
   /// law_commands() for robots [first, last) only, with neighbour scratch number `scratch`.
   void law_block(std::span<const RobotState> states, std::span<UnicycleCommand> out,
-                 Headings headings, std::size_t scratch, std::size_t first,
-                 std::size_t last) const;
+                 Headings headings, std::size_t scratch, std::size_t first, std::size_t last) const;
   /// Section V's supervisor for robots [first, last): their modes from the readings, law (14)'s
   /// command into `commands` for those in avoidance, and the block's counts into
   /// block_counts_[b].
@@ -169,7 +168,7 @@ class ControlStage final : public ClosedLoop {
   // Per block of the supervisor's pass: its avoidance switches and avoiding robots.
   std::vector<std::pair<std::int64_t, std::int64_t>> block_counts_ =
       std::vector<std::pair<std::int64_t, std::int64_t>>(1);
-  std::vector<double> ray_angles_;  // of the sensor's beams; empty without a sensor
+  std::vector<double> ray_angles_;            // of the sensor's beams; empty without a sensor
   std::span<const std::uint8_t> robot_hits_;  // robots x beams, or empty (use_robot_hits)
 
   // `noise` and `comm`: held messages, delay line and draws (inactive when all are zero).

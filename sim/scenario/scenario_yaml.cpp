@@ -81,9 +81,9 @@ constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
 constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
 // The controller's keys depend on its law (controller_keys below): the law table says them.
 constexpr std::string_view kAvoidanceKeys[] = {
-    "enabled",      "strategy",    "clearance", "look_ahead", "decay",     "influence", "occlusion",
-    "escape_after", "follow_after", "follow_speed", "follow_max", "r_detection", "k_u",
-    "r_exit",       "min_dwell",    "alpha"};
+    "enabled",   "strategy",     "clearance",    "look_ahead",   "decay",      "influence",
+    "occlusion", "escape_after", "follow_after", "follow_speed", "follow_max", "r_detection",
+    "k_u",       "r_exit",       "min_dwell",    "alpha"};
 /// The keys only one strategy reads: given with the other, they are an error (not ignored).
 constexpr std::string_view kCbfKeys[] = {"clearance",    "look_ahead",   "decay",
                                          "influence",    "occlusion",    "escape_after",

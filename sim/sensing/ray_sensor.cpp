@@ -168,9 +168,10 @@ struct RaySensor::Impl {
           });
         };
         for (const ConvexPiece* shape : shapes)
-          cast(shape->center, shape->radius, kObstacle, [&](const Vector2d& direction, double limit) {
-            return ray_entry_distance(*shape, p, direction, limit);
-          });
+          cast(shape->center, shape->radius, kObstacle,
+               [&](const Vector2d& direction, double limit) {
+                 return ray_entry_distance(*shape, p, direction, limit);
+               });
         for (std::size_t o = 0; o < others.size(); ++o) {
           const Vector2d& other = others[o];
           const double r = other_radii[o];

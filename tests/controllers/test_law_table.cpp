@@ -84,8 +84,7 @@ TEST(LawTable, ThePapersRowsSayWhatThePaperSays) {
   EXPECT_EQ(names_of(formation), (Names{"form", "bearing", "gain_limit"}));
   EXPECT_EQ(names_of(travel),
             (Names{"u_d", "theta_d", "form", "bearing", "theta_d_sign", "gain_limit",
-                   "correction_bound", "correction_gain", "separation_gain",
-                   "separate_from"}));
+                   "correction_bound", "correction_gain", "separation_gain", "separate_from"}));
   // Only the travel law is judged on heading and speed (docs/metrics.md).
   EXPECT_EQ(travel.travel_speed_parameter, "u_d");
   EXPECT_EQ(rendezvous.travel_speed_parameter, "");

@@ -447,7 +447,8 @@ TEST(FormationTravelBounded, SeparateFromRobotsIgnoresWhatTheSensorMarksAsAnObst
   EXPECT_LT(from_robots.y(), -0.1);  // away from robot 2 only
   EXPECT_NEAR(from_robots.x(), 0.0, 1e-9);
   // The same push as a scan that saw robot 2 alone.
-  const Eigen::Vector2d alone = separation_of(scanned(observe({0, 0}, 0.0, f.views), robots_only), params);
+  const Eigen::Vector2d alone =
+      separation_of(scanned(observe({0, 0}, 0.0, f.views), robots_only), params);
   EXPECT_NEAR((from_robots - alone).norm(), 0.0, 1e-12);
   // `all`: the obstacle pushes too, and the mirror-image pushes cancel.
   params.separate_from = SeparateFrom::all;
@@ -584,10 +585,13 @@ TEST(LawBearing, InvariantFormTakesTheBearingWithinHalfAPeriodOfThetaD) {
 // included (the runs' outputs stay byte-identical).
 TEST(LawBearing, InvariantShortcutIsAngleOnBranch) {
   const double zero = 0.0, negative_zero = -0.0;
-  std::vector<Eigen::Vector2d> deltas = {
-      {1.0, zero},  {1.0, negative_zero}, {-1.0, zero}, {-1.0, negative_zero}, {zero, zero},
-      {negative_zero, negative_zero}, {zero, 1.0}, {zero, -1.0}, {-1.0, 1e-300}, {-1.0, -1e-300},
-      {1.0, 1e-320}, {1.0, -1e-320}, {-1e300, 1.0}, {-1.0, std::nextafter(0.0, 1.0)}};
+  std::vector<Eigen::Vector2d> deltas = {{1.0, zero},    {1.0, negative_zero},
+                                         {-1.0, zero},   {-1.0, negative_zero},
+                                         {zero, zero},   {negative_zero, negative_zero},
+                                         {zero, 1.0},    {zero, -1.0},
+                                         {-1.0, 1e-300}, {-1.0, -1e-300},
+                                         {1.0, 1e-320},  {1.0, -1e-320},
+                                         {-1e300, 1.0},  {-1.0, std::nextafter(0.0, 1.0)}};
   UniformDraws draw{13};
   for (int k = 0; k < 2000; ++k) deltas.emplace_back(draw(-3.0, 3.0), draw(-3.0, 3.0));
   const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
@@ -596,8 +600,8 @@ TEST(LawBearing, InvariantShortcutIsAngleOnBranch) {
     params.theta_d = theta_d;
     for (const Eigen::Vector2d& delta : deltas) {
       // r_i = (0, 0) or (0, -0): r_j - r_i keeps delta's signed zeros, or makes them +0.
-      for (const Eigen::Vector2d& r_i : {Eigen::Vector2d(zero, zero),
-                                         Eigen::Vector2d(negative_zero, negative_zero)}) {
+      for (const Eigen::Vector2d& r_i :
+           {Eigen::Vector2d(zero, zero), Eigen::Vector2d(negative_zero, negative_zero)}) {
         const Eigen::Vector2d r_j = r_i + delta;
         const double raw = std::atan2(r_j.y() - r_i.y(), r_j.x() - r_i.x());
         const double expected = angle_on_branch(raw, theta_d, 2 * pi);

@@ -101,14 +101,15 @@ TEST(ControlStage, RebranchAtOtherPosesThanJumpDueComputesItsOwnAngles) {
   next.run(crossed, {}, {}, {}, s.dt, a);
   next_fresh.run(crossed, {}, {}, {}, s.dt, b);
   expect_same(a, b);
-  expect_same(commands_at(next, with_robot1_at(-0.12)), commands_at(next_fresh, with_robot1_at(-0.12)));
+  expect_same(commands_at(next, with_robot1_at(-0.12)),
+              commands_at(next_fresh, with_robot1_at(-0.12)));
   EXPECT_FALSE(next.jump_due(with_robot1_at(-0.12)));
 }
 
 TEST(ControlStage, DwellKeepsAvoidanceWithLaw14sCommandWhenNoObstacleIsInRange) {
-  const Scenario s =
-      two_robots("avoidance: {strategy: paper, r_detection: 1.0, min_dwell: 1.0, k_u: 0.7}\n"
-                 "sensor: {rays: 8, range: 2.0}\n");
+  const Scenario s = two_robots(
+      "avoidance: {strategy: paper, r_detection: 1.0, min_dwell: 1.0, k_u: 0.7}\n"
+      "sensor: {rays: 8, range: 2.0}\n");
   const CommunicationGraph graph(s);
   ControlStage stage(s, graph, /*within_period=*/false);
   std::vector<RobotState> states = with_robot1_at(0.1);

@@ -476,9 +476,10 @@ TEST(ScenarioYamlErrors, BoundaryFollowingKeys) {
   EXPECT_EQ(d.avoidance.follow_after, SafetyFilterParameters{}.follow_after);
   EXPECT_EQ(d.avoidance.follow_speed, SafetyFilterParameters{}.follow_speed);
   EXPECT_EQ(d.avoidance.follow_max, SafetyFilterParameters{}.follow_max);
-  const Scenario s = load_scenario_text(
-      std::string(kTwoRobots) + "avoidance: {follow_after: 0.5, follow_speed: 0.3, follow_max: 5}\n",
-      "t.yaml");
+  const Scenario s =
+      load_scenario_text(std::string(kTwoRobots) +
+                             "avoidance: {follow_after: 0.5, follow_speed: 0.3, follow_max: 5}\n",
+                         "t.yaml");
   EXPECT_EQ(s.avoidance.follow_after, 0.5);
   EXPECT_EQ(s.avoidance.follow_speed, 0.3);
   EXPECT_EQ(s.avoidance.follow_max, 5.0);

@@ -105,8 +105,8 @@ TEST(RaySensor, MarksTheBeamsThatMeetARobot) {
   // along +x, beam 9 along +y, beam 18 along -x.
   Scenario scenario;
   scenario.sensor.detect_robots = true;
-  scenario.obstacles.push_back(box_at({0.0, 1.8}, {1.0, 0.6}));   // near face at y = 1.5
-  scenario.obstacles.push_back(box_at({2.5, 0.0}, {0.6, 0.6}));   // behind robot 1
+  scenario.obstacles.push_back(box_at({0.0, 1.8}, {1.0, 0.6}));  // near face at y = 1.5
+  scenario.obstacles.push_back(box_at({2.5, 0.0}, {0.6, 0.6}));  // behind robot 1
   RaySensor sensor(scenario);
   const std::vector<RobotState> robots{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}};
   const std::size_t beams = static_cast<std::size_t>(scenario.sensor.rays);
