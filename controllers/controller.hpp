@@ -110,7 +110,9 @@ class Controller {
   /// then hold each edge's branch (NeighbourView::branch) between jumps and locate the jumps in
   /// time, so the law is smooth between them. 0 = the law has no such term (the default).
   virtual double branch_period() const { return 0.0; }
-  /// The raw (unheld) value of the jumping angle of this edge at this observation, rad.
+  /// The raw (unheld) value of the jumping angle of this edge at this observation, rad. It must
+  /// depend on the two robots' positions only (not on time, headings or the scan): the control
+  /// stage reuses the angles of its jump test at the same poses for the next period's branches.
   virtual double branch_angle(const Observation& /*observation*/,
                               const NeighbourView& /*neighbour*/) const {
     return 0.0;

@@ -10,7 +10,7 @@
 # 2001-2100 and 97-100 of seeds 3001-3100 turned by 0/90/180/270 deg (scripts/rotate-course.py),
 # with no run with a contact; `strategy: paper` (Section V's switch (14)) passes 8 of seeds 1-100
 # (91 with contacts). docs/reproduction.md #13 has the table. Without the obstacles the group passes.
-# Re-measured 2026-12-22 (branch prox, law's separation from robots only, controller.separate_from:
+# Re-measured 2026-12-22 (main, law's separation from robots only, controller.separate_from:
 # robots): 100, 99, 99, and 99, 99, 100, 98 of seeds 3001-3100 turned by 0/90/180/270 deg, no
 # run with a contact (694 of 700).
 name: fig3-course

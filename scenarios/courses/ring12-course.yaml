@@ -10,7 +10,7 @@
 # (scripts/rotate-course.py), with no run with a contact: 87 % over the 700, the 90 % aim missed on
 # three families (docs/reproduction.md #13); `strategy: paper` (Section V's switch (14)) passes 0
 # (robot contacts in all 100).
-# Re-measured 2026-12-22 (branch prox): with the law's separation from robots only (the sensor
+# Re-measured 2026-12-22 (main): with the law's separation from robots only (the sensor
 # tells robot hits from obstacle hits, controller.separate_from: robots, the default) the defaults
 # pass 97 of seeds 1-100, 93 of 1001-1100, 93 of 2001-2100, and 91, 93, 88, 85 of seeds 3001-3100
 # turned by 0/90/180/270 deg, no run with a contact: 640 of 700 = 91.4 %, the 90 % aim missed on
