@@ -106,4 +106,14 @@ class WorkerPool {
   std::exception_ptr beside_error_;
 };
 
+/// pool->for_blocks(n, min_block, work), or work(0, 0, n) on the calling thread when there is no
+/// pool (a stage run without one, e.g. a single-threaded run or a test).
+template <class Work>
+void for_blocks(WorkerPool* pool, std::size_t n, std::size_t min_block, Work&& work) {
+  if (pool)
+    pool->for_blocks(n, min_block, work);
+  else
+    work(std::size_t{0}, std::size_t{0}, n);
+}
+
 }  // namespace swarmbox

@@ -100,10 +100,7 @@ void ControlStage::run(std::span<const RobotState> states,
       const auto block = [&](std::size_t b, std::size_t first, std::size_t last) {
         supervise_block(states, readings, commands, b, first, last);
       };
-      if (pool_)
-        pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
-      else
-        block(0, 0, states.size());
+      for_blocks(pool_, states.size(), kMinRobotsPerThread, block);
     }
     if (!external.empty()) {
       for (int i = 0; i < n; ++i)
@@ -123,10 +120,7 @@ void ControlStage::run(std::span<const RobotState> states,
       if (hold_branches_) rebranch_block(states, first, last, b, known);
       law_block(states, commands, {}, b, first, last);
     };
-    if (pool_)
-      pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
-    else
-      block(0, 0, states.size());
+    for_blocks(pool_, states.size(), kMinRobotsPerThread, block);
   }
   // The blocks' switches and avoiding robots, added in block order (the time in avoidance is
   // dt added once per avoiding robot, the same sum in any order).
@@ -461,10 +455,7 @@ void ControlStage::law_commands(std::span<const RobotState> states, std::span<Un
   const auto block = [&](std::size_t scratch, std::size_t first, std::size_t last) {
     law_block(states, out, headings, scratch, first, last);
   };
-  if (pool_)
-    pool_->for_blocks(states.size(), kMinRobotsPerThread, block);
-  else
-    block(0, 0, states.size());
+  for_blocks(pool_, states.size(), kMinRobotsPerThread, block);
 }
 
 void ControlStage::use_pool(WorkerPool* pool) {

@@ -211,10 +211,7 @@ void CommunicationGraph::update(std::span<const Eigen::Vector2d> positions) {
         }
       }
     };
-    if (pool_)
-      pool_->for_blocks(static_cast<std::size_t>(n), kMinRowsPerThread, rows);
-    else
-      rows(0, 0, static_cast<std::size_t>(n));
+    for_blocks(pool_, static_cast<std::size_t>(n), kMinRowsPerThread, rows);
     return;
   }
   grid_.build(positions);
@@ -290,10 +287,7 @@ void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> pos
           k_ > 0 ? (positions[row[k_ - 1]] - p).norm() : 0.0;
     }
   };
-  if (pool_)
-    pool_->for_blocks(static_cast<std::size_t>(n), kMinRowsPerThread, rows);
-  else
-    rows(0, 0, static_cast<std::size_t>(n));
+  for_blocks(pool_, static_cast<std::size_t>(n), kMinRowsPerThread, rows);
   rows_filled_ = true;
   // 2. The candidate lists: the skin a tenth of the mean k-th distance (summed in robot order),
   // room for 4 k + 8 robots a list.
@@ -331,10 +325,7 @@ void CommunicationGraph::rebuild_candidates(std::span<const Eigen::Vector2d> pos
       candidate_count_[at] = count <= slots_ ? static_cast<int>(count) : -1;
     }
   };
-  if (pool_)
-    pool_->for_blocks(static_cast<std::size_t>(n), kMinRowsPerThread, lists);
-  else
-    lists(0, 0, static_cast<std::size_t>(n));
+  for_blocks(pool_, static_cast<std::size_t>(n), kMinRowsPerThread, lists);
   any_overflow_ = std::any_of(candidate_count_.begin(), candidate_count_.end(),
                               [](int count) { return count < 0; });
 }

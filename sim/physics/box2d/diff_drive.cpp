@@ -99,10 +99,7 @@ void DiffDrive::apply_traction(std::span<b2Body* const> bodies,
   const auto drive = [&](std::size_t /*block*/, std::size_t first, std::size_t last) {
     for (std::size_t i = first; i < last; ++i) drive_one(i, *bodies[i], commands[i], scale, h);
   };
-  if (pool)
-    pool->for_blocks(bodies.size(), kMinBodiesPerThread, drive);
-  else
-    drive(0, 0, bodies.size());
+  for_blocks(pool, bodies.size(), kMinBodiesPerThread, drive);
 }
 
 void DiffDrive::drive_one(std::size_t i, b2Body& body, const UnicycleCommand& command, double scale,
