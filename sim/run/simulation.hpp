@@ -80,6 +80,8 @@ class Simulation {
  public:
   /// `scenario` must outlive the Simulation. Throws as run_scenario does.
   explicit Simulation(const Scenario& scenario);
+  /// Not from a temporary: it would be gone after the constructor (a dangling reference).
+  Simulation(Scenario&&) = delete;
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

@@ -108,8 +108,9 @@ TEST(AvoidanceCourse, BoundaryFollowingKeysReachTheFilter) {
   const auto final_states = [](const std::vector<Override>& extra) {
     std::vector<Override> overrides{{"seed", "1011"}, {"duration", "50"}};
     overrides.insert(overrides.end(), extra.begin(), extra.end());
-    Simulation sim(
-        load_scenario_file(SWARMBOX_SCENARIO_DIR "/courses/ring12-course.yaml", overrides));
+    const Scenario scenario =
+        load_scenario_file(SWARMBOX_SCENARIO_DIR "/courses/ring12-course.yaml", overrides);
+    Simulation sim(scenario);  // (the Simulation keeps a reference: the scenario outlives it)
     while (!sim.done()) sim.step();
     std::vector<double> out;
     for (const RobotState& r : sim.states()) out.insert(out.end(), {r.x, r.y, r.theta});
