@@ -109,8 +109,9 @@ struct Table {
 };
 
 /// results.csv with every record checked for its field count.
-Table read_results(const fs::path& dir) {
-  std::ifstream in(dir / "results.csv", std::ios::binary);
+/// A CSV file with a header line (results.csv, sweep_summary.csv); every row as wide as it.
+Table read_table(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
   Table table;
   auto header = swarmbox::read_csv_record(in);
   if (!header) return table;
@@ -120,6 +121,10 @@ Table read_results(const fs::path& dir) {
     table.rows.push_back(*row);
   }
   return table;
+}
+
+Table read_results(const fs::path& dir) {
+  return read_table(dir / "results.csv");
 }
 
 /// Run id -> the row without wall_seconds: what must not depend on -j, shards or resume.
@@ -513,10 +518,7 @@ TEST_F(SweepCli, SummaryPassFractionsAreTheShareOfConvergedAndContactFreeOkRuns)
   EXPECT_LT(counts["4"].converged, counts["4"].ok);
   EXPECT_LT(counts["8"].contact_free, counts["8"].ok);
 
-  std::ifstream in(dir("fractions") / "sweep_summary.csv", std::ios::binary);
-  Table summary;
-  summary.header = swarmbox::read_csv_record(in).value_or(Strings{});
-  while (auto row = swarmbox::read_csv_record(in)) summary.rows.push_back(*row);
+  const Table summary = read_table(dir("fractions") / "sweep_summary.csv");
   ASSERT_EQ(summary.rows.size(), 3u);
   for (const auto& row : summary.rows) {
     const std::string duration = summary.column(row, "duration");
@@ -586,10 +588,7 @@ TEST_F(SweepCli, MinClearanceIsAResultsColumnEqualToEachRunsSummary) {
   ASSERT_EQ(gap.size(), 2u);
   EXPECT_LT(gap["0.4"], gap["0.2"]);  // a larger robot leaves a smaller gap
   EXPECT_LT(gap["0.2"], 2.0 - 0.1 - 0.2 + 1e-9);
-  std::ifstream in(dir("mixed") / "sweep_summary.csv", std::ios::binary);
-  Table summary;
-  summary.header = swarmbox::read_csv_record(in).value_or(Strings{});
-  while (auto row = swarmbox::read_csv_record(in)) summary.rows.push_back(*row);
+  const Table summary = read_table(dir("mixed") / "sweep_summary.csv");
   ASSERT_EQ(summary.rows.size(), 2u);
   for (const auto& row : summary.rows) {
     const std::string mean = summary.column(row, "min_clearance_mean");
