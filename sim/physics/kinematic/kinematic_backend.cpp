@@ -305,7 +305,7 @@ class KinematicBackend final : public Backend {
       // In a large swarm some bearing jumps in nearly every step, and locating each would hold
       // the whole swarm's step at min_step: there (more than locate_jumps_up_to robots) jumps
       // are taken at internal step ends, as a sampled controller would take them.
-      const bool jump = error <= 1.0 && loop.jump_due(publish(y_new_, scratch_states_));
+      const bool jump = error <= 1.0 && loop.jump_due(scratch_states_);  // y_new_ (try_step)
       if (jump && locate_jumps_ && h > min_step_ && jumps < kLocatedJumpsPerPeriod)
         error = 2.0;  // reject; the step halves towards the jump
       if (error <= 1.0 || h <= min_step_) {
@@ -417,34 +417,68 @@ class KinematicBackend final : public Backend {
     evaluate(y, loop, out, stage_cos_, stage_sin_);
   }
 
+  /// The closed loop's derivative at a stage state into out: robot i's (x, y, theta) is
+  /// value(3 i), value(3 i + 1), value(3 i + 2), written straight into the states the loop reads
+  /// (scratch_states_, whose velocities stay 0), without a copy into a vector and publish(); the
+  /// headings' cosines and sines are left in stage_cos_ / stage_sin_.
+  template <class Value>
+  void evaluate_stage(const Value& value, const ClosedLoop& loop, std::vector<double>& out) {
+    RobotState* states = scratch_states_.data();
+    for (int i = 0; i < n_; ++i) {
+      const std::size_t s = 3 * static_cast<std::size_t>(i);
+      states[i].x = value(s);
+      states[i].y = value(s + 1);
+      states[i].theta = value(s + 2);
+    }
+    for (int i = 0; i < n_; ++i) {
+      const double theta = states[i].theta;
+      stage_cos_[static_cast<std::size_t>(i)] = std::cos(theta);
+      stage_sin_[static_cast<std::size_t>(i)] = std::sin(theta);
+    }
+    loop.commands_at_headings(scratch_states_, stage_cos_, stage_sin_, commands_);
+    set_group_scale(commands_);
+    for (int i = 0; i < n_; ++i) derivative(i, commands_[i], stage_cos_, stage_sin_, out);
+  }
+
   /// One Dormand-Prince step of size h from y_ (k1_ known); fills y_new_ and k7_ and returns
-  /// the scaled error norm (<= 1 accepts).
+  /// the scaled error norm (<= 1 accepts). Leaves y_new_ published in scratch_states_.
   double try_step(double h, ClosedLoop& loop) {
     const std::size_t size = y_.size();
-    for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + h * a21 * k1_[s];
-    evaluate(stage_, loop, k2_);
-    for (std::size_t s = 0; s < size; ++s) stage_[s] = y_[s] + h * (a31 * k1_[s] + a32 * k2_[s]);
-    evaluate(stage_, loop, k3_);
-    for (std::size_t s = 0; s < size; ++s)
-      stage_[s] = y_[s] + h * (a41 * k1_[s] + a42 * k2_[s] + a43 * k3_[s]);
-    evaluate(stage_, loop, k4_);
-    for (std::size_t s = 0; s < size; ++s)
-      stage_[s] = y_[s] + h * (a51 * k1_[s] + a52 * k2_[s] + a53 * k3_[s] + a54 * k4_[s]);
-    evaluate(stage_, loop, k5_);
-    for (std::size_t s = 0; s < size; ++s)
-      stage_[s] =
-          y_[s] + h * (a61 * k1_[s] + a62 * k2_[s] + a63 * k3_[s] + a64 * k4_[s] + a65 * k5_[s]);
-    evaluate(stage_, loop, k6_);
+    evaluate_stage([&](std::size_t s) { return y_[s] + h * a21 * k1_[s]; }, loop, k2_);
+    evaluate_stage([&](std::size_t s) { return y_[s] + h * (a31 * k1_[s] + a32 * k2_[s]); }, loop,
+                   k3_);
+    evaluate_stage(
+        [&](std::size_t s) { return y_[s] + h * (a41 * k1_[s] + a42 * k2_[s] + a43 * k3_[s]); },
+        loop, k4_);
+    evaluate_stage(
+        [&](std::size_t s) {
+          return y_[s] + h * (a51 * k1_[s] + a52 * k2_[s] + a53 * k3_[s] + a54 * k4_[s]);
+        },
+        loop, k5_);
+    evaluate_stage(
+        [&](std::size_t s) {
+          return y_[s] +
+                 h * (a61 * k1_[s] + a62 * k2_[s] + a63 * k3_[s] + a64 * k4_[s] + a65 * k5_[s]);
+        },
+        loop, k6_);
     for (std::size_t s = 0; s < size; ++s)
       y_new_[s] = y_[s] + h * (b1 * k1_[s] + b3 * k3_[s] + b4 * k4_[s] + b5 * k5_[s] + b6 * k6_[s]);
-    evaluate(y_new_, loop, k7_, cos_new_, sin_new_);
-    double error = 0.0;
+    evaluate_stage([&](std::size_t s) { return y_new_[s]; }, loop, k7_);
+    cos_new_.swap(stage_cos_);  // y_new_'s headings
+    sin_new_.swap(stage_sin_);
+    // Each component's scaled error (into stage_, unused by this integrator), then the largest.
+    const double tolerance = tolerance_;
+    double* ratio = stage_.data();
+    const double *y = y_.data(), *y_new = y_new_.data(), *k1 = k1_.data(), *k3 = k3_.data(),
+                 *k4 = k4_.data(), *k5 = k5_.data(), *k6 = k6_.data(), *k7 = k7_.data();
     for (std::size_t s = 0; s < size; ++s) {
       const double e =
-          h * (e1 * k1_[s] + e3 * k3_[s] + e4 * k4_[s] + e5 * k5_[s] + e6 * k6_[s] + e7 * k7_[s]);
-      const double scale = tolerance_ * (1.0 + std::max(std::abs(y_[s]), std::abs(y_new_[s])));
-      error = std::max(error, std::abs(e) / scale);
+          h * (e1 * k1[s] + e3 * k3[s] + e4 * k4[s] + e5 * k5[s] + e6 * k6[s] + e7 * k7[s]);
+      const double scale = tolerance * (1.0 + std::max(std::abs(y[s]), std::abs(y_new[s])));
+      ratio[s] = std::abs(e) / scale;
     }
+    double error = 0.0;
+    for (std::size_t s = 0; s < size; ++s) error = std::max(error, ratio[s]);
     if (!std::isfinite(error)) return 1e10;  // reject and shrink
     return error;
   }
