@@ -1,15 +1,46 @@
 #include "sim/base/worker_pool.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace swarmbox {
 
-WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threads)) {}
+template <class Ready>
+void WorkerPool::spin(Ready&& ready) const {
+  if (spin_.count() <= 0) return;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point until = Clock::now() + spin_;
+  for (;;) {
+    for (int k = 0; k < 16; ++k) {
+      if (ready()) return;
+#if defined(__x86_64__) || defined(__i386__)
+      _mm_pause();
+#endif
+    }
+    if (Clock::now() >= until) return;
+    // Let a thread this one keeps off its core run (a loaded machine: the other may be the one
+    // whose work this waits for).
+    std::this_thread::yield();
+  }
+}
+
+WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threads)) {
+  if (const char* text = std::getenv("SWARMBOX_SPIN_US")) {
+    char* end = nullptr;
+    const long us = std::strtol(text, &end, 10);
+    if (end != text && *end == '\0' && us >= 0) spin_ = std::chrono::microseconds(us);
+  }
+}
 
 WorkerPool::~WorkerPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
+    update_work();
   }
   wake_.notify_all();
   for (std::thread& worker : workers_) worker.join();
@@ -40,6 +71,7 @@ void WorkerPool::run_block(const Task& task, std::size_t n, std::size_t count, s
 bool WorkerPool::claim(std::size_t& block, Task& task, std::size_t& n, std::size_t& count) {
   if (next_ >= count_) return false;
   block = next_++;
+  update_work();
   task = task_;
   n = n_;
   count = count_;
@@ -64,6 +96,7 @@ void WorkerPool::dispatch(const Task& task, std::size_t n, std::size_t count) {
     count_ = count;
     next_ = 1;  // block 0 is the caller's
     unfinished_ = count;
+    update_work();
   }
   wake_.notify_all();
   run_block(task, n, count, 0, errors_[0]);
@@ -79,11 +112,13 @@ void WorkerPool::dispatch(const Task& task, std::size_t n, std::size_t count) {
     run_block(claimed, bn, bcount, block, errors_[block]);
     finish_block();
   }
+  spin([this] { return unfinished_.load(std::memory_order_acquire) == 0; });
   {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return unfinished_ == 0; });
     count_ = 0;  // nothing left to claim
     next_ = 0;
+    update_work();
   }
   for (std::size_t b = 0; b < count; ++b)
     if (errors_[b]) {
@@ -108,6 +143,7 @@ void WorkerPool::post(const Task& task) {
     std::lock_guard<std::mutex> lock(mutex_);
     beside_ = task;
     beside_waiting_ = true;
+    update_work();
   }
   wake_.notify_one();
 }
@@ -130,6 +166,7 @@ void WorkerPool::serve() {
     std::size_t block = 0, n = 0, count = 0;
     Task task{};
     bool job = false;
+    spin([this] { return work_.load(std::memory_order_acquire); });
     {
       std::unique_lock<std::mutex> lock(mutex_);
       // A block of the current dispatch first (the caller waits for those), else the job beside.
@@ -138,6 +175,7 @@ void WorkerPool::serve() {
       if (!claim(block, task, n, count)) {
         task = beside_;
         beside_waiting_ = false;
+        update_work();
         beside_running_ = true;
         job = true;
       }

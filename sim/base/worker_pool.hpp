@@ -10,6 +10,14 @@
 // (block) order. Threads are started on the first call that splits (a run of a few robots never
 // starts one); no allocation per call.
 //
+// Waking a sleeping thread costs ~6-15 us here (a futex round trip, on a VM an IPI too), and a
+// step splits six times or more. The environment variable SWARMBOX_SPIN_US=N makes a worker that
+// runs out of work spin up to N microseconds (pause, then yield) for the next split before it
+// sleeps, and the caller as long for the last block (a split: ~6 us -> 0.2 us in a
+// microbenchmark). Off by default (0: sleep at once): on a loaded machine the spinning worker
+// got fewer of the blocks (the caller took them first), the opposite of the aim. Only the waiting
+// changes; which block runs where never matters.
+//
 // beside(work) hands one job to a worker to run while the caller goes on (the record stage's file
 // writing while the main thread runs Box2D's single-threaded step); join_beside() waits for it
 // and rethrows what it threw. With one thread the job runs at once, inside beside(). At most one
@@ -17,6 +25,8 @@
 // join_beside().
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -87,15 +97,28 @@ class WorkerPool {
   static void run_block(const Task& task, std::size_t n, std::size_t count, std::size_t block,
                         std::exception_ptr& error);
 
+  /// How long a thread spins for work (a worker) or for the last block (the caller) before it
+  /// sleeps on the condition variable, unless SWARMBOX_SPIN_US says otherwise.
+  static constexpr std::chrono::microseconds kSpin{0};
+  /// Spins until ready() or spin_ has passed.
+  template <class Ready>
+  void spin(Ready&& ready) const;
+  /// work_ from the state (lock held): a block to claim, a job beside waiting, or stop.
+  void update_work() {
+    work_.store(stop_ || next_ < count_ || beside_waiting_, std::memory_order_release);
+  }
+
   int threads_;
+  std::chrono::microseconds spin_ = kSpin;
   std::vector<std::thread> workers_;  // threads_ - 1 of them once started
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  // The current dispatch (under mutex_).
+  // The current dispatch (under mutex_; the atomics are read without it only to end a spin).
   Task task_{};
   std::size_t n_ = 0, count_ = 0;
-  std::size_t next_ = 0;        // its first block not yet taken
-  std::size_t unfinished_ = 0;  // its blocks not yet finished
+  std::size_t next_ = 0;                    // its first block not yet taken
+  std::atomic<std::size_t> unfinished_{0};  // its blocks not yet finished
+  std::atomic<bool> work_{false};           // update_work()
   bool stop_ = false;
   std::vector<std::exception_ptr> errors_;  // per block
   // The job beside the caller (under mutex_, except beside_posted_: the caller's own).
