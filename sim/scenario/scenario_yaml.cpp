@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <optional>
 #include <span>
@@ -1505,9 +1507,8 @@ std::string stem_name(const std::string& path) {
   return is_usable_name(stem) && stem.size() <= kMaxNameBytes ? stem : std::string("unnamed");
 }
 
-Scenario load(const std::string& text, const std::string& display_name,
-              const std::vector<Override>& overrides, const std::string& default_name) {
-  Problems problems(display_name);
+/// Stages 1 and 2 of load: the text's root map. Throws InputError if it is none.
+YAML::Node parse_root(const std::string& text, Problems& problems) {
   // Stage 1: text.
   if (const auto bad = find_non_text(text)) {
     problems.report_file(bad->first, bad->second);
@@ -1546,6 +1547,12 @@ Scenario load(const std::string& text, const std::string& display_name,
                              yaml::describe(root));
     problems.throw_if_any();
   }
+  return root;
+}
+
+/// Stages 3 and 4 of load, on `root` (changed by the overrides).
+Scenario read_root(YAML::Node& root, Problems& problems, const std::string& display_name,
+                   const std::vector<Override>& overrides, const std::string& default_name) {
   // Stage 3: overrides onto the tree, so they are validated exactly like the file's values.
   for (const Override& override_ : overrides) apply_override(root, override_, problems);
   // Stage 4: read, validate and expand robots.generate.
@@ -1555,6 +1562,13 @@ Scenario load(const std::string& text, const std::string& display_name,
   scenario.source = display_name;
   scenario.warnings = problems.warnings();
   return scenario;
+}
+
+Scenario load(const std::string& text, const std::string& display_name,
+              const std::vector<Override>& overrides, const std::string& default_name) {
+  Problems problems(display_name);
+  YAML::Node root = parse_root(text, problems);
+  return read_root(root, problems, display_name, overrides, default_name);
 }
 
 }  // namespace
@@ -1608,6 +1622,44 @@ Scenario load_scenario_file(const std::string& path, const std::vector<Override>
   if (too_large)
     throw InputError("cannot read " + path + ": larger than 256 MiB, not a scenario file");
   return load(text, path, overrides, stem_name(path));
+}
+
+struct ParsedScenario::Tree {
+  std::mutex clone;  ///< yaml-cpp promises nothing about reading one tree from two threads
+  YAML::Node root;
+};
+
+ParsedScenario::ParsedScenario(std::string text, std::string display_name)
+    : text_(std::move(text)), display_name_(std::move(display_name)) {
+  Problems problems(display_name_);
+  try {
+    YAML::Node root = parse_root(text_, problems);
+    tree_ = std::make_shared<Tree>();
+    tree_->root = root;
+  } catch (const InputError&) {
+    // load() reports it, run after run, as load_scenario_text does.
+  }
+}
+
+Scenario ParsedScenario::load(const std::vector<Override>& overrides) const {
+  const std::string default_name = stem_name(display_name_);
+  if (tree_) {
+    YAML::Node root;
+    {
+      const std::lock_guard<std::mutex> lock(tree_->clone);
+      root = YAML::Clone(tree_->root);
+    }
+    // The copy has the file's values but none of their file:line:col (yaml-cpp's Clone drops
+    // the marks), which only messages use: a load with any problem or warning is done again
+    // from the text, so that what it throws or warns is load_scenario_text's, to the byte.
+    Problems problems(display_name_);
+    try {
+      Scenario scenario = read_root(root, problems, display_name_, overrides, default_name);
+      if (scenario.warnings.empty()) return scenario;
+    } catch (...) {  // InputError; anything else is thrown again below, by the same load
+    }
+  }
+  return swarmbox::load(text_, display_name_, overrides, default_name);
 }
 
 }  // namespace swarmbox

@@ -4,6 +4,7 @@
 // and all problems of a file are reported at once (InputError::messages()).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,22 @@ Scenario load_scenario_file(const std::string& path, const std::vector<Override>
 /// The same from text; `display_name` stands for the file name in messages.
 Scenario load_scenario_text(const std::string& text, const std::string& display_name,
                             const std::vector<Override>& overrides = {});
+
+/// A scenario's text parsed once, for loading it again and again with different overrides (the
+/// runs of a sweep). load(o) returns what load_scenario_text(text, display_name, o) returns or
+/// throws, byte for byte, in less time: it copies the parsed tree instead of parsing the text.
+/// load may be called from several threads at once.
+class ParsedScenario {
+ public:
+  ParsedScenario(std::string text, std::string display_name);
+  Scenario load(const std::vector<Override>& overrides = {}) const;
+
+ private:
+  struct Tree;
+  std::string text_;
+  std::string display_name_;
+  std::shared_ptr<Tree> tree_;  ///< null when the text does not parse to a map
+};
 
 /// The fully resolved scenario as YAML (every key, defaults applied, angles in radians), so that
 /// load_scenario_text(write_scenario_yaml(s)) reproduces s exactly.

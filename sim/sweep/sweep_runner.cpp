@@ -22,10 +22,12 @@ SweepRunner scenario_runner(const std::string& scenario_file,
   text << in.rdbuf();
   if (!in || std::filesystem::is_directory(scenario_file))
     load_scenario_file(scenario_file);  // throws the file's own InputError
-  auto shared_text = std::make_shared<const std::string>(text.str());
-  return [scenario_file, shared_text, save_runs_dir](const PlannedRun& run,
-                                                     const std::atomic<bool>& cancel) {
-    const Scenario scenario = load_scenario_text(*shared_text, scenario_file, run.overrides);
+  // Parsed once too: each run loads a copy of the tree with its overrides (ParsedScenario::load,
+  // the same scenario or messages as load_scenario_text, without parsing the text again).
+  auto parsed = std::make_shared<const ParsedScenario>(text.str(), scenario_file);
+  return [scenario_file, parsed, save_runs_dir](const PlannedRun& run,
+                                                const std::atomic<bool>& cancel) {
+    const Scenario scenario = parsed->load(run.overrides);
     RunOptions options;
     options.cancel = &cancel;
     // The row needs only the metrics, which a run computes over all robots either way; keep the

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <numbers>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -1408,6 +1410,84 @@ TEST(ObstacleGeometry, SignedDistances) {
   circle.center = {3, 4};
   circle.radius = 1;
   EXPECT_NEAR(signed_distance(circle, {0, 0}), 4.0, 1e-12);
+}
+
+// ParsedScenario (a sweep's runs): the same scenario, warnings and errors as load_scenario_text,
+// though it loads a copy of a tree parsed once, whose copies have no file:line:col.
+
+/// What a load gives, as text: the resolved scenario and its warnings, or every error message.
+std::string load_outcome(const std::function<Scenario()>& load) {
+  try {
+    const Scenario s = load();
+    std::string text = "source " + s.source + "\n" + write_scenario_yaml(s);
+    for (const std::string& warning : s.warnings) text += "warning " + warning + "\n";
+    return text;
+  } catch (const InputError& error) {
+    return "error\n" + joined(error.messages());
+  }
+}
+
+void expect_same_as_text_load(const std::string& text, const std::vector<Override>& overrides,
+                              const std::string& expected_start) {
+  SCOPED_TRACE(text);
+  const ParsedScenario parsed(text, "dir/test.yaml");
+  const std::string from_text =
+      load_outcome([&] { return load_scenario_text(text, "dir/test.yaml", overrides); });
+  EXPECT_EQ(from_text.substr(0, expected_start.size()), expected_start) << from_text;
+  // Twice: a load must not change the parsed tree for the next one.
+  for (int k = 0; k < 2; ++k)
+    EXPECT_EQ(load_outcome([&] { return parsed.load(overrides); }), from_text);
+}
+
+TEST(ParsedScenario, LoadsWhatTheTextLoads) {
+  expect_same_as_text_load(kFullFile, {}, "source dir/test.yaml\n");
+  expect_same_as_text_load(kFullFile, {{"duration", "12"}, {"seed", "12"}},
+                           "source dir/test.yaml\n");
+  // Overrides that create maps and append list items.
+  expect_same_as_text_load(kTwoRobots, {{"robots.poses.2", "[4, 0, 0]"}, {"graph.k_nearest", "1"}},
+                           "source dir/test.yaml\n");
+}
+
+TEST(ParsedScenario, ErrorsAndWarningsKeepTheirFileLineAndColumn) {
+  // In the file's text (the copied tree has no marks: these must come from the text).
+  expect_same_as_text_load(std::string(kTwoRobots) + "dt: 0.01\ndt: 0.02\n", {},
+                           "error\ndir/test.yaml:6:1: dt: duplicate key");
+  expect_same_as_text_load(std::string(kTwoRobots) + "duration: soon\n", {},
+                           "error\ndir/test.yaml:5:11: duration: expected");
+  expect_same_as_text_load("robots:\n  poses:\n    - [0, 0, 90]\n    - [2, 0, 0]\n", {},
+                           "source dir/test.yaml\n");
+  EXPECT_EQ(load_outcome([] {
+              return ParsedScenario("robots:\n  poses:\n    - [0, 0, 90]\n    - [2, 0, 0]\n",
+                                    "w.yaml")
+                  .load();
+            }).find("warning w.yaml:3:15: robots.poses.0.2: warning: an angle of 90 rad"),
+            std::string::npos)
+      << "a warning keeps its file:line:col";
+  // In an override, and in both.
+  expect_same_as_text_load(kTwoRobots, {{"dt", "-1"}}, "error\n--set dt=-1: dt: expected");
+  expect_same_as_text_load(std::string(kTwoRobots) + "duration: soon\n", {{"dt", "[1"}},
+                           "error\ndir/test.yaml:5:11: duration: expected");
+  // Text that is no scenario map, or no YAML.
+  expect_same_as_text_load("- 1\n- 2\n", {}, "error\ndir/test.yaml:1:1: expected a map");
+  expect_same_as_text_load("robots: [\n", {}, "error\ndir/test.yaml:");
+  expect_same_as_text_load("", {{"dt", "0.1"}}, "error\ndir/test.yaml:1:1: empty scenario file");
+}
+
+TEST(ParsedScenario, LoadsFromTwoThreadsAtOnce) {
+  const ParsedScenario parsed(kFullFile, "full.yaml");
+  const std::string expected = load_outcome([&] { return parsed.load({{"seed", "1"}}); });
+  std::vector<std::string> outcomes(2);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < 2; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 50; ++k) {
+        const std::string outcome = load_outcome([&] { return parsed.load({{"seed", "1"}}); });
+        if (outcome != expected) outcomes[t] = outcome;
+      }
+    });
+  for (auto& thread : threads) thread.join();
+  EXPECT_EQ(outcomes[0], "");
+  EXPECT_EQ(outcomes[1], "");
 }
 
 }  // namespace
