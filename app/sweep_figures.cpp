@@ -4,9 +4,11 @@
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "render/font.hpp"
 #include "render/png.hpp"
@@ -196,33 +198,36 @@ SweepPlotFiles SweepPlotter::write(const std::string& dir, const SweepPlan& plan
   }
   // What render_heatmap_png / render_line_plot_png do, with one font and one GL context for all
   // the plots (they have one size): making an off-screen context is most of a plot's cost.
-  // With `threads` > 1, each PNG is compressed and written on a helper thread while the next
-  // plot is rasterized (the GL context stays on this thread: one context at a time).
-  std::thread encoder;
-  std::exception_ptr encode_error;
-  const auto join_encoder = [&] {
-    if (encoder.joinable()) encoder.join();
-    if (encode_error) std::rethrow_exception(std::exchange(encode_error, nullptr));
+  // With `threads` > 1, each PNG is compressed and written on a thread of its own, started as
+  // soon as its plot is rasterized, while the next plot is rasterized and the earlier ones are
+  // still being compressed (stb's compression is most of a plot's time; the GL context stays on
+  // this thread: one context at a time). The first error of a plot, in plot order, is thrown.
+  struct Encoder {
+    std::thread thread;
+    std::exception_ptr error;
+  };
+  std::vector<std::unique_ptr<Encoder>> encoders;
+  const auto join_encoders = [&encoders] {
+    for (auto& encoder : encoders)
+      if (encoder->thread.joinable()) encoder->thread.join();
   };
   struct JoinAtExit {
-    std::thread& thread;
-    ~JoinAtExit() {
-      if (thread.joinable()) thread.join();
-    }
-  } join_at_exit{encoder};
+    const decltype(join_encoders)& join;
+    ~JoinAtExit() { join(); }
+  } join_at_exit{join_encoders};
   for (const auto& metric : metrics) {
     const auto index = metric_index(metric);
     if (!index) continue;  // the command line checks --plot
     const std::string path = (std::filesystem::path(dir) / ("plot_" + metric + ".png")).string();
     const render::DrawList list = draw_list(plan, summary, *index, sweep_plot_title(plan, metric));
     render::Image image = rasterize_(list, *font_, options_.supersample);
-    join_encoder();
     if (threads > 1) {
-      encoder = std::thread([&encode_error, path, image = std::move(image)] {
+      auto& encoder = *encoders.emplace_back(std::make_unique<Encoder>());
+      encoder.thread = std::thread([&encoder, path, image = std::move(image)] {
         try {
           render::write_png(image, path);
         } catch (...) {
-          encode_error = std::current_exception();
+          encoder.error = std::current_exception();
         }
       });
     } else {
@@ -230,7 +235,9 @@ SweepPlotFiles SweepPlotter::write(const std::string& dir, const SweepPlan& plan
     }
     files.written.push_back(path);
   }
-  join_encoder();
+  join_encoders();
+  for (const auto& encoder : encoders)
+    if (encoder->error) std::rethrow_exception(encoder->error);
   return files;
 }
 

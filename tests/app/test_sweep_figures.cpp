@@ -117,6 +117,22 @@ TEST(SweepFigures, APreparedPlotterWritesTheSamePlotsAsAFreshOne) {
   }
 }
 
+TEST(SweepFigures, APlotThatCannotBeWrittenIsAnErrorAtAnyThreadCount) {
+  // The PNGs are compressed and written on threads of their own at threads > 1: their errors
+  // must still reach the caller.
+  const auto missing = std::filesystem::temp_directory_path() /
+                       ("swarmbox-sweep-plotter-missing-" + std::to_string(::getpid())) / "no";
+  const std::vector<std::string> metrics{"formation_error", "convergence_time"};
+  const SweepPlan plan = plan_of({"controller.c=4,8"}, 2);
+  const SweepSummary summary = summarize_sweep(plan, rows_of(plan));
+  for (const int threads : {1, 2, 3}) {
+    SweepPlotter plotter;
+    EXPECT_THROW(plotter.write(missing.string(), plan, summary, metrics, threads), std::exception)
+        << threads << " threads";
+  }
+  EXPECT_FALSE(std::filesystem::exists(missing));
+}
+
 TEST(SweepFigures, TitleNamesTheScenarioTheSharedSetsAndTheSeeds) {
   EXPECT_EQ(sweep_plot_title(plan_of({"controller.c=4,8"}, 2), "formation_error"),
             "paper/fig3 (physics=kinematic) \xE2\x80\x94 formation_error, mean over 2 seeds");
