@@ -52,6 +52,7 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
                u_min, u_max);
   if (!std::isfinite(nearest_h)) {
     state.side = 0;
+    state.pivot = 0;
     if (active) *active = false;
     return reference;
   }
@@ -69,7 +70,29 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   const double beta = std::remainder(turn_a - motion, 2.0 * std::numbers::pi);
   const double approach = std::max(0.0, std::abs(reference.u) * std::cos(beta));
   const double w = std::clamp(1.0 - nearest_h / params.influence, 0.0, 1.0);
-  if (w > 0.0 && (approach > 0.0 || blocked > 0.0)) {
+  // Pivot (the law turning on the spot): while the law's speed is small, turning closes on
+  // nothing, and a law that turns towards the side of a hit beside its way (to a gap past it)
+  // is let turn. Without this the turn rule below turns it away once its u is positive and the
+  // law turns it back: a chatter at u ~ 0 every period (ring12-course seed 1011). The pivot is
+  // kept while the law turns that way at least pivot_turn, until the hit has passed to the other
+  // side of the heading, the law's speed is blocked, nothing is within `influence`, or
+  // pivot_max s; the speed stays bounded by the barriers throughout.
+  if (state.pivot != 0) {
+    state.pivot_time += dt;
+    if (w <= 0.0 || reference.omega * state.pivot < params.pivot_turn ||
+        beta * state.pivot < -0.15 || blocked > 0.0 || state.pivot_time >= params.pivot_max)
+      state.pivot = 0;
+  }
+  if (params.pivot_max > 0.0 && state.pivot == 0 && w > 0.0 && approach > 0.0 && blocked <= 0.0 &&
+      std::abs(reference.u) < params.follow_stall &&
+      std::abs(reference.omega) > params.pivot_turn && std::abs(beta) > 0.15 &&
+      beta * reference.omega > 0.0) {
+    state.pivot = reference.omega > 0.0 ? 1 : -1;
+    state.pivot_time = 0.0;
+  }
+  if (state.pivot != 0) {
+    // the law's turn stands; its speed was clamped above
+  } else if (w > 0.0 && (approach > 0.0 || blocked > 0.0)) {
     // Away from the hit when it is off to one side; square on, the side kept from before, else
     // the way the law turns, else right.
     if (std::abs(beta) > 0.15)

@@ -21,7 +21,9 @@
 // Khansari-Zadeh and Billard, "A dynamical system approach to realtime obstacle avoidance",
 // Autonomous Robots 2012, applied to the heading). The side is away from the hit when it is off
 // to one side, else the way the law turns, else right, and is kept while anything is within
-// `influence` (AvoidanceState): two robots meeting head-on both turn right and pass.
+// `influence` (AvoidanceState): two robots meeting head-on both turn right and pass. A law that
+// turns on the spot (slower than follow_stall) towards the side of a hit beside its way is let
+// turn (a pivot: turning closes on nothing), so the two do not chatter against each other.
 //
 // Allocation-free and a function of the robot's own-frame scan only, so it is the same in every
 // world frame and works for local-frame laws.
@@ -46,15 +48,22 @@ struct SafetyFilterParameters {
   double follow_speed = 0.25;  ///< m/s, the least speed asked while following
   double follow_margin = 0.3;  ///< m of barrier margin kept while following
   double follow_max = 20.0;    ///< s at most in one following
+  /// rad/s: a law slower than follow_stall turning at least this fast towards the side of the
+  /// hit beside its way turns unhindered (a pivot on the spot; turning closes on nothing)
+  double pivot_turn = 0.5;
+  double pivot_max = 5.0;  ///< s at most in one pivot; 0 = never pivot
 };
 
-/// Per-robot memory of the filter: the side it turns to (+1 left, -1 right, 0 none yet).
+/// Per-robot memory of the filter: the side it turns to (+1 left, -1 right, 0 none yet), the
+/// boundary following and the pivot.
 struct AvoidanceState {
   int side = 0;
   bool following = false;    ///< following a surface (SafetyFilterParameters::follow_after)
   double held = 0.0;         ///< s held by the barriers so far
   double follow_time = 0.0;  ///< s in this following
   int follow_side = 0;       ///< the side it follows on
+  int pivot = 0;             ///< turning on the spot the law's way (+1 left, -1 right, 0 not)
+  double pivot_time = 0.0;   ///< s in this pivot
 };
 
 /// The filtered command, to be held for `dt`, s. `ranges` / `ray_angles` are the robot's scan in

@@ -230,6 +230,42 @@ TEST(SafetyFilter, RobotHeldInAConcavePocketFollowsItsWallOutAndGoesRound) {
   }
 }
 
+/// A robot of the bounded law (11) whose velocity target points to its left, (0, 0.3) m/s in
+/// the world, with a circle front-left of it at bearing 0.35 rad (ring12-course seed 1011, robot
+/// 11): u = v.t, omega = 2 atan2(v.n, v.t), through the filter for 20 s. Returns the final pose.
+Pose pivot_towards_gap(const SafetyFilterParameters& q, double& closest) {
+  const double margin = 0.32, r = 0.5;
+  const double d = q.radius + q.clearance + margin + r;
+  const Circle c{d * std::cos(0.35), d * std::sin(0.35), r};
+  Pose p{0.0, 0.0, 0.0};
+  AvoidanceState state;
+  for (int k = 0; k < 2000; ++k) {
+    const double vt = 0.3 * std::sin(p.theta), vn = 0.3 * std::cos(p.theta);
+    const UnicycleCommand reference{vt, 2.0 * std::atan2(vn, vt)};
+    const auto ranges = scan(p, {c}, inf);
+    step(p, safety_filter(reference, ranges, beam_angles(), q, 0.01, state), 0.01);
+    closest = std::min(closest, std::hypot(p.x - c.x, p.y - c.y) - c.r);
+  }
+  return p;
+}
+
+TEST(SafetyFilter, LawTurningOnTheSpotTowardsAHitBesideItsWayPivotsAndGoes) {
+  // The law turns the robot left on the spot, towards the side of the hit (its way lies past
+  // it). Without the pivot the turn rule turns it right whenever its u is positive and the law
+  // turns it back: it chatters on the spot for good. With it, it turns and drives off along
+  // its way, clear of the circle.
+  SafetyFilterParameters no_pivot = params();
+  no_pivot.pivot_max = 0.0;
+  double closest = inf;
+  const Pose held = pivot_towards_gap(no_pivot, closest);
+  EXPECT_LT(std::hypot(held.x, held.y), 0.5) << "the old filter let the robot go";
+  const SafetyFilterParameters q = params();
+  closest = inf;
+  const Pose gone = pivot_towards_gap(q, closest);
+  EXPECT_GT(gone.y, 4.0) << "held at the circle";
+  EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+}
+
 TEST(SafetyFilter, TwoRobotsHeadOnKeepApartAndPass) {
   // Each one's law drives it at the other's start; each scans the other as a circle.
   Pose a{-4.0, 0.0, 0.0}, b{4.0, 0.0, pi};

@@ -76,9 +76,12 @@ const std::vector<Pose> kFolded = {
 constexpr double kFoldedThetaD = 5.961740310213493;
 
 TEST(TravelFromDisturbedStart, WithAScanTheBoundedFormUnfoldsAFoldedRing) {
-  // box2d, `avoidance: {}` (strategy cbf: the scan sees robots). Without the separation the
-  // robot barrier holds the two non-neighbours side by side and the group travels on folded,
-  // at u_d on heading; with it (the default) the ring opens into the square.
+  // box2d, `avoidance: {}` (strategy cbf: the scan sees robots). With the separation (the
+  // default) the ring opens into the square. Without it the robot barrier held the two
+  // non-neighbours side by side and the group travelled on folded, at u_d on heading (formation
+  // error > 0.5 m), until the filter let a law turning on the spot turn (its pivot,
+  // controllers/avoidance.hpp): the folded robots now turn out of it and the ring opens without
+  // the separation too.
   for (double gain : {0.0, 1.0}) {
     Scenario s = disturbed("bounded", kFolded, kFoldedThetaD, Physics::box2d);
     s.avoidance.enabled = true;
@@ -86,13 +89,9 @@ TEST(TravelFromDisturbedStart, WithAScanTheBoundedFormUnfoldsAFoldedRing) {
     const Metrics m = run_scenario(s).metrics;
     EXPECT_EQ(m.robot_contacts, 0) << gain;
     ASSERT_TRUE(m.heading_error);
-    if (gain == 0.0) {
-      EXPECT_FALSE(m.converged);
-      EXPECT_GT(m.formation_error, 0.5);  // one ring edge long, two robots side by side
-      EXPECT_LT(*m.heading_error, 0.05);  // on heading: only the shape is wrong
-    } else {
-      EXPECT_TRUE(m.converged);
-      EXPECT_LE(m.formation_error, m.tolerance);
+    EXPECT_TRUE(m.converged) << gain;
+    EXPECT_LE(m.formation_error, m.tolerance) << gain;
+    if (gain != 0.0) {
       EXPECT_GT(*m.min_separation, 1.0);
     }
   }
