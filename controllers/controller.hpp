@@ -93,6 +93,15 @@ struct Observation {
   /// of both backends; empty = not given (a law then cannot tell robots from obstacles). Valid
   /// only during the call.
   std::span<const std::uint8_t> robot_hits;
+  /// Per beam of `ranges`, the id of the robot the beam first meets, -1 where it meets an
+  /// obstacle or nothing: a range-and-bearing board that also reads the sender's id (the
+  /// e-puck's or foot-bot's in ARGoS). Given with `robot_hits`; empty = not given. Valid only
+  /// during the call.
+  std::span<const std::int32_t> robot_ids;
+  /// The robots whose graph row holds this robot (they hear it; it may not hear them), for a
+  /// graph fixed for the run (ring, complete, edges); empty for a graph that changes with the
+  /// positions (k_nearest, disk) and with `sensing: nearest`. Valid only during the call.
+  std::span<const int> heard_by;
 };
 
 /// A law's evaluator, made once per run from the law's parameter values.

@@ -197,15 +197,42 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
   const Eigen::Vector2d t_i = heading_of(robot);
   const double cos_t = t_i.x(), sin_t = t_i.y();
   // Robots only: the beams marked as meeting a robot (a scan without marks: every beam).
-  const bool robots_only =
-      params.separate_from == SeparateFrom::robots && robot.robot_hits.size() >= beams;
+  // By id only when the robot knows who hears it (a fixed graph): in a changing graph
+  // (k_nearest, disk) the robots that hear it are not known, and pushing from them out to the
+  // long reach would push from its own followers.
+  const bool by_id = params.separate_from == SeparateFrom::non_adjacent &&
+                     robot.robot_ids.size() >= beams && !robot.heard_by.empty();
+  const bool robots_only = (params.separate_from == SeparateFrom::robots ||
+                            params.separate_from == SeparateFrom::non_adjacent) &&
+                           robot.robot_hits.size() >= beams;
+  if (by_id) {
+    // The long reach, unless an obstacle is within kSeparationObstacleGate spacings: inside a
+    // field the group squeezes between obstacles, and a push sideways there would press it
+    // into them; the pinch it leaves is opened once the field is behind it.
+    const double s_min = reach / (1.0 - kNeighbourMargin);
+    bool near_obstacle = false;
+    for (std::size_t k = 0; k < beams && !near_obstacle; ++k)
+      near_obstacle = robot.robot_ids[k] < 0 && robot.ranges[k] < kSeparationObstacleGate * s_min;
+    if (!near_obstacle) reach = params.separation_reach * s_min;
+  }
+  const auto adjacent = [&](std::int32_t id) {
+    for (const NeighbourView& neighbour : robot.neighbours)
+      if (neighbour.id == id) return true;
+    return std::find(robot.heard_by.begin(), robot.heard_by.end(), id) != robot.heard_by.end();
+  };
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();  // in the robot's own frame
   int hits = 0;
   for (std::size_t k = 0; k < beams; ++k) {
     const double r = robot.ranges[k];
-    if (!(r < reach)) continue;                             // +inf: nothing; NaN: no reading
-    if (robots_only && robot.robot_hits[k] == 0) continue;  // an obstacle
+    if (!(r < reach)) continue;  // +inf: nothing; NaN: no reading
     const Eigen::Vector2d e(std::cos(robot.ray_angles[k]), std::sin(robot.ray_angles[k]));
+    if (by_id) {  // a robot not adjacent in the graph, told by its id
+      if (robot.robot_ids[k] < 0 || adjacent(robot.robot_ids[k])) continue;
+      sum += (1.0 - r / reach) * e;
+      ++hits;
+      continue;
+    }
+    if (robots_only && robot.robot_hits[k] == 0) continue;  // an obstacle
     const Eigen::Vector2d hit = r * e;
     bool neighbour_body = false;
     for (const NeighbourView& neighbour : robot.neighbours) {

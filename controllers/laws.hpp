@@ -61,6 +61,13 @@ enum class SeparateFrom {
   robots,
   /// Every beam hit, robot or obstacle (the scan cannot tell them apart).
   all,
+  /// Only beams the sensor marks with a robot's id (Observation::robot_ids) that is not
+  /// adjacent in the graph either way: neither a heard neighbour nor a robot that hears this one
+  /// (Observation::heard_by). Reaches separation_reach times the spacing, farther than the
+  /// spacing itself: the follower the robot does not hear sits at the spacing and is skipped by
+  /// its id. A scan without ids, or a robot that does not know who hears it (heard_by empty:
+  /// a changing graph such as k_nearest): as `robots`.
+  non_adjacent,
 };
 
 /// The parameters of the paper's laws; each law's row lists those it reads (paper_laws.cpp).
@@ -86,7 +93,10 @@ struct LawParameters {
   /// (docs/reproduction.md #14).
   double separation_gain = 1.5;
   /// AngleForm::bounded: what the separation pushes away from.
-  SeparateFrom separate_from = SeparateFrom::robots;
+  SeparateFrom separate_from = SeparateFrom::non_adjacent;
+  /// SeparateFrom::non_adjacent: how far the separation reaches, to the surface the scan
+  /// measures, as a multiple of the robot's smallest edge spacing s_min.
+  double separation_reach = 1.6;
 };
 
 /// AngleForm::bounded: the formation correction's largest length, in units of |u_d|.
@@ -180,6 +190,11 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
 /// centre is that neighbour's body, and one farther than (1 - it) spacing is not close (robots
 /// are much smaller than their spacing).
 inline constexpr double kNeighbourMargin = 0.25;
+
+/// separation_of with SeparateFrom::non_adjacent: the long reach (separation_reach) holds only
+/// while no obstacle is within this fraction of the spacing; nearer one, the reach is
+/// (1 - kNeighbourMargin) spacing, as for SeparateFrom::robots.
+inline constexpr double kSeparationObstacleGate = 0.5;
 
 /// Eq. (13), invariant local law, with phi_i made concrete (docs/reproduction.md #5): for each
 /// sensed neighbour e = unit vector from i to j in i's frame, u_i += k_d (e . t_i), omega_i += e .

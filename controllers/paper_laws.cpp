@@ -100,12 +100,28 @@ ParameterSpec separate_from_parameter() {
   ParameterSpec p;
   p.name = "separate_from";
   p.kind = Kind::choice;
-  p.choices = {"robots", "all"};  // the order of enum SeparateFrom
+  p.choices = {"robots", "all", "non_adjacent"};  // the order of enum SeparateFrom
   p.default_value = static_cast<double>(LawParameters{}.separate_from);
   p.description =
       "form bounded: what the separation pushes away from: robots = only the beams the sensor "
       "marks as meeting a robot (its proximity sense of robots), all = every scan hit, robot or "
-      "obstacle (docs/reproduction.md #14)";
+      "obstacle, non_adjacent = only robots the sensor names by id that are neither heard "
+      "neighbours nor robots that hear this one, out to separation_reach spacings "
+      "(docs/reproduction.md #14)";
+  return p;
+}
+
+ParameterSpec separation_reach_parameter() {
+  ParameterSpec p;
+  p.name = "separation_reach";
+  p.default_value = LawParameters{}.separation_reach;
+  p.min = 0.0;
+  p.min_open = true;
+  p.max = 4.0;
+  p.description =
+      "form bounded, separate_from non_adjacent: how far the separation reaches, to the "
+      "surface the scan measures, in units of the smallest edge spacing "
+      "(docs/reproduction.md #14)";
   return p;
 }
 
@@ -164,8 +180,13 @@ LawParameters paper_parameters(const ParameterValues& values) {
   if (values.has("correction_bound")) p.correction_bound = values.number("correction_bound");
   if (values.has("correction_gain")) p.correction_gain = values.number("correction_gain");
   if (values.has("separation_gain")) p.separation_gain = values.number("separation_gain");
-  if (values.has("separate_from") && values.choice_name("separate_from") == "all")
-    p.separate_from = SeparateFrom::all;
+  if (values.has("separate_from")) {
+    const std::string& from = values.choice_name("separate_from");
+    if (from == "robots") p.separate_from = SeparateFrom::robots;
+    if (from == "all") p.separate_from = SeparateFrom::all;
+    if (from == "non_adjacent") p.separate_from = SeparateFrom::non_adjacent;
+  }
+  if (values.has("separation_reach")) p.separation_reach = values.number("separation_reach");
   if (values.has("bearing") && values.choice_name("bearing") == "arctan")
     p.bearing = Bearing::arctan;
   if (values.has("theta_d_sign") && values.choice_name("theta_d_sign") == "printed")
@@ -279,7 +300,8 @@ void register_paper_laws() {
                        correction_bound_parameter(),
                        correction_gain_parameter(),
                        separation_gain_parameter(),
-                       separate_from_parameter()};
+                       separate_from_parameter(),
+                       separation_reach_parameter()};
   travel.make = make<BearingLaw<formation_travel_eq11>>;
   register_law(std::move(travel));
 

@@ -170,6 +170,7 @@ class PySimulation {
     std::vector<std::int64_t> offsets{0};
     std::vector<double> ranges;
     std::vector<std::uint8_t> robot_hits;  // per beam: its first hit is a robot
+    std::vector<std::int32_t> robot_ids;   // per beam: that robot's id, or -1
     py::array_t<double> position({static_cast<py::ssize_t>(n), py::ssize_t{2}});
     py::array_t<double> theta(n);
     auto P = position.mutable_unchecked<2>();
@@ -188,6 +189,10 @@ class PySimulation {
           robot_hits.insert(robot_hits.end(), o.robot_hits.begin(), o.robot_hits.end());
         else
           robot_hits.insert(robot_hits.end(), beams, 0);
+        if (o.robot_ids.size() == beams)
+          robot_ids.insert(robot_ids.end(), o.robot_ids.begin(), o.robot_ids.end());
+        else
+          robot_ids.insert(robot_ids.end(), beams, -1);
       }
     }
     const auto m = static_cast<py::ssize_t>(flat.size());
@@ -213,6 +218,9 @@ class PySimulation {
         {static_cast<py::ssize_t>(ranges.empty() ? 0 : n), static_cast<py::ssize_t>(beams)});
     std::transform(robot_hits.begin(), robot_hits.end(), robots_seen.mutable_data(),
                    [](std::uint8_t hit) { return hit != 0; });
+    py::array_t<std::int64_t> ids_seen(
+        {static_cast<py::ssize_t>(ranges.empty() ? 0 : n), static_cast<py::ssize_t>(beams)});
+    std::copy(robot_ids.begin(), robot_ids.end(), ids_seen.mutable_data());
     const auto angles = simulation_->ray_angles();
     py::dict neighbours;
     neighbours["offsets"] =
@@ -230,6 +238,7 @@ class PySimulation {
     out["neighbours"] = neighbours;
     out["ranges"] = scan;
     out["robot_hits"] = robots_seen;
+    out["robot_ids"] = ids_seen;
     out["ray_angles"] = py::array_t<double>(static_cast<py::ssize_t>(angles.size()), angles.data());
     return out;
   }

@@ -64,6 +64,21 @@ ControlStage::ControlStage(const Scenario& scenario, const CommunicationGraph& g
   if (scenario.avoidance.enabled)  // the sensor exists (simulation.cpp)
     for (int k = 0; k < std::max(0, scenario.sensor.rays); ++k)
       ray_angles_.push_back(ray_angle(scenario.sensor, k));
+  if (scenario.avoidance.enabled && !nearest_sensing_ && !graph.time_varying()) {
+    // Observation::heard_by: the graph's rows transposed, once (the graph is fixed).
+    const int n = graph.robot_count();
+    hearer_offsets_.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (int i = 0; i < n; ++i)
+      for (int j : graph.neighbours(i)) ++hearer_offsets_[static_cast<std::size_t>(j) + 1];
+    for (int j = 0; j < n; ++j)
+      hearer_offsets_[static_cast<std::size_t>(j) + 1] +=
+          hearer_offsets_[static_cast<std::size_t>(j)];
+    hearers_.resize(static_cast<std::size_t>(hearer_offsets_.back()));
+    std::vector<int> fill(hearer_offsets_.begin(), hearer_offsets_.end() - 1);
+    for (int i = 0; i < n; ++i)
+      for (int j : graph.neighbours(i))
+        hearers_[static_cast<std::size_t>(fill[static_cast<std::size_t>(j)]++)] = i;
+  }
   if (cbf_) {
     filters_.resize(static_cast<std::size_t>(scenario.robot_count()));
     escapes_.resize(filters_.size());
@@ -240,7 +255,10 @@ class Observer {
     std::span<const double> ranges;            // robots x beams, or empty (no sensor)
     std::span<const double> ray_angles;        // beams
     std::span<const std::uint8_t> robot_hits;  // robots x beams, or empty
-    const double* cos_theta;                   // kInertial: of each state's heading; nullptr = none
+    std::span<const std::int32_t> robot_ids;   // robots x beams, or empty
+    std::span<const int> hearer_offsets;       // robots + 1, or empty (Observation::heard_by)
+    std::span<const int> hearers;
+    const double* cos_theta;  // kInertial: of each state's heading; nullptr = none
     const double* sin_theta;
   };
   explicit Observer(const Inputs& in) : in_(in) {}
@@ -378,6 +396,14 @@ class Observer {
     if (in_.robot_hits.size() == in_.ranges.size())
       o.robot_hits = in_.robot_hits.subspan(static_cast<std::size_t>(i) * in_.ray_angles.size(),
                                             in_.ray_angles.size());
+    if (!in_.hearer_offsets.empty()) {
+      const auto from = static_cast<std::size_t>(in_.hearer_offsets[static_cast<std::size_t>(i)]);
+      const auto to = static_cast<std::size_t>(in_.hearer_offsets[static_cast<std::size_t>(i) + 1]);
+      o.heard_by = in_.hearers.subspan(from, to - from);
+    }
+    if (in_.robot_ids.size() == in_.ranges.size())
+      o.robot_ids = in_.robot_ids.subspan(static_cast<std::size_t>(i) * in_.ray_angles.size(),
+                                          in_.ray_angles.size());
   }
 
   Inputs in_;
@@ -398,7 +424,8 @@ void ControlStage::for_each_robot(std::span<const RobotState> states, Visit&& vi
     const Builder observe(typename Builder::Inputs{
         states, &graph_, nearest_.data(), &c_, &spacing_, branch_.data(), views, time_,
         scenario_.dt, info_.active() ? &info_ : nullptr, ranges_, ray_angles_, robot_hits_,
-        given ? headings.cos_theta.data() : nullptr, given ? headings.sin_theta.data() : nullptr});
+        robot_ids_, hearer_offsets_, hearers_, given ? headings.cos_theta.data() : nullptr,
+        given ? headings.sin_theta.data() : nullptr});
     for (int i = static_cast<int>(first); i < static_cast<int>(last); ++i)
       if (!visit(i, observe)) return;
   };
@@ -582,7 +609,8 @@ Observation ControlStage::observe(std::span<const RobotState> states,
     using Builder = Observer<kInertial, kNearest, false>;
     const Builder observe(typename Builder::Inputs{
         states, &graph_, nearest.data(), &c_, &spacing_, nullptr, neighbours.data(), time,
-        scenario_.dt, nullptr, ranges, ray_angles_, robot_hits_, nullptr, nullptr});
+        scenario_.dt, nullptr, ranges, ray_angles_, robot_hits_, robot_ids_, hearer_offsets_,
+        hearers_, nullptr, nullptr});
     return observe(i);
   };
   const bool inertial = law_.frame == ObservationFrame::inertial;

@@ -58,6 +58,8 @@ class ControlStage final : public ClosedLoop {
   /// The latest scan's robot marks (Observation::robot_hits; robots x beams like `ranges`),
   /// given once: the buffer must stay valid and is read at every run and observe.
   void use_robot_hits(std::span<const std::uint8_t> robot_hits) { robot_hits_ = robot_hits; }
+  /// The latest scan's robot ids (Observation::robot_ids; robots x beams like `ranges`).
+  void use_robot_ids(std::span<const std::int32_t> robot_ids) { robot_ids_ = robot_ids; }
 
   /// What the backend is told to hold: `commands` itself, or with noise.wheel_std the commands
   /// as each robot's noisy wheels carry them out this period (in the stage's own buffer).
@@ -170,6 +172,10 @@ class ControlStage final : public ClosedLoop {
       std::vector<std::pair<std::int64_t, std::int64_t>>(1);
   std::vector<double> ray_angles_;            // of the sensor's beams; empty without a sensor
   std::span<const std::uint8_t> robot_hits_;  // robots x beams, or empty (use_robot_hits)
+  std::span<const std::int32_t> robot_ids_;   // robots x beams, or empty (use_robot_ids)
+  // Observation::heard_by: the fixed graph's rows transposed (robot j's hearers are
+  // hearers_[hearer_offsets_[j] ...]); empty without a sensor or with a changing graph.
+  std::vector<int> hearer_offsets_, hearers_;
 
   // `noise` and `comm`: held messages, delay line and draws (inactive when all are zero).
   NeighbourInformation info_;

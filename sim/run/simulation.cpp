@@ -114,6 +114,8 @@ class Simulation::Loop {
                      std::numeric_limits<double>::infinity());
       robot_hits_.assign(ranges_.size(), 0);
       control_.use_robot_hits(robot_hits_);
+      robot_ids_.assign(ranges_.size(), -1);
+      control_.use_robot_ids(robot_ids_);
     }
     const std::int64_t samples = scenario.step_count() / scenario.record_stride() + 1;
     recorded_ = scenario.record.robots;
@@ -300,7 +302,7 @@ class Simulation::Loop {
     track_separation();  // of the state every robot senses
     // A sensor slower than the control rate (sensor.period) keeps its last scan in between.
     if (sensor_ && step_ % sensor_stride_ == 0)
-      sensor_->scan(backend_->states(), step_, readings_, ranges_, robot_hits_);
+      sensor_->scan(backend_->states(), step_, readings_, ranges_, robot_hits_, robot_ids_);
   }
 
   /// Stage 5: the new state read (and checked), recorded every stride and at the end.
@@ -549,6 +551,7 @@ class Simulation::Loop {
   std::vector<ObstacleReading> readings_;
   std::vector<double> ranges_;  // the latest scan's beam ranges, robots x beams (no sensor: empty)
   std::vector<std::uint8_t> robot_hits_;  // and per beam whether it hit a robot (the same layout)
+  std::vector<std::int32_t> robot_ids_;   // and the id of the robot it hit, or -1
   bool sensed_ = false;                   // the coming step's sense stage ran already (observe())
   std::vector<UnicycleCommand> commands_;
   SpatialGrid grid_;

@@ -60,6 +60,8 @@ struct RaySensor::Impl {
     std::vector<const ConvexPiece*> shapes;  // obstacle pieces within range
     std::vector<Vector2d> others;            // other robots' centres within range
     std::vector<double> other_radii;         // and their radii
+    std::vector<std::int32_t> other_ids;     // and their ids
+    std::vector<std::int32_t> hit_id;        // per beam: the robot its nearest entry is, or -1
     std::vector<Vector2d> world_directions;  // beams of the current robot
     std::vector<double> nearest;             // per beam: nearest entry so far, m
     std::vector<std::uint8_t> hit;           // per beam: something was hit
@@ -102,11 +104,14 @@ struct RaySensor::Impl {
   /// Scans robots [first, last) with the scratch space `space`.
   void scan_range(std::span<const RobotState> robots, std::int64_t step, std::size_t first,
                   std::size_t last, std::span<ObstacleReading> out, std::span<double> ranges,
-                  std::span<std::uint8_t> robot_hits, Scratch& space) const {
+                  std::span<std::uint8_t> robot_hits, std::span<std::int32_t> robot_ids,
+                  Scratch& space) const {
     std::vector<int>& candidates = space.candidates;
     std::vector<const ConvexPiece*>& shapes = space.shapes;
     std::vector<Vector2d>& others = space.others;
     std::vector<double>& other_radii = space.other_radii;
+    std::vector<std::int32_t>& other_ids = space.other_ids;
+    std::vector<std::int32_t>& hit_id = space.hit_id;
     std::vector<Vector2d>& world_directions = space.world_directions;
     std::vector<double>& nearest = space.nearest;
     std::vector<std::uint8_t>& hit = space.hit;  // 0 nothing, kObstacle, kRobot
@@ -117,6 +122,7 @@ struct RaySensor::Impl {
       shapes.clear();
       others.clear();
       other_radii.clear();
+      other_ids.clear();
       candidates.clear();
       grid.query({p - Vector2d(range, range), p + Vector2d(range, range)}, candidates);
       for (int c : candidates) {
@@ -136,6 +142,7 @@ struct RaySensor::Impl {
           if ((q - p).norm() - r <= range) {
             others.push_back(q);
             other_radii.push_back(r);
+            other_ids.push_back(static_cast<std::int32_t>(j));
           }
         });
       }
@@ -146,12 +153,16 @@ struct RaySensor::Impl {
       std::uint8_t* beam_robots =
           robot_hits.empty() ? nullptr : robot_hits.data() + i * directions.size();
       if (beam_robots) std::fill_n(beam_robots, directions.size(), std::uint8_t{0});
+      std::int32_t* beam_ids =
+          robot_ids.empty() ? nullptr : robot_ids.data() + i * directions.size();
+      if (beam_ids) std::fill_n(beam_ids, directions.size(), std::int32_t{-1});
       if (!shapes.empty() || !others.empty()) {
         const double c = std::cos(robot.theta), s = std::sin(robot.theta);
         const std::size_t rays = directions.size();
         world_directions.resize(rays);
         nearest.assign(rays, range);
         hit.assign(rays, 0);
+        if (beam_ids) hit_id.assign(rays, -1);
         for (std::size_t k = 0; k < rays; ++k) {
           const Vector2d& local = directions[k];
           world_directions[k] = {c * local.x() - s * local.y(), s * local.x() + c * local.y()};
@@ -159,23 +170,25 @@ struct RaySensor::Impl {
         // Each shape is tried only by the beams inside the angular sector of its bounding
         // circle; the nearest entry of each beam is then the same as trying every shape.
         // (kind: what the beam's nearest entry so far is, an obstacle or a robot.)
-        auto cast = [&](const Vector2d& center, double bound, std::uint8_t kind, auto&& entry) {
+        auto cast = [&](const Vector2d& center, double bound, std::uint8_t kind, std::int32_t id,
+                        auto&& entry) {
           for_each_beam_near(world_directions, p, center, bound, [&](std::size_t k) {
             if (const auto t = entry(world_directions[k], nearest[k])) {
               nearest[k] = *t;
               hit[k] = kind;
+              if (beam_ids) hit_id[k] = id;
             }
           });
         };
         for (const ConvexPiece* shape : shapes)
-          cast(shape->center, shape->radius, kObstacle,
+          cast(shape->center, shape->radius, kObstacle, -1,
                [&](const Vector2d& direction, double limit) {
                  return ray_entry_distance(*shape, p, direction, limit);
                });
         for (std::size_t o = 0; o < others.size(); ++o) {
           const Vector2d& other = others[o];
           const double r = other_radii[o];
-          cast(other, r, kRobot, [&](const Vector2d& direction, double limit) {
+          cast(other, r, kRobot, other_ids[o], [&](const Vector2d& direction, double limit) {
             return ray_circle_entry(other, r, p, direction, limit);
           });
         }
@@ -190,6 +203,7 @@ struct RaySensor::Impl {
           }
           if (beam_ranges) beam_ranges[k] = measured;
           if (beam_robots) beam_robots[k] = hit[k] == kRobot ? 1 : 0;
+          if (beam_ids) beam_ids[k] = hit_id[k];
           if (!reading.detected || measured < reading.distance) {
             reading.detected = true;
             reading.distance = measured;
@@ -242,23 +256,25 @@ void RaySensor::use_pool(WorkerPool* pool) {
 
 void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,
                      std::span<ObstacleReading> out, std::span<double> ranges,
-                     std::span<std::uint8_t> robot_hits) {
+                     std::span<std::uint8_t> robot_hits, std::span<std::int32_t> robot_ids) {
   assert(robots.size() == out.size());
   assert(ranges.empty() || ranges.size() == robots.size() * impl_->directions.size());
   assert(robot_hits.empty() || robot_hits.size() == robots.size() * impl_->directions.size());
+  assert(robot_ids.empty() || robot_ids.size() == robots.size() * impl_->directions.size());
   Impl& impl = *impl_;
   if (impl.spec.detect_robots) impl.index_robots(robots);
   const std::size_t n = robots.size();
   if (!impl.pool) {
-    impl.scan_range(robots, step, 0, n, out, ranges, robot_hits, impl.scratch[0]);
+    impl.scan_range(robots, step, 0, n, out, ranges, robot_hits, robot_ids, impl.scratch[0]);
     return;
   }
   // Contiguous blocks; each robot's reading depends only on the pre-step states and its own
   // random stream, so the split cannot change the results.
-  impl.pool->for_blocks(
-      n, kMinRobotsPerThread, [&](std::size_t block, std::size_t first, std::size_t last) {
-        impl.scan_range(robots, step, first, last, out, ranges, robot_hits, impl.scratch[block]);
-      });
+  impl.pool->for_blocks(n, kMinRobotsPerThread,
+                        [&](std::size_t block, std::size_t first, std::size_t last) {
+                          impl.scan_range(robots, step, first, last, out, ranges, robot_hits,
+                                          robot_ids, impl.scratch[block]);
+                        });
 }
 
 }  // namespace swarmbox

@@ -40,8 +40,12 @@ class RaySensor {
   /// not empty (the same layout), gets 1 for every beam whose first hit is another robot's body
   /// and 0 for one that hits an obstacle or nothing (Observation::robot_hits: the proximity sense
   /// of robots apart from obstacles, as a range-and-bearing board gives a real robot).
+  /// `robot_ids`, when not empty (the same layout), gets the id of the robot each beam first
+  /// meets and -1 for a beam that meets an obstacle or nothing (Observation::robot_ids: a
+  /// range-and-bearing board's message ids, as the e-puck's or foot-bot's in ARGoS).
   void scan(std::span<const RobotState> robots, std::int64_t step, std::span<ObstacleReading> out,
-            std::span<double> ranges = {}, std::span<std::uint8_t> robot_hits = {});
+            std::span<double> ranges = {}, std::span<std::uint8_t> robot_hits = {},
+            std::span<std::int32_t> robot_ids = {});
 
   /// Worker threads for scan, in a pool of the sensor's own (default: none, the calling thread
   /// alone; results never depend on it).

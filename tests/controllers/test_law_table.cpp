@@ -82,9 +82,9 @@ TEST(LawTable, ThePapersRowsSayWhatThePaperSays) {
   const LawDefinition& invariant = *find_law("invariant");
   EXPECT_EQ(names_of(rendezvous), (Names{"form", "bearing"}));
   EXPECT_EQ(names_of(formation), (Names{"form", "bearing", "gain_limit"}));
-  EXPECT_EQ(names_of(travel),
-            (Names{"u_d", "theta_d", "form", "bearing", "theta_d_sign", "gain_limit",
-                   "correction_bound", "correction_gain", "separation_gain", "separate_from"}));
+  EXPECT_EQ(names_of(travel), (Names{"u_d", "theta_d", "form", "bearing", "theta_d_sign",
+                                     "gain_limit", "correction_bound", "correction_gain",
+                                     "separation_gain", "separate_from", "separation_reach"}));
   // Only the travel law is judged on heading and speed (docs/metrics.md).
   EXPECT_EQ(travel.travel_speed_parameter, "u_d");
   EXPECT_EQ(rendezvous.travel_speed_parameter, "");
@@ -181,6 +181,58 @@ TEST(LawTable, EveryRegisteredRowIsCompleteAndItsEvaluatorWorksAtItsDefaults) {
       EXPECT_EQ(same.u, command.u);
       EXPECT_EQ(same.omega, command.omega);
     }
+  }
+}
+
+TEST(LawTable, EachSeparateFromChoiceReachesTheLaw) {
+  // formation_travel's row turns each separate_from choice into its own behaviour: robot 0 of a
+  // ring hears robot 1 ahead (2 m), robot 11 hears it from behind, robot 5 is 2.5 m to its left
+  // (a pinch). non_adjacent (the default) pushes away from robot 5; robots and all do not reach
+  // it (0.75 spacing) and ignore the leader's body: they command what the blind robot does.
+  const LawDefinition* law = nullptr;
+  for (const LawDefinition* l : registered_laws())
+    if (l->name == "formation_travel") law = l;
+  ASSERT_TRUE(law);
+  std::vector<NeighbourView> views(1);
+  views[0].position = {2.0, 0.0};
+  views[0].c = 4.0;
+  views[0].spacing = 2.0;
+  views[0].id = 1;
+  std::vector<double> angles, ranges;
+  std::vector<std::uint8_t> hits;
+  std::vector<std::int32_t> ids;
+  for (int k = 0; k < 36; ++k) {  // beam k at 10k deg; each robot a point seen by one beam
+    angles.push_back(std::numbers::pi * k / 18);
+    const int id = k == 0 ? 1 : k == 18 ? 11 : k == 9 ? 5 : -1;
+    ranges.push_back(id < 0 ? std::numeric_limits<double>::infinity() : id == 5 ? 2.3 : 1.8);
+    hits.push_back(id >= 0 ? 1 : 0);
+    ids.push_back(id);
+  }
+  const std::vector<int> heard_by{11};
+  Observation o;
+  o.robot = 0;
+  o.position = {0.0, 0.0};
+  o.theta = 0.0;
+  o.neighbours = views;
+  o.ranges = ranges;
+  o.ray_angles = angles;
+  o.robot_hits = hits;
+  o.robot_ids = ids;
+  o.heard_by = heard_by;
+  Observation blind = o;
+  blind.ranges = {};
+  blind.ray_angles = {};
+  ParameterValues values(*law);
+  values.set("u_d", 0.5);
+  const UnicycleCommand none = law->make(values)->command(blind);
+  EXPECT_EQ(values.choice_name("separate_from"), "non_adjacent");
+  const UnicycleCommand pushed = law->make(values)->command(o);
+  EXPECT_LT(pushed.omega, none.omega - 0.05);  // turns right, away from robot 5
+  for (const char* choice : {"robots", "all"}) {
+    values.set_choice("separate_from", choice);
+    const UnicycleCommand c = law->make(values)->command(o);
+    EXPECT_EQ(c.u, none.u) << choice;
+    EXPECT_EQ(c.omega, none.omega) << choice;
   }
 }
 

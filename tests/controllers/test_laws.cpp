@@ -434,7 +434,7 @@ TEST(FormationTravelBounded, SeparateFromRobotsIgnoresWhatTheSensorMarksAsAnObst
   LawParameters params;
   params.u_d = 0.5;
   params.form = AngleForm::bounded;
-  EXPECT_EQ(params.separate_from, SeparateFrom::robots);
+  params.separate_from = SeparateFrom::robots;
   const Eigen::Vector2d obstacle(0.0, -1.0);
   const Scan robots_only({f.r1, f.r3, f.r2});
   const Scan scan({f.r1, f.r3, f.r2, obstacle});
@@ -461,6 +461,104 @@ TEST(FormationTravelBounded, SeparateFromRobotsIgnoresWhatTheSensorMarksAsAnObst
   std::vector<std::uint8_t> none(marks.size(), 0);
   o.robot_hits = none;
   EXPECT_EQ(separation_of(o, params), Eigen::Vector2d::Zero());
+}
+
+/// Per beam of `scan`, the id of the first of `points` (with `ids`) the beam meets, -1 for none:
+/// what the sensor's Observation::robot_ids says when every point is a robot.
+std::vector<std::int32_t> ids_of(const Scan& scan, const std::vector<Eigen::Vector2d>& points,
+                                 const std::vector<std::int32_t>& ids) {
+  std::vector<std::int32_t> out(scan.ranges.size(), -1);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (!std::isfinite(scan.ranges[k])) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < points.size(); ++j) {  // the one whose own scan gives this range
+      const double r = Scan({points[j]}).ranges[k];
+      if (r < best) best = r, out[k] = ids[j];
+    }
+  }
+  return out;
+}
+
+/// Per beam, 1 where `ids` names a robot: the sensor's Observation::robot_hits beside those ids.
+std::vector<std::uint8_t> hits_of(const std::vector<std::int32_t>& ids) {
+  std::vector<std::uint8_t> out(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) out[k] = ids[k] >= 0 ? 1 : 0;
+  return out;
+}
+
+TEST(FormationTravelBounded, NonAdjacentSkipsTheFollowerByItsIdAndReachesFarther) {
+  // Robot 0 of a directed 12-ring (spacing 2 m) hears robot 1 ahead; robot 11, which hears it,
+  // sits at the spacing behind; robot 5 (adjacent to neither) is 2.5 m to its left, a pinch:
+  // beyond the 0.75 s reach of `robots`, within the default 1.6 s of `non_adjacent`.
+  const double c = 4.0;
+  LawParameters params;
+  params.u_d = 0.5;
+  params.form = AngleForm::bounded;
+  EXPECT_EQ(params.separate_from, SeparateFrom::non_adjacent);  // the default
+  const Eigen::Vector2d r1(2.0, 0.0), r11(-2.0, 0.0), r5(0.0, 2.5);
+  std::vector<NeighbourView> views{at(r1, c)};
+  views[0].id = 1;
+  const std::vector<Eigen::Vector2d> points{r1, r11, r5};
+  const Scan scan(points);
+  const std::vector<std::int32_t> ids = ids_of(scan, points, {1, 11, 5});
+  const std::vector<std::uint8_t> hits = hits_of(ids);
+  const std::vector<int> heard_by{11};
+  Observation o = scanned(observe({0, 0}, 0.0, views), scan);
+  o.robot_hits = hits;
+  o.robot_ids = ids;
+  o.heard_by = heard_by;
+  const Eigen::Vector2d push = separation_of(o, params);
+  EXPECT_LT(push.y(), -0.05);        // away from robot 5, to the right
+  EXPECT_NEAR(push.x(), 0.0, 1e-9);  // nothing from the follower behind nor the leader ahead
+  EXPECT_LE(push.norm(), params.separation_gain * params.u_d + 1e-12);
+  // The same push as a scan that saw robot 5 alone.
+  const Scan alone({r5});
+  const std::vector<std::int32_t> alone_ids = ids_of(alone, {r5}, {5});
+  const std::vector<std::uint8_t> alone_hits = hits_of(alone_ids);
+  Observation a = scanned(observe({0, 0}, 0.0, views), alone);
+  a.robot_hits = alone_hits;
+  a.robot_ids = alone_ids;
+  a.heard_by = heard_by;
+  EXPECT_NEAR((separation_of(a, params) - push).norm(), 0.0, 1e-12);
+  // Who hears it not known (heard_by empty, a changing graph): as `robots`, the short reach
+  // (robot 5 out of it) and the neighbours told by position, the follower by the reach.
+  o.heard_by = {};
+  EXPECT_EQ(separation_of(o, params), Eigen::Vector2d::Zero());
+  // A wrong hearer (robot 10, not there): the follower at the spacing is then a non-adjacent
+  // robot within the long reach and pushes forward.
+  const std::vector<int> wrong{10};
+  o.heard_by = wrong;
+  EXPECT_GT(separation_of(o, params).x(), 0.05);
+  o.heard_by = heard_by;
+  // `robots` (marks, no ids): robot 5 is beyond its reach, and the follower is too.
+  params.separate_from = SeparateFrom::robots;
+  EXPECT_EQ(separation_of(o, params), Eigen::Vector2d::Zero());
+  params.separate_from = SeparateFrom::non_adjacent;
+  // A scan without ids: non_adjacent is `robots`.
+  Observation no_ids = o;
+  no_ids.robot_ids = {};
+  EXPECT_EQ(separation_of(no_ids, params), Eigen::Vector2d::Zero());
+  // The reach is separation_reach spacings: at 1 spacing robot 5 (2.3 m to its surface) is out.
+  params.separation_reach = 1.0;
+  EXPECT_EQ(separation_of(o, params), Eigen::Vector2d::Zero());
+  params.separation_reach = LawParameters{}.separation_reach;
+  // An obstacle within kSeparationObstacleGate spacings (0.8 m to the right): the short reach,
+  // so robot 5 does not push (in a field the group squeezes between obstacles).
+  const std::vector<Eigen::Vector2d> with_obstacle{r1, r11, r5, {0.0, -1.0}};
+  const Scan field(with_obstacle);
+  std::vector<std::int32_t> field_ids = ids_of(field, with_obstacle, {1, 11, 5, -1});
+  const std::vector<std::uint8_t> field_hits = hits_of(field_ids);
+  Observation f = scanned(observe({0, 0}, 0.0, views), field);
+  f.robot_hits = field_hits;
+  f.robot_ids = field_ids;
+  f.heard_by = heard_by;
+  EXPECT_EQ(separation_of(f, params), Eigen::Vector2d::Zero());
+  // Nor does the obstacle itself (robots only).
+  // Turned by theta: the push turns with the robot (its scan is in its own frame).
+  Observation t = o;
+  t.theta = 0.7;
+  const Eigen::Vector2d turned = separation_of(t, params);
+  EXPECT_NEAR((turned - Eigen::Rotation2Dd(0.7) * push).norm(), 0.0, 1e-12);
 }
 
 TEST(FormationTravelBounded, AtTheSquareAndTheRingTheScanChangesNothing) {

@@ -167,6 +167,12 @@ def test_observe_marks_the_beams_that_meet_a_robot():
     assert hits.dtype == bool and hits.shape == ranges.shape == (12, 36)
     np.testing.assert_array_equal(hits, np.isfinite(ranges))
     assert hits.any(axis=1).all()
+    # And names them: robot i's beams meet robot i + 1 (it hears) or i - 1 (hears it).
+    ids = obs["robot_ids"]
+    assert ids.shape == ranges.shape
+    np.testing.assert_array_equal(ids >= 0, hits)
+    for i in range(12):
+        assert set(ids[i][ids[i] >= 0]) == {(i + 1) % 12, (i + 11) % 12}
 
 
 def test_commands_replace_the_law():

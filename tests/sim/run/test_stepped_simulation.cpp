@@ -45,6 +45,32 @@ TEST(SteppedSimulation, StepsAreTheRunAndObservingChangesNothing) {
   }
 }
 
+TEST(SteppedSimulation, TheScanNamesTheRobotsAndTheRingItsFollower) {
+  // The 12-ring of courses/ring12-course at its start (2 m apart, nothing else within the 3 m
+  // scan): robot i hears i + 1 and is heard by i - 1 (Observation::heard_by), and every beam
+  // that meets something names one of the two (Observation::robot_ids).
+  const Scenario s =
+      load_scenario_file(SWARMBOX_SCENARIO_DIR "/courses/ring12-course.yaml", {{"duration", "1"}});
+  Simulation sim(s);
+  std::vector<NeighbourView> views(sim.most_neighbours());
+  for (int i = 0; i < 12; ++i) {
+    const Observation o = sim.observe(i, views);
+    ASSERT_EQ(o.heard_by.size(), 1u) << i;
+    EXPECT_EQ(o.heard_by[0], (i + 11) % 12) << i;
+    ASSERT_EQ(o.robot_ids.size(), o.ranges.size()) << i;
+    int named = 0;
+    for (std::size_t k = 0; k < o.ranges.size(); ++k) {
+      const std::int32_t id = o.robot_ids[k];
+      EXPECT_EQ(id >= 0, std::isfinite(o.ranges[k])) << i << " " << k;
+      if (id >= 0) {
+        EXPECT_TRUE(id == (i + 1) % 12 || id == (i + 11) % 12) << i << " " << id;
+        ++named;
+      }
+    }
+    EXPECT_GT(named, 0) << i;
+  }
+}
+
 TEST(SteppedSimulation, CommandsReplaceTheLawForTheirPeriod) {
   const Scenario s = load_scenario_file(kFig3, {{"physics", "kinematic"}});
   Simulation sim(s);

@@ -502,6 +502,28 @@ TEST(ScenarioYamlErrors, BoundaryFollowingKeys) {
                       "cbf, not by strategy paper");
 }
 
+TEST(ScenarioYamlErrors, SeparationKeys) {
+  // controller.separate_from's third choice and controller.separation_reach: read, defaults,
+  // and validated like every key.
+  const std::string base = std::string(kTwoRobots) + "controller: {law: formation_travel, u_d: 0.5";
+  const Scenario s = load_scenario_text(base + "}\n", "t.yaml");
+  EXPECT_EQ(s.controller.parameters.choice_name("separate_from"), "non_adjacent");
+  EXPECT_EQ(s.controller.parameters.number("separation_reach"), 1.6);
+  const Scenario r =
+      load_scenario_text(base + ", separate_from: robots, separation_reach: 2.5}\n", "t.yaml");
+  EXPECT_EQ(r.controller.parameters.choice_name("separate_from"), "robots");
+  EXPECT_EQ(r.controller.parameters.number("separation_reach"), 2.5);
+  expect_single_error(base + ", separation_reach: 0}\n",
+                      "test.yaml:5:65: controller.separation_reach: expected a number > 0 and <= "
+                      "4, got 0");
+  expect_single_error(base + ", separation_rech: 2}\n",
+                      "test.yaml:5:47: controller.separation_rech: unknown key, did you mean "
+                      "`separation_reach`?");
+  expect_single_error(base + ", separate_from: neighbours}\n",
+                      "test.yaml:5:62: controller.separate_from: expected one of robots, all, "
+                      "non_adjacent, got \"neighbours\"");
+}
+
 TEST(ScenarioYamlErrors, BadObstacles) {
   const std::string base = std::string(kTwoRobots) + "obstacles:\n";
   expect_single_error(base + "  - {polygon: [[0, 0], [1, 0]]}\n",

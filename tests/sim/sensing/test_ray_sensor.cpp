@@ -138,6 +138,41 @@ TEST(RaySensor, MarksTheBeamsThatMeetARobot) {
   EXPECT_EQ(plain, ranges);
 }
 
+TEST(RaySensor, NamesTheRobotEachBeamMeets) {
+  // Robot 0 at the origin facing +x: robot 1 1 m ahead (+x), robot 2 1.2 m to its right (-y),
+  // a box 1.5 m to its left (+y), nothing behind. Beam 0 along +x, 9 along +y, 18 along -x, 27
+  // along -y. robot_ids: the id of the robot each beam first meets, -1 for an obstacle or none.
+  Scenario scenario;
+  scenario.sensor.detect_robots = true;
+  scenario.obstacles.push_back(box_at({0.0, 1.8}, {1.0, 0.6}));  // near face at y = 1.5
+  RaySensor sensor(scenario);
+  const std::vector<RobotState> robots{{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {0.0, -1.2, 0.0}};
+  const std::size_t beams = static_cast<std::size_t>(scenario.sensor.rays);
+  std::vector<ObstacleReading> out(robots.size());
+  std::vector<double> ranges(robots.size() * beams);
+  std::vector<std::uint8_t> robot_hits(robots.size() * beams);
+  std::vector<std::int32_t> robot_ids(robots.size() * beams, 42);
+  sensor.scan(robots, 0, out, ranges, robot_hits, robot_ids);
+  EXPECT_EQ(robot_ids[0], 1);
+  EXPECT_EQ(robot_ids[27], 2);
+  EXPECT_EQ(robot_ids[9], -1);             // the box
+  EXPECT_EQ(robot_ids[18], -1);            // nothing
+  EXPECT_EQ(robot_ids[beams + 18], 0);     // robot 1 sees robot 0 behind it
+  EXPECT_EQ(robot_ids[2 * beams + 9], 0);  // robot 2 sees robot 0 to its left
+  // An id exactly where the beam is marked as meeting a robot, never the robot itself.
+  for (std::size_t k = 0; k < robot_ids.size(); ++k) {
+    EXPECT_EQ(robot_ids[k] >= 0, robot_hits[k] == 1) << k;
+    EXPECT_NE(robot_ids[k], static_cast<std::int32_t>(k / beams)) << k;
+    EXPECT_LT(robot_ids[k], 3) << k;
+  }
+  // The same ranges and marks as a scan without ids.
+  std::vector<double> plain(ranges.size());
+  std::vector<std::uint8_t> plain_hits(ranges.size());
+  sensor.scan(robots, 0, out, plain, plain_hits);
+  EXPECT_EQ(plain, ranges);
+  EXPECT_EQ(plain_hits, robot_hits);
+}
+
 TEST(RaySensor, FieldOfViewLimitsTheBeams) {
   Scenario scenario;
   scenario.sensor.fov = kPi / 2;
