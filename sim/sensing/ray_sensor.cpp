@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "sim/base/random.hpp"
@@ -50,6 +51,22 @@ struct RaySensor::Impl {
   std::vector<double> robot_radii;  ///< each robot's radius (robots.groups); empty = robot_radius
   std::vector<ConvexPiece> pieces;
   PieceGrid grid;
+  /// Which pieces a robot might see, by the cell it stands in: a grid of cells about a range
+  /// wide over the pieces' bounds grown by the range, each listing (in increasing order) every
+  /// piece whose bounds, grown by the range and a margin, meet the cell grown by the margin. So
+  /// a robot's list holds every piece whose bounds overlap its range box [p - range, p + range],
+  /// in the order PieceGrid::query returns them, and the same test then keeps the same pieces;
+  /// a robot off the grid sees none. One cell lookup a robot instead of the query's four cells,
+  /// sort and allocation checks (most robots of a large swarm have no obstacle in range).
+  /// Not built (reach_cells empty: PieceGrid::query) for a range that is not finite or when it
+  /// would take too much memory.
+  struct Reach {
+    Vector2d origin{0.0, 0.0};
+    double inverse_cell = 0.0;
+    int cells_x = 0, cells_y = 0;
+    std::vector<std::int32_t> start;  // CSR offsets, cells_x * cells_y + 1
+    std::vector<std::int32_t> items;  // piece indices, increasing within a cell
+  } reach;
   std::vector<Vector2d> directions;      ///< body-frame beam directions
   std::unique_ptr<WorkerPool> own_pool;  ///< set_thread_count's pool
   WorkerPool* pool = nullptr;            ///< the pool scans are split over (none: one thread)
@@ -101,6 +118,83 @@ struct RaySensor::Impl {
       if (beams[k].dot(to_center) >= least) visit(k);
   }
 
+  /// Builds `reach` (see there) for these pieces and range.
+  void build_reach() {
+    const double range = spec.range;
+    if (pieces.empty() || !std::isfinite(range) || range < 0.0) return;
+    Aabb all = pieces[0].bounds;
+    for (const ConvexPiece& piece : pieces) {
+      all.min = all.min.cwiseMin(piece.bounds.min);
+      all.max = all.max.cwiseMax(piece.bounds.max);
+    }
+    // The margin dwarfs the rounding of any coordinate here (and of a robot's cell index).
+    const double scale =
+        std::max({1.0, range, all.min.cwiseAbs().maxCoeff(), all.max.cwiseAbs().maxCoeff()});
+    const double margin = 1e-6 * scale;
+    if (!std::isfinite(margin)) return;
+    const double grow = range + 2.0 * margin;
+    const Vector2d lo = all.min - Vector2d(grow, grow), hi = all.max + Vector2d(grow, grow);
+    const Vector2d extent = hi - lo;
+    constexpr double kMaxCells = 1 << 22;
+    double cell = std::max(range, 1e-3);
+    while ((std::floor(extent.x() / cell) + 1) * (std::floor(extent.y() / cell) + 1) > kMaxCells)
+      cell *= 2.0;
+    Reach r;
+    r.origin = lo;
+    r.inverse_cell = 1.0 / cell;
+    r.cells_x = static_cast<int>(std::floor(extent.x() / cell)) + 1;
+    r.cells_y = static_cast<int>(std::floor(extent.y() / cell)) + 1;
+    const auto span_of = [&](double from, double to, double origin, int cells) {
+      const int a = std::clamp(static_cast<int>(std::floor((from - origin) / cell)), 0, cells - 1);
+      const int b = std::clamp(static_cast<int>(std::floor((to - origin) / cell)), 0, cells - 1);
+      return std::pair<int, int>(a, b);
+    };
+    // Piece i's cells: those its bounds grown by range + margin meet, grown by the margin.
+    const auto for_each_cell = [&](const ConvexPiece& piece, auto&& visit) {
+      const Vector2d a = piece.bounds.min - Vector2d(grow, grow);
+      const Vector2d b = piece.bounds.max + Vector2d(grow, grow);
+      const auto [x0, x1] = span_of(a.x(), b.x(), r.origin.x(), r.cells_x);
+      const auto [y0, y1] = span_of(a.y(), b.y(), r.origin.y(), r.cells_y);
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) visit(static_cast<std::size_t>(y) * r.cells_x + x);
+    };
+    r.start.assign(static_cast<std::size_t>(r.cells_x) * r.cells_y + 1, 0);
+    std::size_t entries = 0;
+    constexpr std::size_t kMaxEntries = std::size_t{1} << 22;
+    for (const ConvexPiece& piece : pieces)
+      for_each_cell(piece, [&](std::size_t c) {
+        ++r.start[c + 1];
+        ++entries;
+      });
+    if (entries > kMaxEntries) return;  // (PieceGrid::query instead)
+    for (std::size_t c = 1; c < r.start.size(); ++c) r.start[c] += r.start[c - 1];
+    r.items.resize(entries);
+    std::vector<std::int32_t> fill(r.start.begin(), r.start.end() - 1);
+    for (std::size_t i = 0; i < pieces.size(); ++i)  // (increasing within every cell)
+      for_each_cell(pieces[i], [&](std::size_t c) {
+        r.items[static_cast<std::size_t>(fill[c]++)] = static_cast<std::int32_t>(i);
+      });
+    reach = std::move(r);
+  }
+
+  /// The pieces whose bounds overlap `box` (p's range box), in increasing order, into `out`:
+  /// PieceGrid::query's answer, from reach's cell of p when there is one.
+  void pieces_near(const Vector2d& p, const Aabb& box, std::vector<int>& out) const {
+    if (reach.start.empty()) {
+      grid.query(box, out);
+      return;
+    }
+    const double fx = std::floor((p.x() - reach.origin.x()) * reach.inverse_cell);
+    const double fy = std::floor((p.y() - reach.origin.y()) * reach.inverse_cell);
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < reach.cells_x && fy < reach.cells_y)) return;
+    const std::size_t c = static_cast<std::size_t>(fy) * static_cast<std::size_t>(reach.cells_x) +
+                          static_cast<std::size_t>(fx);
+    for (std::int32_t k = reach.start[c]; k < reach.start[c + 1]; ++k) {
+      const std::int32_t piece = reach.items[static_cast<std::size_t>(k)];
+      if (pieces[static_cast<std::size_t>(piece)].bounds.overlaps(box)) out.push_back(piece);
+    }
+  }
+
   /// Scans robots [first, last) with the scratch space `space`.
   void scan_range(std::span<const RobotState> robots, std::int64_t step, std::size_t first,
                   std::size_t last, std::span<ObstacleReading> out, std::span<double> ranges,
@@ -124,7 +218,7 @@ struct RaySensor::Impl {
       other_radii.clear();
       other_ids.clear();
       candidates.clear();
-      grid.query({p - Vector2d(range, range), p + Vector2d(range, range)}, candidates);
+      pieces_near(p, {p - Vector2d(range, range), p + Vector2d(range, range)}, candidates);
       for (int c : candidates) {
         const ConvexPiece& piece = pieces[static_cast<std::size_t>(c)];
         if (box_distance(piece.bounds, p) > range) continue;
@@ -233,6 +327,7 @@ RaySensor::RaySensor(const Scenario& scenario) : impl_(new Impl) {
   impl.pieces = scenario_pieces(scenario);
   // Cells two ranges wide: a robot's query box touches at most 2 x 2 cells.
   impl.grid = PieceGrid(impl.pieces, std::max(2.0 * scenario.sensor.range, 0.5));
+  impl.build_reach();
   const int rays = std::max(0, scenario.sensor.rays);
   for (int k = 0; k < rays; ++k) {
     const double angle = ray_angle(scenario.sensor, k);

@@ -380,6 +380,71 @@ TEST(RaySensorOracle, ScansMatchBox2dRayCastOnRandomWorlds) {
   agreement.expect_mostly_exact();
 }
 
+/// The scan's nearest hit, every beam tried against every piece (no culling of any kind).
+ObstacleReading brute_force_reading(const Scenario& scenario,
+                                    const std::vector<ConvexPiece>& pieces,
+                                    const RobotState& robot) {
+  const Vector2d p(robot.x, robot.y);
+  const double c = std::cos(robot.theta), s = std::sin(robot.theta);
+  ObstacleReading reading;
+  for (int k = 0; k < scenario.sensor.rays; ++k) {
+    const double a = ray_angle(scenario.sensor, k);
+    const Vector2d local(std::cos(a), std::sin(a));
+    const Vector2d direction(c * local.x() - s * local.y(), s * local.x() + c * local.y());
+    double best = scenario.sensor.range;
+    bool hit = false;
+    for (const ConvexPiece& piece : pieces)
+      if (const auto t = ray_entry_distance(piece, p, direction, best)) {
+        best = *t;
+        hit = true;
+      }
+    if (hit && (!reading.detected || best < reading.distance)) {
+      reading.detected = true;
+      reading.distance = best;
+    }
+  }
+  return reading;
+}
+
+TEST(RaySensor, CulledScansMatchTryingEveryPieceExactly) {
+  // The scan tries only the pieces listed for the robot's cell and, of those, the beams that can
+  // meet each: robots on the edge of a piece's reach (its bounds grown by the range, exactly and
+  // a hair inside and outside), random robots over and far beyond the pieces, for three ranges.
+  std::mt19937_64 rng(2026);
+  for (const double range : {0.7, 1.5, 4.0}) {
+    Scenario scenario = random_world(rng, 60, 30.0);
+    scenario.sensor.rays = 24;
+    scenario.sensor.range = range;
+    const auto pieces = scenario_pieces(scenario);
+    RaySensor sensor(scenario);
+    std::uniform_real_distribution<double> coordinate(-25.0, 25.0);
+    std::uniform_real_distribution<double> angle(-kPi, kPi);
+    std::vector<RobotState> robots;
+    for (int r = 0; r < 2000; ++r) robots.push_back({coordinate(rng), coordinate(rng), angle(rng)});
+    for (const ConvexPiece& piece : pieces)
+      for (const double inset : {0.0, 1e-9, -1e-9, 0.01 * range}) {
+        const double reach = range - inset;
+        const Aabb& b = piece.bounds;
+        const Vector2d mid = 0.5 * (b.min + b.max);
+        robots.push_back({b.max.x() + reach, mid.y(), angle(rng)});
+        robots.push_back({b.min.x() - reach, mid.y(), angle(rng)});
+        robots.push_back({mid.x(), b.max.y() + reach, angle(rng)});
+        robots.push_back({mid.x(), b.min.y() - reach, angle(rng)});
+        robots.push_back({b.max.x() + reach, b.max.y() + reach, angle(rng)});
+        robots.push_back({b.min.x() - reach, b.min.y() - reach, angle(rng)});
+      }
+    const auto readings = scan(sensor, robots);
+    int detected = 0;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const ObstacleReading expected = brute_force_reading(scenario, pieces, robots[i]);
+      ASSERT_EQ(readings[i].detected, expected.detected) << "range " << range << " robot " << i;
+      ASSERT_EQ(readings[i].distance, expected.distance) << "range " << range << " robot " << i;
+      detected += expected.detected;
+    }
+    EXPECT_GT(detected, 200) << range;  // enough hits to test something
+  }
+}
+
 TEST(RaySensor, DetectedRobotsMatchBruteForce) {
   std::mt19937_64 rng(31);
   Scenario scenario = random_world(rng, 40, 30.0);
