@@ -121,7 +121,10 @@ class Controller {
   virtual double branch_period() const { return 0.0; }
   /// The raw (unheld) value of the jumping angle of this edge at this observation, rad. It must
   /// depend on the two robots' positions only (not on time, headings or the scan): the control
-  /// stage reuses the angles of its jump test at the same poses for the next period's branches.
+  /// stage reuses the angles of its jump test at the same poses for the next period's branches,
+  /// and (inertial-frame laws, no noise or message loss) asks it with only `observation.position`
+  /// (with robot, theta, time, dt) and `neighbour.position`, `.branch`, `.id` filled in; every
+  /// other field is not observed there (NaN, or an empty span).
   virtual double branch_angle(const Observation& /*observation*/,
                               const NeighbourView& /*neighbour*/) const {
     return 0.0;

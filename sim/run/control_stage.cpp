@@ -263,7 +263,8 @@ class Observer {
   };
   explicit Observer(const Inputs& in) : in_(in) {}
 
-  Observation operator()(int i) const {
+  // Inlined into each pass (GCC called it out of line: its call and frame were a fifth of it).
+  [[gnu::always_inline]] Observation operator()(int i) const {
     if (in_.info) return realistic(i);
     const int* ids;
     const double* c;
@@ -522,11 +523,64 @@ bool ControlStage::jump_due(std::span<const RobotState> states) const {
   if (remembered_.size() < slots) remembered_.resize(slots);
   if (remembered_poses_.size() != states.size()) remembered_poses_.resize(states.size());
   Pose* poses = remembered_poses_.data();
-  for (std::size_t i = 0; i < states.size(); ++i)
-    poses[i] = {states[i].x, states[i].y, states[i].theta};
   RememberedAngle* remembered = remembered_.data();
   std::size_t edges = slots;  // all of them, unless a jump stops the search
   bool due = false;
+  if (!info_.active() && law_.frame == ObservationFrame::inertial) {
+    // Exact current states: Controller::branch_angle reads the two robots' positions only, so
+    // it is given those alone, without building the law's whole observation (observe()): the
+    // robot's own pose (its time and dt too) and one view with the neighbour's position, held
+    // branch and id; every other field is not observed (NaN, empty).
+    Observation o;
+    o.time = time_;
+    o.dt = scenario_.dt;
+    NeighbourView view;
+    const double* branches = branch_.data();
+    const double period = branch_period_;
+    // |raw - branch| below a quarter of a finite period: angle_on_branch's turns are below 0.5,
+    // so it returns raw (minus a zero): no jump. Otherwise (or NaN) angle_on_branch decides.
+    const double quarter = std::isfinite(period) ? 0.25 * period : 0.0;
+    const std::size_t n = states.size();
+    for (std::size_t r = 0; r < n; ++r) {
+      const int i = static_cast<int>(r);
+      const int* ids;
+      std::size_t count, slot;
+      if (nearest_sensing_) {
+        ids = nearest_.data() + r;
+        count = *ids >= 0 ? 1 : 0;
+        slot = r;
+      } else {
+        const auto row = graph_.neighbours(i);
+        ids = row.data();
+        count = row.size();
+        slot = graph_.row_start(i);
+      }
+      const RobotState& me = states[r];
+      poses[r] = {me.x, me.y, me.theta};
+      o.robot = i;
+      o.position = {me.x, me.y};
+      o.theta = me.theta;
+      for (std::size_t e = 0; e < count; ++e) {
+        const int id = ids[e];
+        const RobotState& other = states[static_cast<std::size_t>(id)];
+        view.position = {other.x, other.y};
+        view.branch = branches[slot + e];
+        view.id = id;
+        const double raw = controller_->branch_angle(o, view);
+        remembered[slot + e] = {raw, i, id};
+        if (!(std::abs(raw - view.branch) < quarter) &&
+            angle_on_branch(raw, view.branch, period) != raw) {
+          remembered_edges_ = slot + e + 1;
+          for (++r; r < n; ++r) poses[r] = {states[r].x, states[r].y, states[r].theta};
+          return true;  // one jump is enough
+        }
+      }
+    }
+    remembered_edges_ = slots;
+    return false;
+  }
+  for (std::size_t i = 0; i < states.size(); ++i)
+    poses[i] = {states[i].x, states[i].y, states[i].theta};
   for_each_robot(states, [&](int i, const auto& observe) {
     const Observation o = observe(i);
     const std::size_t slot = nearest_sensing_ ? static_cast<std::size_t>(i) : graph_.row_start(i);

@@ -106,6 +106,25 @@ TEST(ControlStage, RebranchAtOtherPosesThanJumpDueComputesItsOwnAngles) {
   EXPECT_FALSE(next.jump_due(with_robot1_at(-0.12)));
 }
 
+TEST(ControlStage, JumpDueDecidesFarFromTheHeldBranchByWholePeriods) {
+  // jump_due() skips angle_on_branch within a quarter period of the held branch; beyond it
+  // the angle jumps only when it is more than half a period away. Edge 0 <- 1 holds ~ pi (the
+  // comments give its angle), edge 1 <- 0 ~ -0.05, its angle the other's minus pi (or plus pi).
+  const Scenario s = two_robots();
+  const CommunicationGraph graph(s);
+  std::vector<UnicycleCommand> commands(2);
+  ControlStage stage(s, graph, true);
+  stage.run(with_robot1_at(0.1), {}, {}, {}, 0.0, commands);  // branch of edge 0 <- 1: ~ pi
+  const auto robot1_at = [](double x, double y) {
+    return std::vector<RobotState>{{0.0, 0.0, 0.2, 0.0, 0.0, 0.0}, {x, y, -0.1, 0.0, 0.0, 0.0}};
+  };
+  EXPECT_FALSE(stage.jump_due(robot1_at(-2.0, 0.3)));  // ~ pi - 0.15: near the branch
+  EXPECT_FALSE(stage.jump_due(robot1_at(0.3, 2.0)));   // ~ pi/2 - 0.15: over a quarter away
+  EXPECT_FALSE(stage.jump_due(robot1_at(0.5, 0.01)));  // ~ 0.02: just under half a period
+  EXPECT_TRUE(stage.jump_due(robot1_at(0.5, -0.3)));   // ~ -0.54: more than half a period
+  EXPECT_TRUE(stage.jump_due(robot1_at(-2.0, -0.1)));  // ~ -pi + 0.05: across the ray behind
+}
+
 TEST(ControlStage, DwellKeepsAvoidanceWithLaw14sCommandWhenNoObstacleIsInRange) {
   const Scenario s = two_robots(
       "avoidance: {strategy: paper, r_detection: 1.0, min_dwell: 1.0, k_u: 0.7}\n"
