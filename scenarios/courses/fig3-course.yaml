@@ -13,6 +13,10 @@
 # Re-measured 2026-12-22 (main, law's separation from robots only, controller.separate_from:
 # robots): 100, 99, 99, and 99, 99, 100, 98 of seeds 3001-3100 turned by 0/90/180/270 deg, no
 # run with a contact (694 of 700).
+# Re-measured 2026-12-22 evening (main; the filter lets a turn on the spot through, and the
+# law separates from non-adjacent robots named by the scan, separate_from: non_adjacent, the
+# defaults): 100, 99, 100, and 98, 100, 98, 99 of seeds 3001-3100 turned by 0/90/180/270 deg,
+# no run with a contact (694 of 700).
 name: fig3-course
 duration: 90.0
 dt: 0.01

@@ -16,6 +16,11 @@
 # turned by 0/90/180/270 deg, no run with a contact: 640 of 700 = 91.4 %, the 90 % aim missed on
 # the 180 and 270 deg turns. The failures: a robot held at an obstacle (filter chatter), or a
 # pinched ring still re-forming at 120 s (docs/reproduction.md #13, Robots told apart).
+# Re-measured 2026-12-22 evening (main; the filter lets a turn on the spot through, and the
+# law separates from non-adjacent robots named by the scan, separate_from: non_adjacent, the
+# defaults): 97 of seeds 1-100, 97 of 1001-1100, 96 of 2001-2100, and 94, 95, 96, 95 of seeds
+# 3001-3100 turned by 0/90/180/270 deg, no run with a contact: 670 of 700 = 95.7 %, the 90 % aim
+# met on every family (docs/reproduction.md #13, Both together).
 # Without the obstacles the ring passes.
 name: ring12-course
 duration: 120.0
