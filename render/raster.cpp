@@ -12,6 +12,7 @@ namespace {
 
 // Off-screen buffers stay within what llvmpipe accepts and a modest amount of memory.
 constexpr long kMaxBufferSide = 8192;          // px
+constexpr int kMaxSupersample = 16;            // the box filter sums s rows of bytes in 16 bits
 constexpr long kMaxBufferPixels = 40'000'000;  // 160 MB of RGBA
 
 /// Collects coloured triangles and hands them to GL in large draw calls (order kept).
@@ -94,7 +95,7 @@ void draw_shape(const Shape& shape, const ToBuffer& to, TriangleBatch& batch,
 }  // namespace
 
 int effective_supersample(int width, int height, int requested) {
-  int s = std::max(1, requested);
+  int s = std::clamp(requested, 1, kMaxSupersample);
   while (s > 1 && (static_cast<long>(width) * s > kMaxBufferSide ||
                    static_cast<long>(height) * s > kMaxBufferSide ||
                    static_cast<long>(width) * height * s * s > kMaxBufferPixels))
@@ -141,26 +142,40 @@ Image Rasterizer::operator()(const DrawList& list, const Font& font, int supersa
   }
   const std::span<const std::uint8_t> rgba = gl.finish_and_read();  // bottom row first
 
-  // Box filter: each output pixel is the mean of its s x s buffer pixels.
+  // Box filter: each output pixel is the mean of its s x s buffer pixels, rounded. The s rows
+  // of an output row are summed first, whole rows at a time (the compiler vectorizes it), then
+  // each pixel's s columns; the same integer sums as pixel by pixel, so the same bytes, in a
+  // fraction of the time (docs/performance.md).
   Image image(list.width, list.height, list.background);
-  const std::size_t buffer_width = static_cast<std::size_t>(list.width) * s;
+  const std::size_t width = static_cast<std::size_t>(list.width);
+  const std::size_t buffer_row = width * static_cast<std::size_t>(s) * 4;  // bytes
   const int n = s * s;
-  for (int y = 0; y < list.height; ++y)
-    for (int x = 0; x < list.width; ++x) {
-      int sum[3] = {0, 0, 0};
-      for (int dy = 0; dy < s; ++dy) {
-        const std::uint8_t* row =
-            rgba.data() +
-            ((static_cast<std::size_t>(list.height - 1 - y) * s + (s - 1 - dy)) * buffer_width +
-             static_cast<std::size_t>(x) * s) *
-                4;
-        for (int dx = 0; dx < s; ++dx)
-          for (int c = 0; c < 3; ++c) sum[c] += row[dx * 4 + c];
-      }
-      const std::size_t k = (static_cast<std::size_t>(y) * list.width + x) * 3;
-      for (int c = 0; c < 3; ++c)
-        image.rgb[k + c] = static_cast<std::uint8_t>((sum[c] + n / 2) / n);
+  column_sums_.assign(buffer_row, 0);
+  std::uint16_t* sums = column_sums_.data();  // at most 255 s (kMaxSupersample)
+  // (sum + n / 2) / n for every sum an output channel can have: no division per pixel.
+  mean_of_.resize(static_cast<std::size_t>(255 * n) + 1);
+  for (std::size_t sum = 0; sum < mean_of_.size(); ++sum)
+    mean_of_[sum] = static_cast<std::uint8_t>((sum + static_cast<std::size_t>(n / 2)) /
+                                              static_cast<std::size_t>(n));
+  for (int y = 0; y < list.height; ++y) {
+    std::fill(column_sums_.begin(), column_sums_.end(), std::uint16_t{0});
+    for (int dy = 0; dy < s; ++dy) {
+      const std::uint8_t* row = rgba.data() + (static_cast<std::size_t>(list.height - 1 - y) * s +
+                                               static_cast<std::size_t>(dy)) *
+                                                  buffer_row;
+      for (std::size_t k = 0; k < buffer_row; ++k)
+        sums[k] = static_cast<std::uint16_t>(sums[k] + row[k]);
     }
+    std::uint8_t* out = image.rgb.data() + static_cast<std::size_t>(y) * width * 3;
+    for (std::size_t x = 0; x < width; ++x) {
+      const std::uint16_t* pixel = sums + x * static_cast<std::size_t>(s) * 4;
+      for (int c = 0; c < 3; ++c) {
+        std::uint32_t sum = 0;
+        for (int dx = 0; dx < s; ++dx) sum += pixel[dx * 4 + c];
+        out[x * 3 + static_cast<std::size_t>(c)] = mean_of_[sum];
+      }
+    }
+  }
 
   for (const Label& label : list.labels) font.draw(image, label);
   return image;

@@ -2,7 +2,9 @@
 // `supersample` times the output size, box-filter down (anti-aliasing), then blend the labels.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "render/draw_list.hpp"
 #include "render/font.hpp"
@@ -10,8 +12,8 @@
 
 namespace swarmbox::render {
 
-/// The supersampling factor actually used: `requested`, lowered until the off-screen buffer
-/// fits the GL size limit and a memory budget (at least 1).
+/// The supersampling factor actually used: `requested` (at most 16), lowered until the
+/// off-screen buffer fits the GL size limit and a memory budget (at least 1).
 int effective_supersample(int width, int height, int requested);
 
 Image rasterize(const DrawList& list, const Font& font, int supersample);
@@ -33,6 +35,8 @@ class Rasterizer {
 
  private:
   std::unique_ptr<OffscreenGl> gl_;
+  std::vector<std::uint16_t> column_sums_;  // the box filter's row of sums, kept between calls
+  std::vector<std::uint8_t> mean_of_;       // and its rounded means by sum
 };
 
 }  // namespace swarmbox::render

@@ -14,6 +14,7 @@
 #include "render/font.hpp"
 #include "render/phase_plot.hpp"
 #include "render/png.hpp"
+#include "render/raster.hpp"
 #include "render/render_error.hpp"
 #include "render/time_series.hpp"
 #include "sim/base/errors.hpp"
@@ -42,6 +43,44 @@ class RenderImage : public ::testing::Test {
   const RenderScene scene_ = testing::scene_with_obstacles();
   fs::path folder_;
 };
+
+TEST(BoxFilter, EachPixelIsTheRoundedMeanOfItsSupersamples) {
+  // A 4 x 3 px list at supersample 3, white, with a black rectangle over the left 1 1/3 px of
+  // the top 2 px and a black bar over the top third of the bottom row: the supersamples whose
+  // centres it covers are black (GL fills by pixel centre), so a pixel's value is
+  // round(255 x white supersamples / 9). Checks the filter's rows (the buffer is read bottom row
+  // first) and columns, and its rounding (255 x 6 / 9 = 170, 255 x 3 / 9 = 85, 255 x 2 / 9 = 56.7).
+  DrawList list;
+  list.width = 4;
+  list.height = 3;
+  list.background = {255, 255, 255};
+  const Colour black{0, 0, 0};
+  list.overlay.push_back(Polygon{{{0, 0}, {4.0 / 3.0, 0}, {4.0 / 3.0, 2}, {0, 2}}, black, {}});
+  list.overlay.push_back(
+      Polygon{{{0, 2}, {4, 2}, {4, 2 + 1.0 / 3.0}, {0, 2 + 1.0 / 3.0}}, black, {}});
+  list.overlay.push_back(
+      Polygon{{{3, 2}, {3 + 2.0 / 3.0, 2}, {3 + 2.0 / 3.0, 3}, {3, 3}}, black, {}});
+  const Font font(find_font(""));
+  const Image image = rasterize(list, font, 3);
+  ASSERT_EQ(image.width, 4);
+  ASSERT_EQ(image.height, 3);
+  const auto value = [&](int x, int y) {
+    return static_cast<int>(image.rgb[(static_cast<std::size_t>(y) * 4 + x) * 3]);
+  };
+  for (int y = 0; y < 2; ++y) {
+    EXPECT_EQ(value(0, y), 0) << y;    // covered
+    EXPECT_EQ(value(1, y), 170) << y;  // its left third
+    EXPECT_EQ(value(2, y), 255) << y;
+    EXPECT_EQ(value(3, y), 255) << y;
+  }
+  EXPECT_EQ(value(0, 2), 170);  // the bar: its top third
+  EXPECT_EQ(value(1, 2), 170);
+  EXPECT_EQ(value(2, 2), 170);
+  EXPECT_EQ(value(3, 2), 57);      // the bar and the left two thirds below it: 2 of 9 white
+  for (int k = 0; k < 4 * 3; ++k)  // grey: the three channels alike
+    EXPECT_TRUE(image.rgb[3 * k] == image.rgb[3 * k + 1] &&
+                image.rgb[3 * k] == image.rgb[3 * k + 2]);
+}
 
 TEST_F(RenderImage, HasTheRequestedSize) {
   RenderOptions options;

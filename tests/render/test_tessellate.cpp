@@ -62,6 +62,7 @@ TEST(Supersample, IsLoweredOnlyWhenTheBufferWouldBeTooLarge) {
   EXPECT_EQ(effective_supersample(3000, 2000, 3), 2);  // 9000 px would exceed the side limit
   EXPECT_EQ(effective_supersample(16000, 9000, 3), 1);
   EXPECT_EQ(effective_supersample(1200, 900, 0), 1);
+  EXPECT_EQ(effective_supersample(10, 10, 40), 16);  // the box filter's 16-bit row sums
 }
 
 }  // namespace
