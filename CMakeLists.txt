@@ -25,6 +25,8 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# PNG files (render/png.cpp).
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 # trajectory.h5 (record.format: hdf5), used only in sim/recording.
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 # Video encoders (render --video): optional, see render/CMakeLists.txt and docs/render.md.

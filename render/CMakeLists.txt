@@ -1,6 +1,6 @@
-# Recording -> PNG. OSMesa + stb only; never links the physics.
+# Recording -> PNG. OSMesa, libpng and stb only; never links the physics.
 # Recording -> draw list (phase_plot, time_series, figure; pure) -> triangles (tessellate) ->
-# pixels (raster + gl_context, the only file that touches GL) -> PNG (png, stb).
+# pixels (raster + gl_context, the only file that touches GL) -> PNG (png: libpng; JPEG and reading: stb).
 # The moving views: video (video_frame -> raster -> mp4_writer (libavcodec) | gif_writer
 # (giflib)) and the replay page (replay_html), both from motion.hpp's frames and graph edges.
 swarmbox_layer(render FOLDER render
@@ -8,7 +8,7 @@ swarmbox_layer(render FOLDER render
           tessellate.cpp font.cpp gl_context.cpp raster.cpp png.cpp sweep_plot.cpp render.cpp
           motion.cpp video_frame.cpp palette.cpp video.cpp mp4_writer.cpp
           gif_writer.cpp replay_html.cpp
-  LAYERS recording base PRIVATE PkgConfig::OSMESA PkgConfig::STB)
+  LAYERS recording base PRIVATE PkgConfig::OSMESA PkgConfig::STB PkgConfig::PNG)
 
 # The replay page's template (HTML + script) compiled in as one string constant.
 set(replay_page_inc ${CMAKE_CURRENT_BINARY_DIR}/generated/render/replay_page.inc)

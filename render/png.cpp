@@ -1,5 +1,6 @@
 #include "render/png.hpp"
 
+#include <png.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -7,6 +8,8 @@
 #include <cctype>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "render/render_error.hpp"
 #include "sim/base/atomic_file.hpp"
@@ -21,7 +24,7 @@ void append_bytes(void* context, void* data, int size) {
                                              static_cast<std::size_t>(size));
 }
 
-void store(const std::string& bytes, const std::string& path) {
+void store(std::string_view bytes, const std::string& path) {
   try {
     write_file_atomically(path, bytes);
   } catch (const RuntimeFailure& failure) {
@@ -44,12 +47,31 @@ ImageFormat image_format_of(const std::string& path) {
 }
 
 void write_png(const Image& image, const std::string& path) {
-  std::string bytes;
-  if (!stbi_write_png_to_func(append_bytes, &bytes, image.width, image.height, 3, image.rgb.data(),
-                              image.width * 3))
-    throw RenderError("render: cannot encode " + path + " as PNG (" + std::to_string(image.width) +
-                      " x " + std::to_string(image.height) + " px)");
-  store(bytes, path);
+  // libpng's simplified API, its defaults (zlib level 6, a filter chosen per row): 2.3-2.5x
+  // faster than stb_image_write's encoder on the sweep's plots, and a third smaller
+  // (docs/performance.md). Same pixels; it reports errors in `png.message` (no setjmp here).
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(std::max(0, image.width));
+  png.height = static_cast<png_uint_32>(std::max(0, image.height));
+  png.format = PNG_FORMAT_RGB;
+  const auto fail = [&](const std::string& why) {
+    return RenderError("render: cannot encode " + path + " as PNG (" + std::to_string(image.width) +
+                       " x " + std::to_string(image.height) + " px" +
+                       (why.empty() ? std::string() : ": " + why) + ")");
+  };
+  const std::size_t pixels = static_cast<std::size_t>(png.width) * png.height * 3;
+  if (image.width <= 0 || image.height <= 0 || image.rgb.size() != pixels) throw fail("");
+  // The largest PNG these pixels can make: one pass, no size-finding write first.
+  std::vector<unsigned char> bytes(PNG_IMAGE_PNG_SIZE_MAX(png));
+  png_alloc_size_t size = bytes.size();
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgb.data(),
+                                 static_cast<png_int_32>(image.width) * 3, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw fail(why);
+  }
+  store(std::string_view(reinterpret_cast<const char*>(bytes.data()), size), path);
 }
 
 void write_jpeg(const Image& image, const std::string& path) {

@@ -1,4 +1,5 @@
-// PNG and JPEG files via stb_image_write / stb_image (both compiled into Debian's libstb.so).
+// PNG files via libpng (written) and stb_image (read), JPEG files via stb_image_write (stb is
+// compiled into Debian's libstb.so).
 // A still's file name decides its format: .png or .jpg/.jpeg; any other name is refused.
 #pragma once
 

@@ -9,7 +9,7 @@
 # test uses, and SWARMBOX_WITH_FUZZ=1 the clang-14 that scripts/sanitize.sh fuzz builds with.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
-  libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev
+  libbox2d-dev libeigen3-dev libcli11-dev libosmesa6-dev libpng-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev fonts-dejavu-core python3-jsonschema
   libavcodec-dev libavformat-dev libswscale-dev libgif-dev
   ffmpeg chromium chromium-driver python3-selenium
