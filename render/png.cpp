@@ -48,7 +48,7 @@ ImageFormat image_format_of(const std::string& path) {
 
 void write_png(const Image& image, const std::string& path) {
   // libpng's simplified API, its defaults (zlib level 6, a filter chosen per row): 2.3-2.5x
-  // faster than stb_image_write's encoder on the sweep's plots, and a third smaller
+  // faster than stb_image_write's encoder on the sweep's plots, files 17-34 % smaller
   // (docs/performance.md). Same pixels; it reports errors in `png.message` (no setjmp here).
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
