@@ -7,6 +7,13 @@
 
 namespace swarmbox {
 
+namespace {
+/// rad: a hit more than this off the direction of motion lies to one side of it (the turn rule
+/// turns away from it; a pivot turns towards it and ends once it has passed this far the other
+/// way); within it the hit is square on.
+constexpr double kOffToOneSide = 0.15;
+}  // namespace
+
 UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const double> ranges,
                               std::span<const double> ray_angles,
                               const SafetyFilterParameters& params, double dt,
@@ -80,22 +87,22 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   if (state.pivot != 0) {
     state.pivot_time += dt;
     if (w <= 0.0 || reference.omega * state.pivot < params.pivot_turn ||
-        beta * state.pivot < -0.15 || blocked > 0.0 || state.pivot_time >= params.pivot_max)
+        beta * state.pivot < -kOffToOneSide || blocked > 0.0 ||
+        state.pivot_time >= params.pivot_max)
       state.pivot = 0;
   }
   if (params.pivot_max > 0.0 && state.pivot == 0 && w > 0.0 && approach > 0.0 && blocked <= 0.0 &&
       std::abs(reference.u) < params.follow_stall &&
-      std::abs(reference.omega) > params.pivot_turn && std::abs(beta) > 0.15 &&
+      std::abs(reference.omega) > params.pivot_turn && std::abs(beta) > kOffToOneSide &&
       beta * reference.omega > 0.0) {
     state.pivot = reference.omega > 0.0 ? 1 : -1;
     state.pivot_time = 0.0;
   }
-  if (state.pivot != 0) {
-    // the law's turn stands; its speed was clamped above
-  } else if (w > 0.0 && (approach > 0.0 || blocked > 0.0)) {
+  // In a pivot the law's turn stands (its speed was clamped above).
+  if (state.pivot == 0 && w > 0.0 && (approach > 0.0 || blocked > 0.0)) {
     // Away from the hit when it is off to one side; square on, the side kept from before, else
     // the way the law turns, else right.
-    if (std::abs(beta) > 0.15)
+    if (std::abs(beta) > kOffToOneSide)
       state.side = beta > 0.0 ? -1 : 1;
     else if (state.side == 0)
       state.side = std::abs(reference.omega) > 0.05 ? (reference.omega > 0.0 ? 1 : -1) : -1;

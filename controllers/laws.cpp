@@ -197,8 +197,8 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
   const Eigen::Vector2d t_i = heading_of(robot);
   const double cos_t = t_i.x(), sin_t = t_i.y();
   // Robots only: the beams marked as meeting a robot (a scan without marks: every beam).
-  // By id only when the robot knows who hears it (a fixed graph): in a changing graph
-  // (k_nearest, disk) the robots that hear it are not known, and pushing from them out to the
+  // Non-adjacent robots by id only when the robot knows who hears it (a fixed graph): in a changing
+  // graph (k_nearest, disk) the robots that hear it are not known, and pushing from them out to the
   // long reach would push from its own followers.
   const bool by_id = params.separate_from == SeparateFrom::non_adjacent &&
                      robot.robot_ids.size() >= beams && !robot.heard_by.empty();
@@ -215,6 +215,9 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
       near_obstacle = robot.robot_ids[k] < 0 && robot.ranges[k] < kSeparationObstacleGate * s_min;
     if (!near_obstacle) reach = params.separation_reach * s_min;
   }
+  const auto beam_direction = [](double angle) {
+    return Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  };
   const auto adjacent = [&](std::int32_t id) {
     for (const NeighbourView& neighbour : robot.neighbours)
       if (neighbour.id == id) return true;
@@ -225,14 +228,15 @@ Eigen::Vector2d separation_of(const Observation& robot, const LawParameters& par
   for (std::size_t k = 0; k < beams; ++k) {
     const double r = robot.ranges[k];
     if (!(r < reach)) continue;  // +inf: nothing; NaN: no reading
-    const Eigen::Vector2d e(std::cos(robot.ray_angles[k]), std::sin(robot.ray_angles[k]));
+    // (the beam's direction only for a beam that is not skipped: a cos and a sin a beam)
     if (by_id) {  // a robot not adjacent in the graph, told by its id
       if (robot.robot_ids[k] < 0 || adjacent(robot.robot_ids[k])) continue;
-      sum += (1.0 - r / reach) * e;
+      sum += (1.0 - r / reach) * beam_direction(robot.ray_angles[k]);
       ++hits;
       continue;
     }
     if (robots_only && robot.robot_hits[k] == 0) continue;  // an obstacle
+    const Eigen::Vector2d e = beam_direction(robot.ray_angles[k]);
     const Eigen::Vector2d hit = r * e;
     bool neighbour_body = false;
     for (const NeighbourView& neighbour : robot.neighbours) {

@@ -524,8 +524,6 @@ bool ControlStage::jump_due(std::span<const RobotState> states) const {
   if (remembered_poses_.size() != states.size()) remembered_poses_.resize(states.size());
   Pose* poses = remembered_poses_.data();
   RememberedAngle* remembered = remembered_.data();
-  std::size_t edges = slots;  // all of them, unless a jump stops the search
-  bool due = false;
   if (!info_.active() && law_.frame == ObservationFrame::inertial) {
     // Exact current states: Controller::branch_angle reads the two robots' positions only, so
     // it is given those alone, without building the law's whole observation (observe()): the
@@ -581,6 +579,8 @@ bool ControlStage::jump_due(std::span<const RobotState> states) const {
   }
   for (std::size_t i = 0; i < states.size(); ++i)
     poses[i] = {states[i].x, states[i].y, states[i].theta};
+  std::size_t edges = slots;  // all of them, unless a jump stops the search
+  bool due = false;
   for_each_robot(states, [&](int i, const auto& observe) {
     const Observation o = observe(i);
     const std::size_t slot = nearest_sensing_ ? static_cast<std::size_t>(i) : graph_.row_start(i);

@@ -317,8 +317,8 @@ class KinematicBackend final : public Backend {
         if (jump) {     // ... unless a bearing jumped: then the law changes here
           ++jumps;
           loop.rebranch(publish(y_, scratch_states_));
-          commands_at(y_, cos_, sin_, loop);
-          for (int i = 0; i < n_; ++i) derivative(i, commands_[i], cos_, sin_, k1_);
+          scratch_commands(cos_, sin_, loop);  // (y_ is published)
+          derivatives(cos_, sin_, k1_);
         }
         // A last step cut short to end the period must not shrink the carried step size.
         const double proposal = std::min(next_step(h, error), dt);
@@ -399,8 +399,21 @@ class KinematicBackend final : public Backend {
   /// sines are cos_theta / sin_theta (the loop need not compute them again).
   void commands_at(const std::vector<double>& y, const std::vector<double>& cos_theta,
                    const std::vector<double>& sin_theta, const ClosedLoop& loop) {
-    loop.commands_at_headings(publish(y, scratch_states_), cos_theta, sin_theta, commands_);
+    publish(y, scratch_states_);
+    scratch_commands(cos_theta, sin_theta, loop);
+  }
+
+  /// commands_at for the states already in scratch_states_.
+  void scratch_commands(const std::vector<double>& cos_theta, const std::vector<double>& sin_theta,
+                        const ClosedLoop& loop) {
+    loop.commands_at_headings(scratch_states_, cos_theta, sin_theta, commands_);
     set_group_scale(commands_);
+  }
+
+  /// The derivative of every robot under commands_ into out.
+  void derivatives(const std::vector<double>& cos_theta, const std::vector<double>& sin_theta,
+                   std::vector<double>& out) const {
+    for (int i = 0; i < n_; ++i) derivative(i, commands_[i], cos_theta, sin_theta, out);
   }
 
   /// The closed loop's derivative at y into out; y's headings' cosines and sines are left in
@@ -409,7 +422,7 @@ class KinematicBackend final : public Backend {
                 std::vector<double>& cos_theta, std::vector<double>& sin_theta) {
     remember_headings(y, cos_theta, sin_theta);
     commands_at(y, cos_theta, sin_theta, loop);
-    for (int i = 0; i < n_; ++i) derivative(i, commands_[i], cos_theta, sin_theta, out);
+    derivatives(cos_theta, sin_theta, out);
   }
 
   /// The same for a stage state whose headings are not needed afterwards.
@@ -435,9 +448,8 @@ class KinematicBackend final : public Backend {
       stage_cos_[static_cast<std::size_t>(i)] = std::cos(theta);
       stage_sin_[static_cast<std::size_t>(i)] = std::sin(theta);
     }
-    loop.commands_at_headings(scratch_states_, stage_cos_, stage_sin_, commands_);
-    set_group_scale(commands_);
-    for (int i = 0; i < n_; ++i) derivative(i, commands_[i], stage_cos_, stage_sin_, out);
+    scratch_commands(stage_cos_, stage_sin_, loop);
+    derivatives(stage_cos_, stage_sin_, out);
   }
 
   /// One Dormand-Prince step of size h from y_ (k1_ known); fills y_new_ and k7_ and returns
