@@ -1,3 +1,4 @@
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,8 +24,37 @@ Recording two_robots() {
   return r;
 }
 
+/// A folder of this test process's own under the temp directory, removed when the process ends:
+/// ctest runs these tests two at a time, and several of them write a file of the same name (they
+/// share on_grid_recording), so a shared /tmp name let one test truncate the file another was
+/// reading (CI saw "swarmbox_grid.csv:1: empty file").
+class ProcessFolder {
+ public:
+  ProcessFolder()
+      : path_(std::filesystem::temp_directory_path() /
+              ("swarmbox_recording_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~ProcessFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ProcessFolder(const ProcessFolder&) = delete;
+  ProcessFolder& operator=(const ProcessFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// `name` inside this process's folder.
+std::filesystem::path temp_path(const std::string& name) {
+  static const ProcessFolder folder;
+  return folder.path() / name;
+}
+
 std::filesystem::path write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const auto path = temp_path(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -72,7 +102,7 @@ std::string refusal_of(const std::string& text) {
 TEST(TrajectoryCsv, TimeMustStartNonNegativeAndIncrease) {
   const std::string header = "t,robot,x,y,theta,u,omega,mode\n";
   const std::string row = ",0,1,2,3,0,0,formation\n";
-  const std::string at = (std::filesystem::temp_directory_path() / "swarmbox_refused.csv").string();
+  const std::string at = temp_path("swarmbox_refused.csv").string();
   EXPECT_EQ(refusal_of(header + "-0.5" + row), at + ":2: t = -0.5 is negative");
   EXPECT_EQ(refusal_of(header + "0" + row + "0.1" + row + "0.05" + row),
             at + ":4: t = 0.05 does not increase (the sample before is at t = "
@@ -160,7 +190,7 @@ RecordingHeader header_for(const Recording& r) {
 
 TEST(TrajectoryHdf5, RoundTripsARecordingExactly) {
   const Recording r = on_grid_recording();
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_rt.h5").string();
+  const std::string path = temp_path("swarmbox_rt.h5").string();
   std::filesystem::remove(path);  // of an earlier run of this test
   {
     const auto sink = open_hdf5_sink(path, header_for(r));
@@ -189,7 +219,7 @@ TEST(TrajectoryHdf5, OffGridValuesLandOnTheCsvGrid) {
   Recording r = on_grid_recording();
   r.samples[4].x = 0.1234565000001;  // just above a half: rounds up, as the CSV's text does
   r.samples[5].y = -2.0000004999;
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_grid.h5").string();
+  const std::string path = temp_path("swarmbox_grid.h5").string();
   write_recording(*open_hdf5_sink(path, header_for(r)), r);
   const Recording back = read_trajectory_hdf5(path);
   EXPECT_EQ(back.samples[4].x, 0.123457);
@@ -205,7 +235,7 @@ TEST(TrajectoryHdf5, BeyondSixteenFloat32KeepsHalfAStep) {
   r.samples[1].x = -90.123457;
   r.samples[2].x = static_cast<double>(90.902992f);  // as box2d keeps it
   r.samples[3].omega_cmd = 34.654321;
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_f32.h5").string();
+  const std::string path = temp_path("swarmbox_f32.h5").string();
   write_recording(*open_hdf5_sink(path, header_for(r)), r);
   const Recording back = read_trajectory_hdf5(path);
   EXPECT_NEAR(back.samples[0].x, 100.123457, 3.9e-6);
@@ -234,7 +264,7 @@ TEST(TrajectoryHdf5, ManyBlocksAndAPartialLastOneComeBackInOrder) {
   }
   RecordingHeader header = header_for(r);
   header.edges = false;
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_blocks.h5").string();
+  const std::string path = temp_path("swarmbox_blocks.h5").string();
   write_recording(*open_hdf5_sink(path, header), r);
   const Recording back = read_trajectory_hdf5(path);
   ASSERT_EQ(back.sample_count(), samples);
@@ -254,7 +284,7 @@ TEST(TrajectoryHdf5, ASubsetKeepsItsRobotNumbers) {
   RecordingHeader header = header_for(r);
   header.scenario_robots = 10;
   header.robot_ids = r.robot_ids;
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_sub.h5").string();
+  const std::string path = temp_path("swarmbox_sub.h5").string();
   write_recording(*open_hdf5_sink(path, header), r);
   const Recording back = read_trajectory_hdf5(path);
   EXPECT_EQ(back.robot_ids, (std::vector<int>{1, 5, 9}));
@@ -264,7 +294,7 @@ TEST(TrajectoryHdf5, ASubsetKeepsItsRobotNumbers) {
 
 TEST(TrajectoryHdf5, AnUnfinishedSinkLeavesNoFile) {
   const Recording r = on_grid_recording();
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_cut.h5").string();
+  const std::string path = temp_path("swarmbox_cut.h5").string();
   std::filesystem::remove(path);
   {
     const auto sink = open_hdf5_sink(path, header_for(r));
@@ -283,8 +313,7 @@ TEST(TrajectoryHdf5, AnUnfinishedSinkLeavesNoFile) {
 
 TEST(TrajectoryHdf5, TheStreamedCsvHasTheBytesOfTheWholeOne) {
   const Recording r = on_grid_recording();
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "swarmbox_stream.csv").string();
+  const std::string path = temp_path("swarmbox_stream.csv").string();
   write_recording(*open_csv_sink(path), r);
   std::ostringstream whole;
   write_trajectory_csv(r, whole);
@@ -296,7 +325,7 @@ TEST(TrajectoryHdf5, TheStreamedCsvHasTheBytesOfTheWholeOne) {
 
 TEST(TrajectoryHdf5, DamagedFilesAreInputErrorsNamingTheFile) {
   const Recording r = on_grid_recording();
-  const std::string path = (std::filesystem::temp_directory_path() / "swarmbox_bad.h5").string();
+  const std::string path = temp_path("swarmbox_bad.h5").string();
   write_recording(*open_hdf5_sink(path, header_for(r)), r);
   std::ifstream in(path, std::ios::binary);
   const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
