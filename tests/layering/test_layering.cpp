@@ -2,6 +2,7 @@
 // its own layer and the layers its CMakeLists.txt names, and third-party headers stay in their one
 // folder (Box2D in sim/physics/box2d, yaml-cpp in sim/scenario, GL and stb in render, CLI11 in
 // app). The build runs cmake/check_layers.cmake; these tests run it too, and check the check.
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -48,11 +49,12 @@ CheckResult check_layers(const fs::path& source_dir) {
   return result;
 }
 
-/// A scratch source tree holding one file.
+/// A scratch source tree holding one file, named by the process (ctest runs each test in a
+/// process of its own, two at a time: an unseeded std::rand() gave every process the same name,
+/// so one test could remove the tree another was checking).
 fs::path tree_with(const std::string& file, const std::string& text) {
-  const fs::path root = fs::temp_directory_path() /
-                        ("swarmbox-layering-" + std::to_string(std::rand()) + "-" +
-                         std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const fs::path root =
+      fs::temp_directory_path() / ("swarmbox-layering-" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories((root / file).parent_path());
   std::ofstream(root / file) << text;
