@@ -239,14 +239,23 @@ log "documented job script submitted as array $job"
 restarts() { timeout 5 scontrol show job "${job}_2" 2>/dev/null | grep -o 'Restarts=[0-9]*' | cut -d= -f2; }
 done_rows() { rows_of "$work/requeue/shard-$1"; }
 # Slurm holds a requeued job for about two minutes (its BeginTime) before it may start again; the
-# test lifts that hold each time it sees a requeue, to keep CI short (a user's array just waits).
-released=0
+# test lifts that hold whenever shard 2 waits on it, to keep CI short (a user's array just waits).
+# Lifting it only once per restart count raced the requeue: the count can rise before Slurm sets
+# the new BeginTime, so the lift came first and the hold stayed (CI once took 192 s here, not 40).
+begin_held() {
+  timeout 5 squeue -h -j "${job}_2" -t PENDING -o %r 2>/dev/null | grep -q BeginTime
+}
+seen_restarts=0
 rows_at_restart=()
 for _ in $(seq 360); do  # bounded: 180 s
   seen=$(restarts)
-  if [ "${seen:-0}" -gt "$released" ]; then
+  if [ "${seen:-0}" -gt "$seen_restarts" ]; then
     rows_at_restart+=("$(done_rows 2)")
-    timeout 5 scontrol update JobId="${job}_2" StartTime=now >/dev/null 2>&1 && released=$seen
+    seen_restarts=$seen
+  fi
+  if [ "$seen_restarts" -gt 0 ] && begin_held; then
+    timeout 5 scontrol update JobId="${job}_2" StartTime=now >/dev/null 2>&1 \
+      && log "lifted shard 2's BeginTime hold (restart $seen_restarts)"
   fi
   [ "$(done_rows 1)" -eq "$per_shard" ] && [ "$(done_rows 2)" -eq "$per_shard" ] \
     && [ "$(done_rows 3)" -eq "$per_shard" ] && ! array_running && break
