@@ -48,11 +48,11 @@ WorkerPool::~WorkerPool() {
 
 std::size_t WorkerPool::blocks(std::size_t n, std::size_t min_block) const {
   const std::size_t most = n / std::max<std::size_t>(1, min_block);
-  return std::max<std::size_t>(1, std::min(static_cast<std::size_t>(threads_), most));
+  return std::max<std::size_t>(1, std::min(max_blocks(), most));
 }
 
 void WorkerPool::start() {
-  errors_.resize(static_cast<std::size_t>(threads_));
+  errors_.resize(max_blocks());
   workers_.reserve(static_cast<std::size_t>(threads_ - 1));
   for (int w = 1; w < threads_; ++w) workers_.emplace_back([this] { serve(); });
 }

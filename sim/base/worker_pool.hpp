@@ -1,9 +1,11 @@
 // WorkerPool: a few threads kept for the whole run, so a stage that splits its robots over both
 // cores (the ray scan, the k-nearest graph, the law evaluation) costs one wake-up per step
 // instead of starting threads. for_blocks(n, min_block, work) cuts [0, n) into contiguous blocks
-// (at most one per thread, none smaller than min_block) and calls work(block, begin, end) for
-// each; the calling thread runs block 0 and then any block no worker has taken yet, so a worker
-// busy elsewhere (beside(), below) never makes the caller wait. It returns when all are done. A
+// (at most kBlocksPerThread per thread, none smaller than min_block) and calls work(block, begin,
+// end) for each; the calling thread runs block 0 and then any block no worker has taken yet, and
+// each worker takes the next untaken block until none is left, so a worker busy elsewhere
+// (beside(), below) never makes the caller wait, and one woken late still takes its share. It
+// returns when all are done. A
 // block's index and bounds depend only on n, min_block and the pool's size, and every work item
 // writes only its own robots' outputs, so the results never depend on the thread count or on
 // which thread ran a block: reductions over robots are done by the caller afterwards, in robot
@@ -46,6 +48,12 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   int size() const { return threads_; }
+
+  /// The most blocks for_blocks makes (for per-block scratch): kBlocksPerThread per thread, or
+  /// 1 for a pool of one thread.
+  std::size_t max_blocks() const {
+    return threads_ <= 1 ? 1 : static_cast<std::size_t>(threads_) * kBlocksPerThread;
+  }
 
   /// How many blocks for_blocks(n, min_block, ...) makes.
   std::size_t blocks(std::size_t n, std::size_t min_block) const;
@@ -97,6 +105,10 @@ class WorkerPool {
   static void run_block(const Task& task, std::size_t n, std::size_t count, std::size_t block,
                         std::exception_ptr& error);
 
+  /// Blocks per thread in a split: a worker woken late, or busy a while with the job beside,
+  /// still finds blocks left to take, so the two threads end a split together instead of the
+  /// caller running both halves.
+  static constexpr std::size_t kBlocksPerThread = 4;
   /// How long a thread spins for work (a worker) or for the last block (the caller) before it
   /// sleeps on the condition variable, unless SWARMBOX_SPIN_US says otherwise.
   static constexpr std::chrono::microseconds kSpin{0};

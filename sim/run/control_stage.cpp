@@ -488,8 +488,8 @@ void ControlStage::law_commands(std::span<const RobotState> states, std::span<Un
 
 void ControlStage::use_pool(WorkerPool* pool) {
   pool_ = pool;
-  views_.resize(most_neighbours() * static_cast<std::size_t>(pool ? pool->size() : 1));
-  block_counts_.assign(static_cast<std::size_t>(pool ? pool->size() : 1), {0, 0});
+  views_.resize(most_neighbours() * (pool ? pool->max_blocks() : 1));
+  block_counts_.assign(pool ? pool->max_blocks() : 1, {0, 0});
 }
 
 void ControlStage::commands(std::span<const RobotState> states,

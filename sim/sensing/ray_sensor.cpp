@@ -346,7 +346,7 @@ void RaySensor::set_thread_count(int threads) {
 
 void RaySensor::use_pool(WorkerPool* pool) {
   impl_->pool = pool;
-  impl_->scratch.resize(pool ? static_cast<std::size_t>(pool->size()) : 1);
+  impl_->scratch.resize(pool ? pool->max_blocks() : 1);
 }
 
 void RaySensor::scan(std::span<const RobotState> robots, std::int64_t step,

@@ -138,7 +138,7 @@ void DiffDrive::drive_one(std::size_t i, b2Body& body, const UnicycleCommand& co
 
 void DiffDrive::apply_grip(std::span<b2Body* const> bodies, double h, WorkerPool* pool) {
   const std::size_t blocks = pool ? pool->blocks(bodies.size(), kMinBodiesPerThread) : 1;
-  if (tallies_.size() < blocks) tallies_.resize(blocks);  // (once: at most the pool's size)
+  if (tallies_.size() < blocks) tallies_.resize(blocks);  // (once: at most its max_blocks())
   const auto grip = [&](std::size_t block, std::size_t first, std::size_t last) {
     BlockTally& tally = tallies_[block];
     tally = {};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -50,11 +51,10 @@ TEST(WorkerPool, BlocksCoverTheRangeOnceAndDependOnlyOnTheirArguments) {
           }
         });
         const std::size_t blocks = pool.blocks(n, min_block);
-        EXPECT_LE(blocks, static_cast<std::size_t>(threads));
+        EXPECT_EQ(pool.max_blocks(), threads == 1 ? 1u : 4u * static_cast<std::size_t>(threads));
+        EXPECT_LE(blocks, pool.max_blocks());
         EXPECT_GE(blocks, 1u);
-        if (n >= min_block * static_cast<std::size_t>(threads)) {
-          EXPECT_EQ(blocks, static_cast<std::size_t>(threads));
-        }
+        EXPECT_EQ(blocks, std::max<std::size_t>(1, std::min(pool.max_blocks(), n / min_block)));
         for (std::size_t i = 0; i < n; ++i) {
           EXPECT_EQ(hits[i], 1) << "threads " << threads << " n " << n << " i " << i;
           EXPECT_LT(owner[i], blocks);
@@ -98,7 +98,7 @@ TEST(WorkerPool, ForBlocksDoesNotWaitForAWorkerBusyBeside) {
   while (!started) std::this_thread::yield();  // the worker is in the job
   EXPECT_TRUE(pool.beside_pending());
   std::vector<int> hits(1000, 0);
-  std::vector<int> blocks_seen(2, 0);
+  std::vector<int> blocks_seen(pool.max_blocks(), 0);
   for (int round = 0; round < 3; ++round)
     pool.for_blocks(hits.size(), 1, [&](std::size_t block, std::size_t begin, std::size_t end) {
       ++blocks_seen[block];
@@ -108,13 +108,40 @@ TEST(WorkerPool, ForBlocksDoesNotWaitForAWorkerBusyBeside) {
   pool.join_beside();
   EXPECT_FALSE(pool.beside_pending());
   EXPECT_EQ(job_runs, 1);
-  EXPECT_EQ(blocks_seen, (std::vector<int>{3, 3}));
+  EXPECT_EQ(blocks_seen, std::vector<int>(pool.max_blocks(), 3));
   EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 3; }));
   // And once the job is done the worker takes blocks again (the pool stays usable).
   pool.for_blocks(hits.size(), 1, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) ++hits[i];
   });
   EXPECT_TRUE(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 4; }));
+}
+
+// A worker takes block after block: while the caller is held in block 0, the worker runs every
+// other block of the split (with one block per thread it could run only one, and the caller
+// would be left the rest: this test would then fail at its deadline instead of hanging).
+TEST(WorkerPool, AWorkerTakesEveryBlockTheCallerHasNot) {
+  WorkerPool pool(2);
+  const std::size_t blocks = pool.blocks(8000, 1);
+  ASSERT_EQ(blocks, 8u);
+  std::atomic<std::size_t> others_done{0};
+  std::vector<std::thread::id> ran_on(blocks);
+  const std::thread::id caller = std::this_thread::get_id();
+  bool waited_out = false;
+  pool.for_blocks(8000, 1, [&](std::size_t block, std::size_t, std::size_t) {
+    ran_on[block] = std::this_thread::get_id();
+    if (block != 0) {
+      ++others_done;
+      return;
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (others_done < blocks - 1 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::yield();
+    waited_out = others_done < blocks - 1;
+  });
+  EXPECT_FALSE(waited_out);
+  EXPECT_EQ(ran_on[0], caller);
+  for (std::size_t b = 1; b < blocks; ++b) EXPECT_NE(ran_on[b], caller) << "block " << b;
 }
 
 // A job's exception comes out of join_beside(), on 2 threads and on 1 (where beside() runs the
