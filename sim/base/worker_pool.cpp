@@ -48,7 +48,11 @@ WorkerPool::~WorkerPool() {
 
 std::size_t WorkerPool::blocks(std::size_t n, std::size_t min_block) const {
   const std::size_t most = n / std::max<std::size_t>(1, min_block);
-  return std::max<std::size_t>(1, std::min(max_blocks(), most));
+  const auto threads = static_cast<std::size_t>(threads_);
+  if (most < threads) return std::max<std::size_t>(1, most);
+  // A whole number of blocks per thread: 3 equal blocks on 2 threads would leave one thread
+  // two of them.
+  return threads == 1 ? 1 : threads * std::min(kBlocksPerThread, most / threads);
 }
 
 void WorkerPool::start() {

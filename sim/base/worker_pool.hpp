@@ -1,7 +1,8 @@
 // WorkerPool: a few threads kept for the whole run, so a stage that splits its robots over both
 // cores (the ray scan, the k-nearest graph, the law evaluation) costs one wake-up per step
 // instead of starting threads. for_blocks(n, min_block, work) cuts [0, n) into contiguous blocks
-// (at most kBlocksPerThread per thread, none smaller than min_block) and calls work(block, begin,
+// (the same number for every thread, at most kBlocksPerThread, none smaller than min_block; fewer
+// blocks than threads when n is too small for one each) and calls work(block, begin,
 // end) for each; the calling thread runs block 0 and then any block no worker has taken yet, and
 // each worker takes the next untaken block until none is left, so a worker busy elsewhere
 // (beside(), below) never makes the caller wait, and one woken late still takes its share. It

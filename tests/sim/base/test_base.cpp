@@ -54,7 +54,11 @@ TEST(WorkerPool, BlocksCoverTheRangeOnceAndDependOnlyOnTheirArguments) {
         EXPECT_EQ(pool.max_blocks(), threads == 1 ? 1u : 4u * static_cast<std::size_t>(threads));
         EXPECT_LE(blocks, pool.max_blocks());
         EXPECT_GE(blocks, 1u);
-        EXPECT_EQ(blocks, std::max<std::size_t>(1, std::min(pool.max_blocks(), n / min_block)));
+        const std::size_t most = n / min_block, t = static_cast<std::size_t>(threads);
+        EXPECT_EQ(blocks, most < t ? std::max<std::size_t>(1, most)
+                                   : (t == 1 ? 1 : t * std::min<std::size_t>(4, most / t)))
+            << "threads " << threads << " n " << n << " min_block " << min_block;
+        EXPECT_TRUE(blocks < t || blocks % t == 0) << "a whole number of blocks per thread";
         for (std::size_t i = 0; i < n; ++i) {
           EXPECT_EQ(hits[i], 1) << "threads " << threads << " n " << n << " i " << i;
           EXPECT_LT(owner[i], blocks);
