@@ -141,7 +141,13 @@ class Controller {
 /// and the control stage call it for every edge at every evaluation.
 inline double angle_on_branch(double angle, double branch, double period) {
   if (std::isnan(branch)) return angle;
-  const double turns = (angle - branch) / period;
+  // Almost always the angle is already within half a period of its branch (the branch follows
+  // it): then the division below would give |turns| < 0.5, rounded to a zero with the sign of
+  // angle - branch (period > 0), so the same bits come without it. The margin keeps the
+  // quotient's rounding from reaching 0.5 (NaNs, infinities and period <= 0 go the long way).
+  const double offset = angle - branch;
+  if (std::abs(offset) < 0.4999 * period) return angle - period * std::copysign(0.0, offset);
+  const double turns = offset / period;
   // std::round(turns) without the library call (it is not inlined on baseline x86-64): the
   // truncation and the fraction are exact below 2^52, halves go away from zero, and the sign of
   // a zero result is the sign of turns, as std::round's.

@@ -716,6 +716,59 @@ TEST(LawBearing, InvariantShortcutIsAngleOnBranch) {
   EXPECT_EQ(law_bearing({0, 0}, {-1.0, zero}, params), -pi);
 }
 
+// angle_on_branch skips its division when the angle is already within 0.4999 periods of the
+// branch: every result must have the bits of the division's (the formula it had before), signed
+// zeros, the margin's edges, exact half periods, huge, infinite and NaN angles included.
+double angle_on_branch_by_division(double angle, double branch, double period) {
+  if (std::isnan(branch)) return angle;
+  const double turns = (angle - branch) / period;
+  if (!(std::abs(turns) < 0x1p52)) return angle - period * std::round(turns);
+  double whole = static_cast<double>(static_cast<std::int64_t>(turns));
+  const double fraction = turns - whole;
+  if (fraction >= 0.5) whole += 1.0;
+  if (fraction <= -0.5) whole -= 1.0;
+  return angle - period * std::copysign(whole, turns);
+}
+
+TEST(AngleOnBranch, TheShortcutGivesTheDivisionsBits) {
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  UniformDraws draw{29};
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::size_t shortcut = 0, checked = 0;
+  for (const double period : {2 * pi, pi, 1.0, 1e-3}) {
+    std::vector<double> offsets = {
+        0.0,          -0.0,          1e-320, -1e-320, 0.4999 * period, -0.4999 * period,
+        0.5 * period, -0.5 * period, period, -period, 1e300,           -1e300,
+        inf,          -inf,          nan};
+    for (const double edge : {0.4999 * period, 0.5 * period})
+      for (double x = edge, k = 0; k < 8; ++k) {
+        offsets.push_back(x);
+        offsets.push_back(-x);
+        x = std::nextafter(x, 0.0);
+      }
+    for (int k = 0; k < 4000; ++k) offsets.push_back(draw(-3.0, 3.0) * period);
+    for (const double branch : {0.0, -0.0, 1.0, -2.5, 40.0, 1e-300, nan}) {
+      for (const double offset : offsets) {
+        for (const double angle : {branch + offset, offset}) {
+          const double expected = angle_on_branch_by_division(angle, branch, period);
+          const double got = angle_on_branch(angle, branch, period);
+          ++checked;
+          if (std::abs(angle - branch) < 0.4999 * period) ++shortcut;
+          if (std::isnan(expected)) {
+            EXPECT_TRUE(std::isnan(got)) << angle << " " << branch << " " << period;
+          } else {
+            EXPECT_EQ(bits(got), bits(expected))
+                << "angle " << angle << " branch " << branch << " period " << period;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(shortcut, checked / 10);  // the shortcut was exercised, and the long way too
+  EXPECT_LT(shortcut, checked);
+}
+
 TEST(StartHeading, InvariantFormStartsWithinPiOfThetaDPrintedAsGiven) {
   LawParameters params;
   params.theta_d = pi / 4;
