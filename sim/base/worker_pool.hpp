@@ -2,24 +2,24 @@
 // cores (the ray scan, the k-nearest graph, the law evaluation) costs one wake-up per step
 // instead of starting threads. for_blocks(n, min_block, work) cuts [0, n) into contiguous blocks
 // (the same number for every thread, at most kBlocksPerThread, none smaller than min_block; fewer
-// blocks than threads when n is too small for one each) and calls work(block, begin,
-// end) for each; the calling thread runs block 0 and then any block no worker has taken yet, and
-// each worker takes the next untaken block until none is left, so a worker busy elsewhere
-// (beside(), below) never makes the caller wait, and one woken late still takes its share. It
-// returns when all are done. A
-// block's index and bounds depend only on n, min_block and the pool's size, and every work item
-// writes only its own robots' outputs, so the results never depend on the thread count or on
-// which thread ran a block: reductions over robots are done by the caller afterwards, in robot
-// (block) order. Threads are started on the first call that splits (a run of a few robots never
-// starts one); no allocation per call.
+// blocks than threads when n is too small for one each) and calls work(block, begin, end) for
+// each; the calling thread runs block 0 and then any block no worker has taken yet, and each
+// worker takes the next untaken block until none is left, so a worker busy elsewhere (beside(),
+// below) never makes the caller wait, and one woken late still takes its share. It returns when
+// all are done. A block's index and bounds depend only on n, min_block and the pool's size, and
+// every work item writes only its own robots' outputs, so the results never depend on the thread
+// count or on which thread ran a block: reductions over robots are done by the caller afterwards,
+// in robot (block) order. Threads are started on the first call that splits (a run of a few
+// robots never starts one); no allocation per call.
 //
 // Waking a sleeping thread costs ~6-15 us here (a futex round trip, on a VM an IPI too), and a
 // step splits six times or more. The environment variable SWARMBOX_SPIN_US=N makes a worker that
 // runs out of work spin up to N microseconds (pause, then yield) for the next split before it
 // sleeps, and the caller as long for the last block (a split: ~6 us -> 0.2 us in a
-// microbenchmark). Off by default (0: sleep at once): on a loaded machine the spinning worker
-// got fewer of the blocks (the caller took them first), the opposite of the aim. Only the waiting
-// changes; which block runs where never matters.
+// microbenchmark). Off by default (0: sleep at once): on a busy machine a spinning worker takes
+// the core another process needs, and runs got slower, not faster (1.25-1.35x beside a two-job
+// compile, even with a spin adapted to the gaps between splits; docs/performance.md, session
+// 10). Only the waiting changes; which block runs where never matters.
 //
 // beside(work) hands one job to a worker to run while the caller goes on (the record stage's file
 // writing while the main thread runs Box2D's single-threaded step); join_beside() waits for it
