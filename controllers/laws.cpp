@@ -35,18 +35,12 @@ inline double bearing_of(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j,
   return std::atan(dy / dx);
 }
 
-/// law_bearing, inlined likewise. For atan2 and theta_d = +0 (laws (6) and (9), and (11) at
-/// theta_d 0) a bearing in (-pi, pi) is already within half a period of the reference:
-/// angle_on_branch would give phi - 2 pi (+-0), the turns' sign, which is phi + 0.0 (-0 made +0)
-/// for every such phi, so that is returned without its division (byte-identical; the test
-/// LawBearing.InvariantShortcutIsAngleOnBranch checks it bit for bit).
+/// law_bearing, inlined likewise (angle_on_branch skips its division for a bearing already
+/// within half a period of theta_d, the usual case).
 inline double law_bearing_of(const Eigen::Vector2d& r_i, const Eigen::Vector2d& r_j,
                              const LawParameters& params) {
   const double phi = bearing_of(r_i, r_j, params.bearing);
   if (params.form == AngleForm::printed) return phi;
-  if (params.bearing == Bearing::atan2 && params.theta_d == 0.0 && !std::signbit(params.theta_d) &&
-      std::abs(phi) < std::numbers::pi)
-    return phi + 0.0;
   return bearing_on_branch(phi, params.theta_d, params.bearing);
 }
 

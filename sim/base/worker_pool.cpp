@@ -50,9 +50,9 @@ std::size_t WorkerPool::blocks(std::size_t n, std::size_t min_block) const {
   const std::size_t most = n / std::max<std::size_t>(1, min_block);
   const auto threads = static_cast<std::size_t>(threads_);
   if (most < threads) return std::max<std::size_t>(1, most);
-  // A whole number of blocks per thread: 3 equal blocks on 2 threads would leave one thread
-  // two of them.
-  return threads == 1 ? 1 : threads * std::min(kBlocksPerThread, most / threads);
+  // A whole number of blocks per thread (3 equal blocks on 2 threads would leave one thread two
+  // of them), at most max_blocks().
+  return std::min(max_blocks(), threads * (most / threads));
 }
 
 void WorkerPool::start() {

@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/temp_folder.hpp"
+
 namespace swarmbox::test {
 
 namespace fs = std::filesystem;
@@ -142,30 +144,5 @@ inline std::optional<std::pair<unsigned, unsigned>> png_size(const fs::path& pat
   };
   return std::pair{be32(16), be32(20)};
 }
-
-/// A fresh, empty folder for one test, removed again when the test ends.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& label) {
-    path_ = fs::temp_directory_path() / ("swarmbox_cli_" + label + "_" + std::to_string(getpid()) +
-                                         "_" + std::to_string(counter()++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  static int& counter() {
-    static int n = 0;
-    return n;
-  }
-  fs::path path_;
-};
 
 }  // namespace swarmbox::test

@@ -678,9 +678,9 @@ TEST(LawBearing, InvariantFormTakesTheBearingWithinHalfAPeriodOfThetaD) {
   EXPECT_NEAR(law_bearing({0, 0}, behind_left, params), pi + std::atan(0.1), 1e-12);
 }
 
-// law_bearing skips angle_on_branch's division for atan2 at theta_d = +0 when the bearing is
-// inside (-pi, pi): the shortcut must give the very bits angle_on_branch gives, -0 and +-pi
-// included (the runs' outputs stay byte-identical).
+// law_bearing's invariant form is eq. (4)'s bearing put on theta_d's branch by angle_on_branch,
+// bit for bit, -0 and +-pi included (law_bearing once had a shortcut of its own here for atan2 at
+// theta_d = +0; angle_on_branch's own now covers it, and the runs' outputs stayed byte-identical).
 TEST(LawBearing, InvariantShortcutIsAngleOnBranch) {
   const double zero = 0.0, negative_zero = -0.0;
   std::vector<Eigen::Vector2d> deltas = {{1.0, zero},    {1.0, negative_zero},

@@ -1,4 +1,3 @@
-#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include "sim/base/errors.hpp"
 #include "sim/recording/recording.hpp"
 #include "sim/recording/recording_sink.hpp"
+#include "tests/temp_folder.hpp"
 
 namespace swarmbox {
 namespace {
@@ -24,32 +24,12 @@ Recording two_robots() {
   return r;
 }
 
-/// A folder of this test process's own under the temp directory, removed when the process ends:
-/// ctest runs these tests two at a time, and several of them write a file of the same name (they
-/// share on_grid_recording), so a shared /tmp name let one test truncate the file another was
-/// reading (CI saw "swarmbox_grid.csv:1: empty file").
-class ProcessFolder {
- public:
-  ProcessFolder()
-      : path_(std::filesystem::temp_directory_path() /
-              ("swarmbox_recording_" + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(path_);
-  }
-  ~ProcessFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ProcessFolder(const ProcessFolder&) = delete;
-  ProcessFolder& operator=(const ProcessFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// `name` inside this process's folder.
+/// ctest runs these tests two at a time, and several write a file of the same name (they share
+/// on_grid_recording): in a shared /tmp name one test truncated the file another was reading
+/// (CI saw "swarmbox_grid.csv:1: empty file"), so each process writes in a folder of its own:
+/// `name` inside it.
 std::filesystem::path temp_path(const std::string& name) {
-  static const ProcessFolder folder;
+  static const test::TempFolder folder("recording");
   return folder.path() / name;
 }
 
