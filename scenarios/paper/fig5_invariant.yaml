@@ -9,7 +9,7 @@ physics: kinematic
 robots:
   # 3 m/s wheels: with 2 m/s the box2d run of this group settles in another equilibrium
   # of the law (see README, "Choices made, and why").
-  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0, saturation: curvature}
+  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0, saturation: curvature, traction: independent}
   poses:
     - [-10, 12, 45deg]
     - [12, -12, -90deg]

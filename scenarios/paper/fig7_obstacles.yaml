@@ -12,7 +12,7 @@ dt: 0.01
 seed: 1
 physics: box2d
 robots:
-  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0, saturation: curvature}
+  model: {radius: 0.2, wheel_base: 0.3, mass: 4.0, max_wheel_speed: 3.0, saturation: curvature, traction: independent}
   poses:
     - [-10, 12, 45deg]
     - [12, -12, -90deg]

@@ -133,6 +133,10 @@ const char* to_string(WheelSaturation value) {
   return "?";
 }
 
+const char* to_string(Traction value) {
+  return value == Traction::independent ? "independent" : "brake_first";
+}
+
 const char* to_string(AlphaConvention value) {
   return value == AlphaConvention::heading_to_obstacle ? "heading_to_obstacle"
                                                        : "obstacle_to_heading";

@@ -62,6 +62,20 @@ enum class WheelSaturation {
   group,
 };
 
+/// How the two wheels share their traction limit max_wheel_force when the drive asks for more
+/// than a wheel can give (box2d; the kinematic backend has no forces).
+enum class Traction {
+  /// A force against the robot's motion (braking) is given first, from both wheels' limits
+  /// together, and the turn gets what is left; otherwise as independent. So a robot told to stop
+  /// while its turn command swings stops, rather than coasting on with both wheels spent on the
+  /// turn (docs/reproduction.md #13). The default.
+  brake_first,
+  /// Each wheel's force clipped to +-max_wheel_force on its own: a turn that saturates both
+  /// wheels leaves nothing to brake or accelerate with. The drive the paper/ scenarios were
+  /// measured with, which they pin.
+  independent,
+};
+
 struct RobotModel {
   double radius = 0.2;            ///< circular footprint radius, m
   double wheel_base = 0.3;        ///< distance between the two drive wheels, m
@@ -70,6 +84,7 @@ struct RobotModel {
   double max_wheel_force = 20.0;  ///< traction force limit per wheel, N (box2d)
   double lateral_friction = 0.8;  ///< sideways grip coefficient (x weight share), 1 (box2d)
   WheelSaturation saturation = WheelSaturation::curvature;
+  Traction traction = Traction::brake_first;
   /// Optional convex footprint polygon in the body frame (x forward), m; empty = circle.
   std::vector<Eigen::Vector2d> footprint;
 };
@@ -370,6 +385,7 @@ const char* to_string(AvoidanceStrategy);
 /// than paper (those keep robots clear of every robot they scan).
 bool scan_detects_robots(const Scenario& scenario);
 const char* to_string(WheelSaturation);
+const char* to_string(Traction);
 const char* to_string(KinematicIntegrator);
 
 }  // namespace swarmbox

@@ -64,6 +64,7 @@ constexpr Sensing kSensings[] = {Sensing::graph, Sensing::nearest};
 constexpr Layout kLayouts[] = {Layout::random_disk, Layout::grid, Layout::circle};
 constexpr WheelSaturation kSaturations[] = {WheelSaturation::curvature, WheelSaturation::turn_first,
                                             WheelSaturation::group};
+constexpr Traction kTractions[] = {Traction::brake_first, Traction::independent};
 constexpr AlphaConvention kAlphas[] = {AlphaConvention::heading_to_obstacle,
                                        AlphaConvention::obstacle_to_heading};
 constexpr AvoidanceStrategy kStrategies[] = {AvoidanceStrategy::cbf, AvoidanceStrategy::paper};
@@ -77,7 +78,7 @@ constexpr std::string_view kRobotsKeys[] = {"model", "poses", "generate", "group
 constexpr std::string_view kGroupKeys[] = {"model", "poses", "generate"};
 constexpr std::string_view kModelKeys[] = {"radius",          "wheel_base",      "mass",
                                            "max_wheel_speed", "max_wheel_force", "lateral_friction",
-                                           "footprint",       "saturation"};
+                                           "footprint",       "saturation",      "traction"};
 constexpr std::string_view kGenerateKeys[] = {"count",       "layout", "radius",
                                               "min_spacing", "center", "heading"};
 constexpr std::string_view kGraphKeys[] = {"edges", "undirected", "k_nearest", "disk"};
@@ -204,6 +205,7 @@ void read_model(const MapReader& m, RobotModel& model) {
   m.number("max_wheel_force", model.max_wheel_force, Limits::positive(1e7));
   m.number("lateral_friction", model.lateral_friction, Limits::non_negative(100.0));
   m.choice("saturation", model.saturation, all(kSaturations));
+  m.choice("traction", model.traction, all(kTractions));
   if (const auto footprint = m.get("footprint")) {
     model.footprint.clear();
     const bool empty =

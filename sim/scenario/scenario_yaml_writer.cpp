@@ -78,6 +78,7 @@ void write_model(std::ostringstream& out, const RobotModel& m, const std::string
   out << indent << "max_wheel_force: " << number_text(m.max_wheel_force) << "  # N\n";
   out << indent << "lateral_friction: " << number_text(m.lateral_friction) << "\n";
   if (saturation) out << indent << "saturation: " << to_string(m.saturation) << "\n";
+  out << indent << "traction: " << to_string(m.traction) << "\n";
   out << indent << "footprint: " << vertices_text(m.footprint) << "  # m, [] = circle\n";
 }
 

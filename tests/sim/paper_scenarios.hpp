@@ -21,9 +21,11 @@ inline Scenario paper_scenario(std::string_view law, double duration) {
   s.poses = {{-10, 12, pi / 4}, {12, -12, -pi / 2}, {10, 8, 2 * pi / 3}, {-1, -15, pi}};
   s.controller.set_law(law);  // its parameters at their defaults (u_d = theta_d = 0)
   // The paper's forms, as the shipped scenarios/paper files pin them: the printed angles
-  // (docs/reproduction.md #9) and the curvature-keeping wheel saturation (#10).
+  // (docs/reproduction.md #9), the curvature-keeping wheel saturation (#10) and each wheel's
+  // force clipped on its own (#13).
   if (s.controller.parameters.has("form")) s.controller.parameters.set_choice("form", "printed");
   s.model.saturation = WheelSaturation::curvature;
+  s.model.traction = Traction::independent;
   s.controller.c = 8.0;
   s.graph.kind = GraphKind::complete;
   return s;

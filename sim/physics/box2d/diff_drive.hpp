@@ -3,7 +3,9 @@
 // Each physics substep of h seconds:
 //   1. traction (before the world step): at each wheel, at +-b/2 along the body's left normal, a
 //      force along the heading that would bring that wheel's forward speed to its target in one
-//      substep (solving the body's mass and inertia together), capped at max_wheel_force;
+//      substep (solving the body's mass and inertia together), capped at max_wheel_force
+//      (model.traction: with brake_first a force against the motion is served first from both
+//      wheels' limits and the turn gets the rest; independent clips each wheel on its own);
 //   2. grip (after the world step): at each wheel an impulse along the normal that cancels the
 //      wheel's sideways speed, capped at lateral_friction * (m/2) * g * h — the nonholonomic
 //      constraint; past the cap the wheel skids and a skid event is counted when it starts.

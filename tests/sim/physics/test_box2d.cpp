@@ -172,6 +172,45 @@ TEST(Box2dDrive, TurnFirstWheelSaturationKeepsTheCommandedTurnRate) {
   EXPECT_NEAR(state.u, 2.0 - 0.15 * 2.0, 0.02);  // the fast wheel at its limit
 }
 
+/// The forward speed after a robot at 0.5 m/s is told to stop (u = 0) while its turn command
+/// swings between +-2 rad/s faster than the wheels' traction can follow (as a robot in avoidance
+/// whose scan flickers, docs/reproduction.md #13).
+double speed_after_a_chattering_stop(Traction traction) {
+  Scenario scenario = scenario_with({{0.0, 0.0, 0.0}});
+  scenario.model.traction = traction;
+  Box2dBackend backend(scenario);
+  drive(backend, {0.5, 0.0}, 100);
+  for (int s = 0; s < 50; ++s) drive(backend, {0.0, (s / 2) % 2 == 0 ? 2.0 : -2.0}, 1);
+  return backend.states()[0].u;
+}
+
+TEST(Box2dDrive, BrakeFirstTractionStopsARobotWhoseTurnCommandChatters) {
+  const double independent = speed_after_a_chattering_stop(Traction::independent);
+  const double brake_first = speed_after_a_chattering_stop(Traction::brake_first);
+  EXPECT_GT(independent, 0.1);  // both wheels spent on the turn: it coasts on (0.17 m/s)
+  EXPECT_LT(std::abs(brake_first), 0.01);
+}
+
+TEST(Box2dDrive, BrakeFirstTractionBrakesWithinTheWheelsLimitsThenTurns) {
+  // At 0.5 m/s told to turn on the spot at 2 rad/s: the braking force comes first, never more
+  // than both wheels' 20 N on 4 kg (10 m/s^2), and once stopped the robot turns at the rate.
+  Scenario scenario = scenario_with({{0.0, 0.0, 0.0}});
+  scenario.model.traction = Traction::brake_first;
+  Box2dBackend backend(scenario);
+  drive(backend, {0.5, 0.0}, 100);
+  double u = backend.states()[0].u;
+  ASSERT_NEAR(u, 0.5, 0.01);
+  for (int s = 0; s < 50; ++s) {
+    drive(backend, {0.0, 2.0}, 1);
+    const double next = backend.states()[0].u;
+    EXPECT_LE(u - next, 2.0 * 20.0 / 4.0 * 0.01 + 1e-6) << "step " << s;  // the limit
+    EXPECT_LE(next, u + 1e-9) << "step " << s;                            // only slowing
+    u = next;
+  }
+  EXPECT_LT(std::abs(u), 1e-3);
+  EXPECT_NEAR(backend.states()[0].omega, 2.0, 0.02);
+}
+
 TEST(Box2dDrive, GroupWheelSaturationScalesTheWholeTeamByOneFactor) {
   // Robot 0 asks for 4 m/s on a 2 m/s wheel: every robot runs at half its command, so the team
   // follows the commanded paths at half the pace.

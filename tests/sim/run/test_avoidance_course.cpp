@@ -147,5 +147,31 @@ record: {every: 0.5}
   EXPECT_EQ(run_scenario(scenario).metrics.robot_contacts, 0);
 }
 
+TEST(AvoidanceCourse, GeneratedCrowdOnBox2dHasNoRobotContacts) {
+  // The same crowd as bodies: robots told to stop in the filter stop (traction brake_first).
+  // Seeds 3 and 8 are two whose crowds touched with each wheel's force clipped on its own
+  // (traction independent: a robot told u = 0 coasts while its turn command swings), 1 contact
+  // each; docs/reproduction.md #13.
+  const std::string text = R"(name: crowd
+duration: 10
+dt: 0.01
+physics: box2d
+robots:
+  generate: {count: 200, layout: random_disk, radius: 10, min_spacing: 0.5}
+graph: {k_nearest: 2}
+controller: {law: rendezvous}
+avoidance: {}
+sensor: {rays: 36}
+record: {every: 0.5}
+)";
+  for (const char* seed : {"3", "8"}) {
+    Scenario scenario =
+        load_scenario_text(text, "crowd.yaml", {parse_override("seed=" + std::string(seed))});
+    EXPECT_EQ(run_scenario(scenario).metrics.robot_contacts, 0) << "seed " << seed;
+    scenario.model.traction = Traction::independent;
+    EXPECT_GT(run_scenario(scenario).metrics.robot_contacts, 0) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace swarmbox

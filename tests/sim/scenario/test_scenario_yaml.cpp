@@ -52,7 +52,8 @@ seed: 7
 physics: kinematic
 robots:
   model: {radius: 0.25, wheel_base: 0.35, mass: 5.0, max_wheel_speed: 1.5, max_wheel_force: 30,
-          lateral_friction: 0.6, footprint: [[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]]}
+          lateral_friction: 0.6, traction: independent,
+          footprint: [[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]]}
   poses:
     - [-10, 12, 45deg]
     - [12, -12, -90deg]
@@ -113,6 +114,7 @@ TEST(ScenarioYaml, FullFileFillsEveryField) {
   EXPECT_EQ(s.model.max_wheel_speed, 1.5);
   EXPECT_EQ(s.model.max_wheel_force, 30.0);
   EXPECT_EQ(s.model.lateral_friction, 0.6);
+  EXPECT_EQ(s.model.traction, Traction::independent);  // the default is brake_first
   ASSERT_EQ(s.model.footprint.size(), 4u);
   EXPECT_EQ(s.model.footprint[1], Eigen::Vector2d(-0.3, 0.2));
   ASSERT_EQ(s.robot_count(), 4);
@@ -369,6 +371,10 @@ TEST(ScenarioYamlErrors, UnknownKeysSuggestTheClosestKnownKey) {
       << far[0];
 }
 
+TEST(ScenarioYaml, TractionDefaultsToBrakeFirst) {
+  EXPECT_EQ(load_scenario_text(kTwoRobots, "test.yaml").model.traction, Traction::brake_first);
+}
+
 TEST(ScenarioYamlErrors, EnumTyposSuggestTheClosestName) {
   expect_single_error(std::string(kTwoRobots) + "controller: {law: formaton}\n",
                       "test.yaml:5:19: controller.law: expected one of rendezvous, formation, "
@@ -377,6 +383,9 @@ TEST(ScenarioYamlErrors, EnumTyposSuggestTheClosestName) {
                       "test.yaml:5:8: graph: expected complete, ring, or a map");
   expect_single_error(std::string(kTwoRobots) + "physics: mujoco\n",
                       "test.yaml:5:10: physics: expected one of box2d, kinematic, got \"mujoco\"");
+  expect_single_error("robots:\n  model: {traction: brake}\n  poses: [[0, 0, 0]]\n",
+                      "test.yaml:2:21: robots.model.traction: expected one of brake_first, "
+                      "independent, got \"brake\", did you mean `brake_first`?");
 }
 
 TEST(ScenarioYamlErrors, MissingRequiredKeys) {
@@ -1123,6 +1132,7 @@ void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.model.lateral_friction, b.model.lateral_friction);
   EXPECT_EQ(a.model.footprint, b.model.footprint);
   EXPECT_EQ(a.model.saturation, b.model.saturation);
+  EXPECT_EQ(a.model.traction, b.model.traction);
   ASSERT_EQ(a.groups.size(), b.groups.size());
   for (std::size_t g = 0; g < a.groups.size(); ++g) {
     const RobotModel& ma = a.groups[g].model;
@@ -1135,6 +1145,7 @@ void expect_same_scenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(ma.lateral_friction, mb.lateral_friction) << g;
     EXPECT_EQ(ma.footprint, mb.footprint) << g;
     EXPECT_EQ(ma.saturation, mb.saturation) << g;
+    EXPECT_EQ(ma.traction, mb.traction) << g;
     EXPECT_EQ(a.groups[g].first, b.groups[g].first) << g;
     EXPECT_EQ(a.groups[g].count, b.groups[g].count) << g;
   }
