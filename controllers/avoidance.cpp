@@ -60,6 +60,7 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
   if (!std::isfinite(nearest_h)) {
     state.side = 0;
     state.pivot = 0;
+    state.next_side = 0;
     if (active) *active = false;
     return reference;
   }
@@ -114,6 +115,7 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
         state.side < 0 ? std::min(reference.omega, blend) : std::max(reference.omega, blend);
   } else if (nearest_h >= params.influence && !state.following) {
     state.side = 0;  // out of every band: the next surface chooses afresh
+    state.next_side = 0;
   }
   double want_u = reference.u;  // the speed the command asks before the barriers
   if (params.follow_after > 0.0) {
@@ -146,12 +148,19 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
         state.following = true;
         state.held = 0.0;
         state.follow_time = 0.0;
-        state.follow_side = state.side != 0 ? state.side : -1;
+        state.follow_side =
+            state.next_side != 0 ? state.next_side : (state.side != 0 ? state.side : -1);
+        state.next_side = 0;
+        state.follow_turn = 0.0;
       }
     } else {
       state.follow_time += dt;
-      if ((clear && !law_blocked) || state.follow_time >= params.follow_max)
+      if (clear && !law_blocked) {
         state.following = false;
+      } else if (state.follow_time >= params.follow_max) {
+        state.following = false;
+        state.next_side = -state.follow_side;  // that way led nowhere: try the other
+      }
     }
     if (state.following) {
       // Keep the nearest hit abeam on the side away from the turn, a little behind abeam when
@@ -165,6 +174,13 @@ UnicycleCommand safety_filter(const UnicycleCommand& reference, std::span<const 
           std::clamp((bearing + state.side * (std::numbers::pi / 2.0 + offset)) / params.look_ahead,
                      -turn_max, turn_max);
       want_u = std::max(reference.u, params.follow_speed);
+      // A full turn on one side without the way clearing: it is circling in a pocket (or round
+      // a small obstacle); follow the other way.
+      state.follow_turn += out.omega * dt;
+      if (std::abs(state.follow_turn) >= 2.0 * std::numbers::pi) {
+        state.follow_side = -state.follow_side;
+        state.follow_turn = 0.0;
+      }
     }
   }
   // Then the speed again with the turn the held command really makes: a robot sliding along a

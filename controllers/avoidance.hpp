@@ -23,7 +23,10 @@
 // to one side, else the way the law turns, else right, and is kept while anything is within
 // `influence` (AvoidanceState): two robots meeting head-on both turn right and pass. A law that
 // turns on the spot (slower than follow_stall) towards the side of a hit beside its way is let
-// turn (a pivot: turning closes on nothing), so the two do not chatter against each other.
+// turn (a pivot: turning closes on nothing), so the two do not chatter against each other. A
+// robot held at a surface follows it until the law's way is clear (boundary following); a
+// following that has turned it a full turn on one side (circling in a pocket) goes on the other
+// way, and after one that lasted follow_max the next one goes the other way (docs/avoidance.md).
 //
 // Allocation-free and a function of the robot's own-frame scan only, so it is the same in every
 // world frame and works for local-frame laws.
@@ -62,6 +65,8 @@ struct AvoidanceState {
   double held = 0.0;         ///< s held by the barriers so far
   double follow_time = 0.0;  ///< s in this following
   int follow_side = 0;       ///< the side it follows on
+  double follow_turn = 0.0;  ///< rad turned in this following on this side
+  int next_side = 0;         ///< the side for the next following (after one that went nowhere)
   int pivot = 0;             ///< turning on the spot the law's way (+1 left, -1 right, 0 not)
   double pivot_time = 0.0;   ///< s in this pivot
 };

@@ -230,6 +230,44 @@ TEST(SafetyFilter, RobotHeldInAConcavePocketFollowsItsWallOutAndGoesRound) {
   }
 }
 
+/// fig3-course seed 3031's pocket (docs/reproduction.md #13): two circles and, between them on
+/// the law's side, a small obstacle (the course's 0.53 x 0.44 m box, as a circle); the law
+/// steers the robot at a goal 28 m away along 45 deg, past the small one. Drives the robot from
+/// inside the pocket for `seconds`; returns the end pose and the closest approach.
+/// `turned`, when given, is the most the heading got from its start, rad.
+Pose drive_out_of_pocket(const SafetyFilterParameters& q, double seconds, double& closest,
+                         double* turned = nullptr) {
+  const std::vector<Circle> walls = {{7.45, 6.15, 1.16}, {6.10, 9.32, 1.22}, {7.95, 8.11, 0.3}};
+  const double gx = 27.0, gy = 27.5;
+  Pose p{7.2, 7.7, 0.0};
+  AvoidanceState state;
+  closest = inf;
+  for (int k = 0; k < static_cast<int>(seconds / 0.01); ++k) {
+    const double e = std::remainder(std::atan2(gy - p.y, gx - p.x) - p.theta, 2.0 * pi);
+    const UnicycleCommand reference{0.5 * std::max(0.0, std::cos(e)), 3.0 * e};
+    step(p, safety_filter(reference, scan(p, walls, inf), beam_angles(), q, 0.01, state), 0.01);
+    for (const Circle& c : walls)
+      closest = std::min(closest, std::hypot(p.x - c.x, p.y - c.y) - c.r);
+    if (turned) *turned = std::max(*turned, std::abs(p.theta));
+  }
+  return p;
+}
+
+TEST(SafetyFilter, RobotCirclingInAPocketFollowsTheOtherWayOut) {
+  // Following the pocket's walls on one side takes the robot round and round inside it (the
+  // small obstacle's surface and the circles' take turns as the nearest hit): before the rule,
+  // 5.9 turns in the following's 20 s, still inside. After a full turn on one side it follows
+  // the other way, and leaves the pocket round the lower circle.
+  const SafetyFilterParameters q = params();
+  double closest = inf, turned = 0.0;
+  const Pose at20 = drive_out_of_pocket(q, 20.0, closest, &turned);
+  EXPECT_GE(closest, q.radius + 0.5 * q.clearance) << "the body came within the clearance";
+  EXPECT_LT(turned, 2.0 * 2.0 * pi) << "circled in the pocket";
+  EXPECT_GT(std::hypot(at20.x - 7.2, at20.y - 7.7), 1.5) << "still in the pocket at 20 s";
+  const Pose end = drive_out_of_pocket(q, 90.0, closest);
+  EXPECT_LT(std::hypot(end.x - 27.0, end.y - 27.5), 0.1) << "did not reach the goal";
+}
+
 /// A robot of the bounded law (11) whose velocity target points to its left, (0, 0.3) m/s in
 /// the world, with a circle front-left of it at bearing 0.35 rad (ring12-course seed 1011, robot
 /// 11): u = v.t, omega = 2 atan2(v.n, v.t), through the filter for 20 s. Returns the final pose.
