@@ -194,22 +194,31 @@ std::vector<Circle> cup() {
   return c;
 }
 
-/// Drives a robot from (0, y0) heading theta0 for 60 s with a law steering it at the goal
-/// (5, 0) behind the cup's back wall; returns the end pose and the closest approach.
-Pose drive_at_goal_behind_cup(const SafetyFilterParameters& q, double y0, double theta0,
-                              double& closest) {
-  const std::vector<Circle> walls = cup();
-  Pose p{0.0, y0, theta0};
+/// Drives a robot from `start` among `walls` for `seconds` with a law steering it at the goal
+/// (gx, gy) through the filter; returns the end pose and the closest approach to a wall, and in
+/// `turned`, when given, the most the heading got from its start, rad.
+Pose drive_at_goal(const SafetyFilterParameters& q, const std::vector<Circle>& walls, Pose start,
+                   double gx, double gy, double seconds, double& closest,
+                   double* turned = nullptr) {
+  Pose p = start;
   AvoidanceState state;
   closest = inf;
-  for (int k = 0; k < 6000; ++k) {
-    const double e = std::remainder(std::atan2(0.0 - p.y, 5.0 - p.x) - p.theta, 2.0 * pi);
+  for (int k = 0; k < static_cast<int>(seconds / 0.01); ++k) {
+    const double e = std::remainder(std::atan2(gy - p.y, gx - p.x) - p.theta, 2.0 * pi);
     const UnicycleCommand reference{0.5 * std::max(0.0, std::cos(e)), 3.0 * e};
     step(p, safety_filter(reference, scan(p, walls, inf), beam_angles(), q, 0.01, state), 0.01);
     for (const Circle& c : walls)
       closest = std::min(closest, std::hypot(p.x - c.x, p.y - c.y) - c.r);
+    if (turned) *turned = std::max(*turned, std::abs(p.theta - start.theta));
   }
   return p;
+}
+
+/// Drives a robot from (0, y0) heading theta0 for 60 s with a law steering it at the goal
+/// (5, 0) behind the cup's back wall; returns the end pose and the closest approach.
+Pose drive_at_goal_behind_cup(const SafetyFilterParameters& q, double y0, double theta0,
+                              double& closest) {
+  return drive_at_goal(q, cup(), {0.0, y0, theta0}, 5.0, 0.0, 60.0, closest);
 }
 
 TEST(SafetyFilter, RobotHeldInAConcavePocketFollowsItsWallOutAndGoesRound) {
@@ -233,24 +242,11 @@ TEST(SafetyFilter, RobotHeldInAConcavePocketFollowsItsWallOutAndGoesRound) {
 /// fig3-course seed 3031's pocket (docs/reproduction.md #13): two circles and, between them on
 /// the law's side, a small obstacle (the course's 0.53 x 0.44 m box, as a circle); the law
 /// steers the robot at a goal 28 m away along 45 deg, past the small one. Drives the robot from
-/// inside the pocket for `seconds`; returns the end pose and the closest approach.
-/// `turned`, when given, is the most the heading got from its start, rad.
+/// inside the pocket for `seconds`.
 Pose drive_out_of_pocket(const SafetyFilterParameters& q, double seconds, double& closest,
                          double* turned = nullptr) {
   const std::vector<Circle> walls = {{7.45, 6.15, 1.16}, {6.10, 9.32, 1.22}, {7.95, 8.11, 0.3}};
-  const double gx = 27.0, gy = 27.5;
-  Pose p{7.2, 7.7, 0.0};
-  AvoidanceState state;
-  closest = inf;
-  for (int k = 0; k < static_cast<int>(seconds / 0.01); ++k) {
-    const double e = std::remainder(std::atan2(gy - p.y, gx - p.x) - p.theta, 2.0 * pi);
-    const UnicycleCommand reference{0.5 * std::max(0.0, std::cos(e)), 3.0 * e};
-    step(p, safety_filter(reference, scan(p, walls, inf), beam_angles(), q, 0.01, state), 0.01);
-    for (const Circle& c : walls)
-      closest = std::min(closest, std::hypot(p.x - c.x, p.y - c.y) - c.r);
-    if (turned) *turned = std::max(*turned, std::abs(p.theta));
-  }
-  return p;
+  return drive_at_goal(q, walls, {7.2, 7.7, 0.0}, 27.0, 27.5, seconds, closest, turned);
 }
 
 TEST(SafetyFilter, RobotCirclingInAPocketFollowsTheOtherWayOut) {

@@ -127,8 +127,8 @@ void DiffDrive::drive_one(std::size_t i, b2Body& body, const UnicycleCommand& co
       ((target.right - right_speed) - (target.left - left_speed)) / model.wheel_base;
   const double sum = mass * du / h;
   const double difference = inertia * domega / (half * h);
-  double left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
-  double right_force = std::clamp(0.5 * (sum + difference), -cap, cap);
+  double left_force = 0.0;
+  double right_force = 0.0;
   if (model.traction == Traction::brake_first && sum * u < 0.0) {
     // Braking first: the force against the motion takes what it needs of the two wheels'
     // traction together, the turn the rest, so a robot told to slow down while it turns hard
@@ -138,6 +138,9 @@ void DiffDrive::drive_one(std::size_t i, b2Body& body, const UnicycleCommand& co
     const double turn = std::clamp(difference, -room, room);
     left_force = 0.5 * (forward - turn);
     right_force = 0.5 * (forward + turn);
+  } else {
+    left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
+    right_force = std::clamp(0.5 * (sum + difference), -cap, cap);
   }
   // Both wheel forces as one force at the centre of mass plus their torque about it.
   const Eigen::Vector2d total = (left_force + right_force) * f.heading;
