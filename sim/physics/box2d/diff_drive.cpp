@@ -73,6 +73,26 @@ Frame frame_of(const b2Body& body) {
   return f;
 }
 
+/// Wheel forces, N, whose sum and difference (F_L + F_R, F_R - F_L) are `sum` and `difference`,
+/// each within +-cap. Clipped wheel by wheel; or, when `braking` (model.traction brake_first and
+/// the sum against the motion), the sum first from both wheels' limits together and the
+/// difference the rest, so a robot told to slow down while it turns hard does slow down (each
+/// |force| stays within cap: (|forward| + room) / 2 = cap).
+struct WheelForces {
+  double left;
+  double right;
+};
+
+WheelForces wheel_forces(double sum, double difference, double cap, bool braking) {
+  if (!braking)
+    return {std::clamp(0.5 * (sum - difference), -cap, cap),
+            std::clamp(0.5 * (sum + difference), -cap, cap)};
+  const double forward = std::clamp(sum, -2.0 * cap, 2.0 * cap);
+  const double room = 2.0 * cap - std::abs(forward);
+  const double turn = std::clamp(difference, -room, room);
+  return {0.5 * (forward - turn), 0.5 * (forward + turn)};
+}
+
 }  // namespace
 
 namespace {
@@ -127,24 +147,11 @@ void DiffDrive::drive_one(std::size_t i, b2Body& body, const UnicycleCommand& co
       ((target.right - right_speed) - (target.left - left_speed)) / model.wheel_base;
   const double sum = mass * du / h;
   const double difference = inertia * domega / (half * h);
-  double left_force = 0.0;
-  double right_force = 0.0;
-  if (model.traction == Traction::brake_first && sum * u < 0.0) {
-    // Braking first: the force against the motion takes what it needs of the two wheels'
-    // traction together, the turn the rest, so a robot told to slow down while it turns hard
-    // does slow down (each |force| stays within cap: (|forward| + room) / 2 = cap).
-    const double forward = std::clamp(sum, -2.0 * cap, 2.0 * cap);
-    const double room = 2.0 * cap - std::abs(forward);
-    const double turn = std::clamp(difference, -room, room);
-    left_force = 0.5 * (forward - turn);
-    right_force = 0.5 * (forward + turn);
-  } else {
-    left_force = std::clamp(0.5 * (sum - difference), -cap, cap);
-    right_force = std::clamp(0.5 * (sum + difference), -cap, cap);
-  }
+  const WheelForces force =
+      wheel_forces(sum, difference, cap, model.traction == Traction::brake_first && sum * u < 0.0);
   // Both wheel forces as one force at the centre of mass plus their torque about it.
-  const Eigen::Vector2d total = (left_force + right_force) * f.heading;
-  const double torque = (right_force - left_force) * half + cross(f.offset, total);
+  const Eigen::Vector2d total = (force.left + force.right) * f.heading;
+  const double torque = (force.right - force.left) * half + cross(f.offset, total);
   body.ApplyForceToCenter(to_b2(total), true);
   body.ApplyTorque(static_cast<float>(torque), true);
 }

@@ -194,6 +194,8 @@ TEST(Box2dDrive, BrakeFirstTractionStopsARobotWhoseTurnCommandChatters) {
 TEST(Box2dDrive, BrakeFirstTractionBrakesWithinTheWheelsLimitsThenTurns) {
   // At 0.5 m/s told to turn on the spot at 2 rad/s: the braking force comes first, never more
   // than both wheels' 20 N on 4 kg (10 m/s^2), and once stopped the robot turns at the rate.
+  // (A steady turn leaves the independent clip time to brake too: this checks brake_first's
+  // limits and its turn, the chatter test above what sets it apart.)
   Scenario scenario = scenario_with({{0.0, 0.0, 0.0}});
   scenario.model.traction = Traction::brake_first;
   Box2dBackend backend(scenario);
