@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -46,32 +47,81 @@ ImageFormat image_format_of(const std::string& path) {
       "; name the image .png or .jpg (.jpeg)");
 }
 
+namespace {
+
+/// Where libpng's callbacks report: the bytes written so far and the first error's text.
+struct PngSink {
+  std::string bytes;
+  std::string error;
+};
+
+void sink_bytes(png_structp png, png_bytep data, std::size_t size) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  try {
+    sink->bytes.append(reinterpret_cast<const char*>(data), size);
+  } catch (...) {
+    png_error(png, "out of memory");  // longjmps back to encode_png; nothing C++ is skipped
+  }
+}
+
+void sink_flush(png_structp) {}
+
+void sink_error(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+  if (sink->error.empty()) sink->error = message != nullptr ? message : "libpng error";
+  png_longjmp(png, 1);
+}
+
+void sink_warning(png_structp, png_const_charp) {}
+
+/// Encodes 8-bit RGB rows into `sink`; false (sink->error says why) when libpng fails. Only
+/// trivially destructible locals live across the setjmp, as libpng's error return requires.
+bool encode_png(const unsigned char* rgb, png_uint_32 width, png_uint_32 height,
+                PngSink* sink) {
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, sink_error, sink_warning);
+  if (png == nullptr) {
+    sink->error = "cannot start libpng";
+    return false;
+  }
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, sink, sink_bytes, sink_flush);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_compression_level(png, 6);
+  png_write_info(png, info);
+  const std::size_t stride = static_cast<std::size_t>(width) * 3;
+  for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgb + y * stride);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
 void write_png(const Image& image, const std::string& path) {
-  // libpng's simplified API, its defaults (zlib level 6, a filter chosen per row): 2.3-2.5x
-  // faster than stb_image_write's encoder on the sweep's plots, files 17-34 % smaller
-  // (docs/performance.md). Same pixels; it reports errors in `png.message` (no setjmp here).
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(std::max(0, image.width));
-  png.height = static_cast<png_uint_32>(std::max(0, image.height));
-  png.format = PNG_FORMAT_RGB;
+  // libpng with every row filtered by "up" (the row above) and zlib level 6: on the plots and
+  // trajectory maps this draws (mostly flat colour, thin lines) half the time of libpng's
+  // per-row filter choice and a few per cent smaller files (docs/performance.md). Same pixels.
   const auto fail = [&](const std::string& why) {
     return RenderError("render: cannot encode " + path + " as PNG (" + std::to_string(image.width) +
                        " x " + std::to_string(image.height) + " px" +
                        (why.empty() ? std::string() : ": " + why) + ")");
   };
-  const std::size_t pixels = static_cast<std::size_t>(png.width) * png.height * 3;
+  const std::size_t pixels =
+      static_cast<std::size_t>(std::max(0, image.width)) * std::max(0, image.height) * 3;
   if (image.width <= 0 || image.height <= 0 || image.rgb.size() != pixels) throw fail("");
-  // The largest PNG these pixels can make: one pass, no size-finding write first.
-  std::vector<unsigned char> bytes(PNG_IMAGE_PNG_SIZE_MAX(png));
-  png_alloc_size_t size = bytes.size();
-  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgb.data(),
-                                 static_cast<png_int_32>(image.width) * 3, nullptr)) {
-    const std::string why = png.message;
-    png_image_free(&png);
-    throw fail(why);
-  }
-  store(std::string_view(reinterpret_cast<const char*>(bytes.data()), size), path);
+  PngSink sink;
+  sink.bytes.reserve(pixels / 8 + 4096);
+  if (!encode_png(image.rgb.data(), static_cast<png_uint_32>(image.width),
+                  static_cast<png_uint_32>(image.height), &sink))
+    throw fail(sink.error);
+  store(sink.bytes, path);
 }
 
 void write_jpeg(const Image& image, const std::string& path) {
