@@ -1,6 +1,8 @@
 #include "render/raster.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <variant>
 
 #include "render/gl_context.hpp"
@@ -92,6 +94,48 @@ void draw_shape(const Shape& shape, const ToBuffer& to, TriangleBatch& batch,
   }
 }
 
+/// What box_filter reads and writes: the GL buffer (RGBA, bottom row first), the output size,
+/// a row of 16-bit sums (width x s x 4), the rounded means by sum and the RGB output.
+struct BoxFilterRows {
+  const std::uint8_t* rgba;
+  int width, height;
+  std::uint16_t* sums;
+  const std::uint8_t* mean_of;
+  std::uint8_t* out;
+};
+
+/// The box filter at supersample s: kS = s known when compiling, or 0 (s at run time).
+template <int kS>
+void box_filter(const BoxFilterRows& in, int s_at_run_time) {
+  const std::size_t s = kS > 0 ? static_cast<std::size_t>(kS) : static_cast<std::size_t>(s_at_run_time);
+  const std::size_t width = static_cast<std::size_t>(in.width);
+  const std::size_t buffer_row = width * s * 4;  // bytes
+  std::uint16_t* sums = in.sums;                 // at most 255 s (kMaxSupersample)
+  for (std::size_t y = 0; y < static_cast<std::size_t>(in.height); ++y) {
+    const std::uint8_t* first =
+        in.rgba + ((static_cast<std::size_t>(in.height) - 1 - y) * s) * buffer_row;
+    for (std::size_t k = 0; k < buffer_row; ++k) sums[k] = first[k];
+    for (std::size_t dy = 1; dy < s; ++dy) {
+      const std::uint8_t* row = first + dy * buffer_row;
+      for (std::size_t k = 0; k < buffer_row; ++k)
+        sums[k] = static_cast<std::uint16_t>(sums[k] + row[k]);
+    }
+    std::uint8_t* out = in.out + y * width * 3;
+    for (std::size_t x = 0; x < width; ++x) {
+      const std::uint16_t* pixel = sums + x * s * 4;
+      std::uint32_t r = 0, g = 0, b = 0;
+      for (std::size_t dx = 0; dx < s; ++dx) {
+        r += pixel[dx * 4];
+        g += pixel[dx * 4 + 1];
+        b += pixel[dx * 4 + 2];
+      }
+      out[x * 3] = in.mean_of[r];
+      out[x * 3 + 1] = in.mean_of[g];
+      out[x * 3 + 2] = in.mean_of[b];
+    }
+  }
+}
+
 }  // namespace
 
 int effective_supersample(int width, int height, int requested) {
@@ -147,34 +191,23 @@ Image Rasterizer::operator()(const DrawList& list, const Font& font, int supersa
   // each pixel's s columns; the same integer sums as pixel by pixel, so the same bytes, in a
   // fraction of the time (docs/performance.md).
   Image image(list.width, list.height, list.background);
-  const std::size_t width = static_cast<std::size_t>(list.width);
-  const std::size_t buffer_row = width * static_cast<std::size_t>(s) * 4;  // bytes
   const int n = s * s;
-  column_sums_.assign(buffer_row, 0);
-  std::uint16_t* sums = column_sums_.data();  // at most 255 s (kMaxSupersample)
+  column_sums_.resize(static_cast<std::size_t>(list.width) * static_cast<std::size_t>(s) * 4);
   // (sum + n / 2) / n for every sum an output channel can have: no division per pixel.
   mean_of_.resize(static_cast<std::size_t>(255 * n) + 1);
   for (std::size_t sum = 0; sum < mean_of_.size(); ++sum)
     mean_of_[sum] = static_cast<std::uint8_t>((sum + static_cast<std::size_t>(n / 2)) /
                                               static_cast<std::size_t>(n));
-  for (int y = 0; y < list.height; ++y) {
-    std::fill(column_sums_.begin(), column_sums_.end(), std::uint16_t{0});
-    for (int dy = 0; dy < s; ++dy) {
-      const std::uint8_t* row = rgba.data() + (static_cast<std::size_t>(list.height - 1 - y) * s +
-                                               static_cast<std::size_t>(dy)) *
-                                                  buffer_row;
-      for (std::size_t k = 0; k < buffer_row; ++k)
-        sums[k] = static_cast<std::uint16_t>(sums[k] + row[k]);
-    }
-    std::uint8_t* out = image.rgb.data() + static_cast<std::size_t>(y) * width * 3;
-    for (std::size_t x = 0; x < width; ++x) {
-      const std::uint16_t* pixel = sums + x * static_cast<std::size_t>(s) * 4;
-      for (int c = 0; c < 3; ++c) {
-        std::uint32_t sum = 0;
-        for (int dx = 0; dx < s; ++dx) sum += pixel[dx * 4 + c];
-        out[x * 3 + static_cast<std::size_t>(c)] = mean_of_[sum];
-      }
-    }
+  const BoxFilterRows rows{rgba.data(), list.width, list.height, column_sums_.data(),
+                           mean_of_.data(), image.rgb.data()};
+  // The usual factors with the column count known to the compiler (their loops unrolled);
+  // any other through the same code with s at run time.
+  switch (s) {
+    case 1: box_filter<1>(rows, 1); break;
+    case 2: box_filter<2>(rows, 2); break;
+    case 3: box_filter<3>(rows, 3); break;
+    case 4: box_filter<4>(rows, 4); break;
+    default: box_filter<0>(rows, s); break;
   }
 
   for (const Label& label : list.labels) font.draw(image, label);

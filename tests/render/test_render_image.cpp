@@ -1,6 +1,8 @@
 // Rendered pixels of a hand-made run: OSMesa with no DISPLAY, read back, tested pixel by pixel.
 #include "render/render.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -80,6 +82,61 @@ TEST(BoxFilter, EachPixelIsTheRoundedMeanOfItsSupersamples) {
   for (int k = 0; k < 4 * 3; ++k)  // grey: the three channels alike
     EXPECT_TRUE(image.rgb[3 * k] == image.rgb[3 * k + 1] &&
                 image.rgb[3 * k] == image.rgb[3 * k + 2]);
+}
+
+TEST(BoxFilter, EverySupersampleFactorAveragesItsBlocksLikeThePlainFormula) {
+  // The filter is compiled separately for s = 1 to 4 and once for any other s. For each s, the
+  // supersampled buffer is drawn on its own: the same triangles, s times larger, at s = 1 (each
+  // vertex scaled by s, as the rasterizer scales them). Every output pixel must be round(sum /
+  // s^2) of its s x s block of that buffer, channel by channel.
+  const Font font(find_font(""));
+  const int width = 7, height = 5;
+  const std::vector<std::array<Point, 3>> triangles = {
+      {{{0.3, 0.2}, {6.1, 1.7}, {2.2, 4.9}}},
+      {{{6.9, 0.1}, {4.4, 4.6}, {1.3, 3.1}}},
+      {{{0.0, 5.0}, {7.0, 2.35}, {3.3, 0.45}}},
+  };
+  const std::vector<Colour> colours = {{200, 30, 10}, {15, 90, 240}, {40, 220, 120}};
+  const auto draw = [&](int s_in_coordinates) {
+    DrawList list;
+    list.width = width * s_in_coordinates;
+    list.height = height * s_in_coordinates;
+    list.background = {250, 245, 235};
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      std::vector<Point> vertices;
+      for (const Point& p : triangles[t])
+        vertices.push_back({p.x * s_in_coordinates, p.y * s_in_coordinates});
+      list.overlay.push_back(Polygon{vertices, colours[t], {}});
+    }
+    return list;
+  };
+  for (int s : {1, 2, 3, 4, 5}) {
+    const Image filtered = rasterize(draw(1), font, s);
+    const Image buffer = rasterize(draw(s), font, 1);
+    ASSERT_EQ(filtered.width, width);
+    ASSERT_EQ(buffer.width, width * s);
+    int mixed = 0;  // pixels whose block is not one colour: the averaging is really tested
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        for (int c = 0; c < 3; ++c) {
+          int sum = 0, lowest = 255, highest = 0;
+          for (int dy = 0; dy < s; ++dy)
+            for (int dx = 0; dx < s; ++dx) {
+              const int v = buffer.rgb[((static_cast<std::size_t>(y) * s + dy) * width * s +
+                                        static_cast<std::size_t>(x) * s + dx) * 3 + c];
+              sum += v;
+              lowest = std::min(lowest, v);
+              highest = std::max(highest, v);
+            }
+          mixed += c == 0 && lowest != highest;
+          const int expected = (sum + s * s / 2) / (s * s);
+          ASSERT_EQ(filtered.rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c], expected)
+              << "s " << s << " pixel " << x << ", " << y << " channel " << c;
+        }
+    if (s > 1) {
+      EXPECT_GT(mixed, 3) << "s " << s;
+    }
+  }
 }
 
 TEST_F(RenderImage, HasTheRequestedSize) {
