@@ -1,6 +1,7 @@
 #include "render/png.hpp"
 
 #include <png.h>
+#include <zlib.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -94,6 +95,7 @@ bool encode_png(const unsigned char* rgb, png_uint_32 width, png_uint_32 height,
                PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_set_compression_level(png, 6);
+  png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);  // libpng would pick Z_FILTERED: 5 % larger here
   png_write_info(png, info);
   const std::size_t stride = static_cast<std::size_t>(width) * 3;
   for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgb + y * stride);
