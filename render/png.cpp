@@ -1,9 +1,9 @@
 #include "render/png.hpp"
 
 #include <png.h>
-#include <zlib.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cctype>
@@ -77,10 +77,8 @@ void sink_warning(png_structp, png_const_charp) {}
 
 /// Encodes 8-bit RGB rows into `sink`; false (sink->error says why) when libpng fails. Only
 /// trivially destructible locals live across the setjmp, as libpng's error return requires.
-bool encode_png(const unsigned char* rgb, png_uint_32 width, png_uint_32 height,
-                PngSink* sink) {
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, sink_error, sink_warning);
+bool encode_png(const unsigned char* rgb, png_uint_32 width, png_uint_32 height, PngSink* sink) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, sink_error, sink_warning);
   if (png == nullptr) {
     sink->error = "cannot start libpng";
     return false;
@@ -95,7 +93,8 @@ bool encode_png(const unsigned char* rgb, png_uint_32 width, png_uint_32 height,
                PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_set_compression_level(png, 6);
-  png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);  // libpng would pick Z_FILTERED: 5 % larger here
+  // libpng would pick Z_FILTERED for filtered rows: 5 % larger files here.
+  png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
   png_write_info(png, info);
   const std::size_t stride = static_cast<std::size_t>(width) * 3;
   for (png_uint_32 y = 0; y < height; ++y) png_write_row(png, rgb + y * stride);

@@ -107,7 +107,8 @@ struct BoxFilterRows {
 /// The box filter at supersample s: kS = s known when compiling, or 0 (s at run time).
 template <int kS>
 void box_filter(const BoxFilterRows& in, int s_at_run_time) {
-  const std::size_t s = kS > 0 ? static_cast<std::size_t>(kS) : static_cast<std::size_t>(s_at_run_time);
+  const std::size_t s =
+      kS > 0 ? static_cast<std::size_t>(kS) : static_cast<std::size_t>(s_at_run_time);
   const std::size_t width = static_cast<std::size_t>(in.width);
   const std::size_t buffer_row = width * s * 4;  // bytes
   std::uint16_t* sums = in.sums;                 // at most 255 s (kMaxSupersample)
@@ -198,17 +199,13 @@ Image Rasterizer::operator()(const DrawList& list, const Font& font, int supersa
   for (std::size_t sum = 0; sum < mean_of_.size(); ++sum)
     mean_of_[sum] = static_cast<std::uint8_t>((sum + static_cast<std::size_t>(n / 2)) /
                                               static_cast<std::size_t>(n));
-  const BoxFilterRows rows{rgba.data(), list.width, list.height, column_sums_.data(),
-                           mean_of_.data(), image.rgb.data()};
+  const BoxFilterRows rows{rgba.data(),         list.width,      list.height,
+                           column_sums_.data(), mean_of_.data(), image.rgb.data()};
   // The usual factors with the column count known to the compiler (their loops unrolled);
   // any other through the same code with s at run time.
-  switch (s) {
-    case 1: box_filter<1>(rows, 1); break;
-    case 2: box_filter<2>(rows, 2); break;
-    case 3: box_filter<3>(rows, 3); break;
-    case 4: box_filter<4>(rows, 4); break;
-    default: box_filter<0>(rows, s); break;
-  }
+  constexpr void (*kFilters[])(const BoxFilterRows&, int) = {
+      box_filter<0>, box_filter<1>, box_filter<2>, box_filter<3>, box_filter<4>};
+  kFilters[s <= 4 ? s : 0](rows, s);
 
   for (const Label& label : list.labels) font.draw(image, label);
   return image;

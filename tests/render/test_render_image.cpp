@@ -123,7 +123,9 @@ TEST(BoxFilter, EverySupersampleFactorAveragesItsBlocksLikeThePlainFormula) {
           for (int dy = 0; dy < s; ++dy)
             for (int dx = 0; dx < s; ++dx) {
               const int v = buffer.rgb[((static_cast<std::size_t>(y) * s + dy) * width * s +
-                                        static_cast<std::size_t>(x) * s + dx) * 3 + c];
+                                        static_cast<std::size_t>(x) * s + dx) *
+                                           3 +
+                                       c];
               sum += v;
               lowest = std::min(lowest, v);
               highest = std::max(highest, v);
