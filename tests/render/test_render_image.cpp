@@ -254,6 +254,25 @@ TEST_F(RenderImage, AFailedWriteLeavesNoFileBehind) {
   EXPECT_EQ(files, std::vector<std::string>{"taken.png"});
 }
 
+TEST_F(RenderImage, AnImageLibpngRefusesIsAClearErrorAndNoFile) {
+  // Wider than libpng's default limit of 1,000,000 px a row: libpng reports the error through
+  // its callback (a longjmp back into the encoder), which must end as a RenderError naming the
+  // file and libpng's reason, with nothing written.
+  const Image wide(1'000'001, 1, {255, 255, 255});
+  const std::string path = (folder_ / "wide.png").string();
+  try {
+    write_png(wide, path);
+    FAIL() << "no error";
+  } catch (const RenderError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find("1000001 x 1 px: "), std::string::npos) << message;  // and a reason
+  }
+  EXPECT_TRUE(fs::is_empty(folder_));
+  write_png(Image(3, 2, {1, 2, 3}), path);  // the encoder is usable after the error
+  EXPECT_EQ(read_png(path).rgb, Image(3, 2, {1, 2, 3}).rgb);
+}
+
 TEST_F(RenderImage, AMissingFontIsAClearError) {
   RenderOptions options;
   options.font_path = "/nonexistent/font.ttf";
