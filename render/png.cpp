@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -50,41 +51,54 @@ ImageFormat image_format_of(const std::string& path) {
 
 namespace {
 
-/// Where libpng's callbacks report: the bytes written so far and the first error's text.
+/// Where libpng's callbacks report: the bytes written so far, the first error's text and the
+/// last warning's (libpng warns with the reason, then errors with a summary). The texts are
+/// fixed buffers: a callback allocates nothing that could throw through libpng's C frames.
 struct PngSink {
   std::string bytes;
-  std::string error;
+  char error[160] = "";
+  char warning[160] = "";
 };
+
+void copy_text(char (&to)[160], png_const_charp text) {
+  std::snprintf(to, sizeof to, "%s", text != nullptr ? text : "");
+}
 
 void sink_bytes(png_structp png, png_bytep data, std::size_t size) {
   auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  bool failed = false;
   try {
     sink->bytes.append(reinterpret_cast<const char*>(data), size);
   } catch (...) {
-    png_error(png, "out of memory");  // longjmps back to encode_png; nothing C++ is skipped
+    failed = true;  // png_error below, outside the handler: its longjmp must not leave one open
   }
+  if (failed) png_error(png, "out of memory");
 }
 
 void sink_flush(png_structp) {}
 
 void sink_error(png_structp png, png_const_charp message) {
   auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
-  if (sink->error.empty()) sink->error = message != nullptr ? message : "libpng error";
+  if (sink->error[0] == '\0') copy_text(sink->error, message != nullptr ? message : "libpng error");
   png_longjmp(png, 1);
 }
 
-void sink_warning(png_structp, png_const_charp) {}
+void sink_warning(png_structp png, png_const_charp message) {
+  copy_text(static_cast<PngSink*>(png_get_error_ptr(png))->warning, message);
+}
 
-/// Encodes 8-bit RGB rows into `sink`; false (sink->error says why) when libpng fails. Only
-/// trivially destructible locals live across the setjmp, as libpng's error return requires.
+/// Encodes 8-bit RGB rows into `sink`; false (sink->error says why) when libpng fails. Nothing
+/// with a destructor is made between the setjmp and the last libpng call, and `png` and `info`
+/// are not changed after it, as libpng's error return (a longjmp) requires.
 bool encode_png(const unsigned char* rgb, png_uint_32 width, png_uint_32 height, PngSink* sink) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, sink, sink_error, sink_warning);
-  if (png == nullptr) {
-    sink->error = "cannot start libpng";
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    copy_text(sink->error, "cannot start libpng");
     return false;
   }
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr || setjmp(png_jmpbuf(png))) {
+  if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
@@ -121,7 +135,8 @@ void write_png(const Image& image, const std::string& path) {
   sink.bytes.reserve(pixels / 8 + 4096);
   if (!encode_png(image.rgb.data(), static_cast<png_uint_32>(image.width),
                   static_cast<png_uint_32>(image.height), &sink))
-    throw fail(sink.error);
+    throw fail(std::string(sink.error) +
+               (sink.warning[0] != '\0' ? std::string(" (") + sink.warning + ")" : ""));
   store(sink.bytes, path);
 }
 

@@ -88,7 +88,8 @@ TEST(BoxFilter, EverySupersampleFactorAveragesItsBlocksLikeThePlainFormula) {
   // The filter is compiled separately for s = 1 to 4 and once for any other s. For each s, the
   // supersampled buffer is drawn on its own: the same triangles, s times larger, at s = 1 (each
   // vertex scaled by s, as the rasterizer scales them). Every output pixel must be round(sum /
-  // s^2) of its s x s block of that buffer, channel by channel.
+  // s^2) of its s x s block of that buffer, channel by channel. (s = 1 compares the filter with
+  // itself, a copy; s = 2 to 5 are the checks, s = 5 the run-time instance.)
   const Font font(find_font(""));
   const int width = 7, height = 5;
   const std::vector<std::array<Point, 3>> triangles = {
@@ -266,7 +267,10 @@ TEST_F(RenderImage, AnImageLibpngRefusesIsAClearErrorAndNoFile) {
   } catch (const RenderError& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find(path), std::string::npos) << message;
-    EXPECT_NE(message.find("1000001 x 1 px: "), std::string::npos) << message;  // and a reason
+    EXPECT_NE(message.find("1000001 x 1 px: "), std::string::npos) << message;
+    // libpng's reason is its warning ("Image width exceeds user limit in IHDR"), its error only
+    // "Invalid IHDR data": the message must carry the warning.
+    EXPECT_NE(message.find("width exceeds"), std::string::npos) << message;
   }
   EXPECT_TRUE(fs::is_empty(folder_));
   write_png(Image(3, 2, {1, 2, 3}), path);  // the encoder is usable after the error
