@@ -23,20 +23,19 @@ median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print v[int(
 declare -A walls cpus inside
 ratios=()
 for ((r = 0; r < repeats; ++r)); do
-  declare -A pair
   for jobs in 1 2; do
     out="$work/j$jobs-$r"
     /usr/bin/time -f '%e %U %S' -o "$work/time" "$exe" sweep paper/fig3 \
       --param controller.u_d=0.1:1:0.1 --seeds "$seeds" -j "$jobs" -q -o "$out" 2>/dev/null
     read -r wall user sys <"$work/time"
-    pair[$jobs]=$wall
+    [[ $jobs == 1 ]] && wall_j1=$wall || wall_j2=$wall
     walls[$jobs]+="$wall "
     cpus[$jobs]+="$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }') "
     # Sum of the rows' wall_seconds (the column before status).
     inside[$jobs]+="$(awk -F, 'NR > 1 { s += $(NF - 2) } END { printf "%.2f", s }' "$out/results.csv") "
     rm -rf "$out"
   done
-  ratios+=("$(awk -v a="${pair[1]}" -v b="${pair[2]}" 'BEGIN { printf "%.3f", a / b }')")
+  ratios+=("$(awk -v a="$wall_j1" -v b="$wall_j2" 'BEGIN { printf "%.3f", a / b }')")
 done
 for jobs in 1 2; do
   # shellcheck disable=SC2086  # the lists are space-separated numbers

@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "render/render_error.hpp"
 #include "sim/base/atomic_file.hpp"
@@ -51,17 +50,19 @@ ImageFormat image_format_of(const std::string& path) {
 
 namespace {
 
+constexpr std::size_t kTextBytes = 160;  // libpng's messages are short; longer ones are cut
+
 /// Where libpng's callbacks report: the bytes written so far, the first error's text and the
 /// last warning's (libpng warns with the reason, then errors with a summary). The texts are
 /// fixed buffers: a callback allocates nothing that could throw through libpng's C frames.
 struct PngSink {
   std::string bytes;
-  char error[160] = "";
-  char warning[160] = "";
+  char error[kTextBytes] = "";
+  char warning[kTextBytes] = "";
 };
 
-void copy_text(char (&to)[160], png_const_charp text) {
-  std::snprintf(to, sizeof to, "%s", text != nullptr ? text : "");
+void copy_text(char (&to)[kTextBytes], png_const_charp text) {
+  std::snprintf(to, sizeof to, "%s", text);
 }
 
 void sink_bytes(png_structp png, png_bytep data, std::size_t size) {
@@ -84,7 +85,8 @@ void sink_error(png_structp png, png_const_charp message) {
 }
 
 void sink_warning(png_structp png, png_const_charp message) {
-  copy_text(static_cast<PngSink*>(png_get_error_ptr(png))->warning, message);
+  copy_text(static_cast<PngSink*>(png_get_error_ptr(png))->warning,
+            message != nullptr ? message : "");
 }
 
 /// Encodes 8-bit RGB rows into `sink`; false (sink->error says why) when libpng fails. Nothing

@@ -88,8 +88,8 @@ TEST(BoxFilter, EverySupersampleFactorAveragesItsBlocksLikeThePlainFormula) {
   // The filter is compiled separately for s = 1 to 4 and once for any other s. For each s, the
   // supersampled buffer is drawn on its own: the same triangles, s times larger, at s = 1 (each
   // vertex scaled by s, as the rasterizer scales them). Every output pixel must be round(sum /
-  // s^2) of its s x s block of that buffer, channel by channel. (s = 1 compares the filter with
-  // itself, a copy; s = 2 to 5 are the checks, s = 5 the run-time instance.)
+  // s^2) of its s x s block of that buffer, channel by channel; s = 5 is the run-time instance.
+  // (s = 1 is a copy: drawn the same way on both sides, it could not fail, so it is not here.)
   const Font font(find_font(""));
   const int width = 7, height = 5;
   const std::vector<std::array<Point, 3>> triangles = {
@@ -111,7 +111,7 @@ TEST(BoxFilter, EverySupersampleFactorAveragesItsBlocksLikeThePlainFormula) {
     }
     return list;
   };
-  for (int s : {1, 2, 3, 4, 5}) {
+  for (int s : {2, 3, 4, 5}) {
     const Image filtered = rasterize(draw(1), font, s);
     const Image buffer = rasterize(draw(s), font, 1);
     ASSERT_EQ(filtered.width, width);
@@ -136,9 +136,7 @@ TEST(BoxFilter, EverySupersampleFactorAveragesItsBlocksLikeThePlainFormula) {
           ASSERT_EQ(filtered.rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c], expected)
               << "s " << s << " pixel " << x << ", " << y << " channel " << c;
         }
-    if (s > 1) {
-      EXPECT_GT(mixed, 3) << "s " << s;
-    }
+    EXPECT_GT(mixed, 3) << "s " << s;
   }
 }
 
